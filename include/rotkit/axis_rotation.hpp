@@ -1,0 +1,143 @@
+// rotkit/axis_rotation.hpp — rotations about a principal axis: axis_rotation<Axis, T>, made by
+// rot_x, rot_y, rot_z.
+//
+//   using namespace rotkit::literals;
+//   static_assert(rotkit::rot_z(90_deg).matrix() == rotkit::mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1});
+//   constexpr auto a = rotkit::rot_x(30_deg) * rotkit::rot_x(60_deg);  // still an axis_rotation
+//   constexpr auto b = rotkit::rot_z(30_deg) * rotkit::rot_x(45_deg);  // a rotation3<double>
+//
+// The derivation's three matrices (docs/derivation.md, eqs. Z, X, Y), right-hand rule:
+//   about z: [c -s 0; s c 0; 0 0 1]   x toward y
+//   about x: [1 0 0; 0 c -s; 0 s c]   y toward z
+//   about y: [c 0 s; 0 1 0; -s 0 c]   z toward x
+// i.e. with (i, j) the axes after Axis cyclically: R(i,i) = R(j,j) = c, R(j,i) = s, R(i,j) = -s.
+// Stored as (cos, sin): applying one costs 4 multiplications, not 9.
+#ifndef ROTKIT_AXIS_ROTATION_HPP
+#define ROTKIT_AXIS_ROTATION_HPP
+
+#include <type_traits>
+
+#include "angle.hpp"
+#include "axis.hpp"
+#include "mat.hpp"
+#include "rotation3.hpp"
+#include "trig.hpp"
+#include "vec.hpp"
+
+namespace rotkit {
+
+/// axis_rotation<Axis, T>: rotation about the principal axis Axis (axis::x, axis::y, axis::z).
+template <class Axis, class T>
+class axis_rotation {
+  static_assert(is_axis_v<Axis>, "rotkit: axis_rotation<Axis, T> needs axis::x, axis::y or axis::z");
+  static_assert(detail::is_supported_float_v<T>, "rotkit: axis_rotation<Axis, T> needs float or double");
+  using plane = detail::axis_plane<Axis>;
+
+ public:
+  using axis_type = Axis;
+  using value_type = T;
+
+  /// The identity.
+  constexpr axis_rotation() noexcept = default;
+
+  /// Rotation by `a` about Axis (any unit).
+  template <class U>
+  constexpr explicit axis_rotation(rotkit::angle<T, U> a) noexcept : axis_rotation(sincos(a)) {}
+
+  [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
+  [[nodiscard]] constexpr T cos() const noexcept { return c_; }
+  [[nodiscard]] constexpr T sin() const noexcept { return s_; }
+
+  /// The derivation's matrix for this axis.
+  [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
+    mat3<T> m;
+    m(plane::fixed, plane::fixed) = T(1);
+    m(plane::first, plane::first) = c_;
+    m(plane::first, plane::second) = -s_;
+    m(plane::second, plane::first) = s_;
+    m(plane::second, plane::second) = c_;
+    return m;
+  }
+  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
+  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+
+  [[nodiscard]] constexpr axis_rotation inverse() const noexcept { return axis_rotation{c_, -s_}; }
+  [[nodiscard]] constexpr axis_rotation transpose() const noexcept { return inverse(); }
+
+  /// p' = R p, touching only the two coordinates of the rotation's plane.
+  constexpr vec3<T> operator*(const vec3<T>& p) const noexcept {
+    vec3<T> r = p;
+    r[plane::first] = c_ * p[plane::first] - s_ * p[plane::second];
+    r[plane::second] = s_ * p[plane::first] + c_ * p[plane::second];
+    return r;
+  }
+
+  /// Same-axis composition stays an axis rotation; the angles add.
+  constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
+    return axis_rotation{c_ * b.c_ - s_ * b.s_, s_ * b.c_ + c_ * b.s_};
+  }
+
+  /// As a general rotation (exact: the same matrix).
+  constexpr operator rotation3<T>() const noexcept {  // NOLINT(google-explicit-constructor)
+    return detail::rotation_access::unchecked(matrix());
+  }
+
+  friend constexpr bool operator==(const axis_rotation& a, const axis_rotation& b) noexcept {
+    return a.matrix() == b.matrix();
+  }
+  friend constexpr bool operator!=(const axis_rotation& a, const axis_rotation& b) noexcept {
+    return !(a == b);
+  }
+
+ private:
+  constexpr explicit axis_rotation(sincos_result<T> sc) noexcept : c_(sc.cos), s_(sc.sin) {}
+  constexpr axis_rotation(T c, T s) noexcept : c_(c), s_(s) {}
+
+  T c_{1};
+  T s_{0};
+};
+
+/// Rotation about x by a (y toward z), about y (z toward x), about z (x toward y).
+template <class T, class U>
+constexpr axis_rotation<axis::x, T> rot_x(angle<T, U> a) noexcept {
+  return axis_rotation<axis::x, T>{a};
+}
+template <class T, class U>
+constexpr axis_rotation<axis::y, T> rot_y(angle<T, U> a) noexcept {
+  return axis_rotation<axis::y, T>{a};
+}
+template <class T, class U>
+constexpr axis_rotation<axis::z, T> rot_z(angle<T, U> a) noexcept {
+  return axis_rotation<axis::z, T>{a};
+}
+
+// A plain number is not an angle: say so instead of "no matching function".
+#define ROTKIT_DETAIL_NOT_AN_ANGLE(fn)                                                        \
+  template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>                      \
+  constexpr void fn(N) noexcept {                                                             \
+    static_assert(detail::dependent_false<N>::value,                                         \
+                  "rotkit: " #fn " takes an angle, not a plain number; write " #fn            \
+                  "(30_deg) or " #fn "(radians<double>{x})");                                 \
+  }
+ROTKIT_DETAIL_NOT_AN_ANGLE(rot_x)
+ROTKIT_DETAIL_NOT_AN_ANGLE(rot_y)
+ROTKIT_DETAIL_NOT_AN_ANGLE(rot_z)
+#undef ROTKIT_DETAIL_NOT_AN_ANGLE
+
+/// Rotations about different axes compose to a general rotation.
+template <class A, class B, class T, class = std::enable_if_t<!std::is_same_v<A, B>>>
+constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const axis_rotation<B, T>& b) noexcept {
+  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+}
+template <class A, class T>
+constexpr rotation3<T> operator*(const rotation3<T>& a, const axis_rotation<A, T>& b) noexcept {
+  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+}
+template <class A, class T>
+constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const rotation3<T>& b) noexcept {
+  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+}
+
+}  // namespace rotkit
+
+#endif  // ROTKIT_AXIS_ROTATION_HPP

@@ -1,0 +1,28 @@
+// rotkit/config.hpp — the floating-point environment rotkit relies on, checked where the
+// preprocessor can see it. See docs/conventions.md, "Floating-point assumptions".
+//
+// rotkit's guarantees (exact quarter turns, ULP bounds, the same bits at compile time and at run
+// time) assume IEEE-754 binary32/binary64 arithmetic with round-to-nearest-even, no excess
+// precision (FLT_EVAL_METHOD == 0) and no contraction of a*b+c into a fused multiply-add inside
+// rotkit's kernels (the CMake target adds -ffp-contract=off; see docs/conventions.md).
+#ifndef ROTKIT_CONFIG_HPP
+#define ROTKIT_CONFIG_HPP
+
+#include <cfloat>
+#include <limits>
+
+#if defined(__FAST_MATH__) && !defined(ROTKIT_ALLOW_FAST_MATH)
+#error "rotkit: -ffast-math (or -Ofast) breaks every accuracy and exactness guarantee rotkit makes (it assumes no NaN/Inf, reassociates and contracts). Compile rotkit code without it, or define ROTKIT_ALLOW_FAST_MATH to accept unverified results."
+#endif
+
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(ROTKIT_ALLOW_EXCESS_PRECISION)
+#error "rotkit: FLT_EVAL_METHOD != 0 (e.g. x87 code, -mfpmath=387): intermediate results would carry excess precision and rotkit's error-free transformations would break. Use SSE2/VFP arithmetic (FLT_EVAL_METHOD == 0), or define ROTKIT_ALLOW_EXCESS_PRECISION."
+#endif
+
+static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<double>::is_iec559,
+              "rotkit: float and double must be IEEE-754 binary32 and binary64");
+static_assert(std::numeric_limits<float>::radix == 2 && std::numeric_limits<float>::digits == 24 &&
+                  std::numeric_limits<double>::digits == 53,
+              "rotkit: float and double must be IEEE-754 binary32 and binary64");
+
+#endif  // ROTKIT_CONFIG_HPP

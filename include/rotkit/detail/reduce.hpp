@@ -1,0 +1,172 @@
+// rotkit/detail/reduce.hpp — argument reduction, exact or to twice the working precision.
+//
+// Two reductions, both integer-based so that they give the same bits at compile time and at run
+// time and need no wider floating type (a float-only FPU never touches double here):
+//
+// * reduce_half_pi(x): x = q * pi/2 + r with |r| <= pi/4 (plus rounding), r carried as a
+//   double-word, for every finite x. Payne-Hanek: x = m * 2^e is multiplied, in 32-bit integer
+//   limbs, by the window of 2/pi's bits that can still affect x*2/pi mod 4. The window is 256 bits
+//   for double (the closest a double comes to a multiple of pi/2 is about 2^-61 (J.-M. Muller,
+//   "Elementary Functions", ch. 11), so 2 + 53 + 61 + 64 guard bits are needed) and 128 for float.
+//
+// * mod_period(x, P): x mod P for an integer period P (360 degrees, 400 gradians, 1 turn), exact
+//   for every finite x: the result is a representable number and is computed exactly in integers.
+#ifndef ROTKIT_DETAIL_REDUCE_HPP
+#define ROTKIT_DETAIL_REDUCE_HPP
+
+#include <cstddef>
+#include <cstdint>
+
+#include "constants.hpp"
+#include "double_word.hpp"
+#include "float_bits.hpp"
+
+namespace rotkit::detail {
+
+// floor(a / b) for b > 0.
+constexpr int floor_div(int a, int b) noexcept {
+  const int q = a / b;
+  return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+template <class T>
+struct quadrant_reduced {
+  unsigned quadrant;  // q mod 4
+  dword<T> r;         // x - q*pi/2, |r| <= pi/4 (to rounding)
+};
+
+template <class T>
+inline constexpr std::size_t payne_hanek_limbs = std::is_same_v<T, double> ? 8 : 4;
+
+// 64 bits of a little-endian array of 32-bit limbs starting at bit `lo` (may be negative or run
+// past the end: missing bits read as 0).
+template <std::size_t N>
+constexpr std::uint64_t bits64(const std::uint32_t (&p)[N], int lo) noexcept {
+  const int idx = floor_div(lo, 32);
+  const int sh = lo - 32 * idx;
+  const auto limb = [&p](int k) -> std::uint64_t {
+    return (k < 0 || static_cast<std::size_t>(k) >= N) ? 0u : std::uint64_t{p[static_cast<std::size_t>(k)]};
+  };
+  const std::uint64_t a = limb(idx) | (limb(idx + 1) << 32);
+  const std::uint64_t b = limb(idx + 2);
+  return sh == 0 ? a : ((a >> sh) | (b << (64 - sh)));
+}
+
+// Payne-Hanek reduction of a finite x with |x| > pi/4.
+template <class T>
+constexpr quadrant_reduced<T> payne_hanek(T x) noexcept {
+  constexpr std::size_t L = payne_hanek_limbs<T>;
+  constexpr int P = float_format<T>::digits;
+  const decomposed<T> d = decompose(abs(x));  // |x| = m * 2^e
+
+  // Limbs of 2/pi whose products with m reach below 2^2 (higher ones only add multiples of 4).
+  const int j0 = floor_div(d.e - 2, 32);
+  const int q = d.e - 32 * j0;  // in [2, 33]
+  std::uint32_t w[L] = {};      // the window, little-endian
+  for (std::size_t i = 0; i < L; ++i) {
+    const int j = j0 + static_cast<int>(L - 1 - i);
+    w[i] = (j < 0) ? 0u : two_over_pi_bits[static_cast<std::size_t>(j)];
+  }
+  const std::uint32_t m[2] = {static_cast<std::uint32_t>(d.m), static_cast<std::uint32_t>(d.m >> 32)};
+
+  std::uint32_t prod[L + 2] = {};
+  for (std::size_t i = 0; i < 2; ++i) {
+    std::uint64_t carry = 0;
+    for (std::size_t j = 0; j < L; ++j) {
+      const std::uint64_t t = std::uint64_t{prod[i + j]} + std::uint64_t{m[i]} * w[j] + carry;
+      prod[i + j] = static_cast<std::uint32_t>(t);
+      carry = t >> 32;
+    }
+    prod[i + L] = static_cast<std::uint32_t>(carry);
+  }
+
+  // |x| * 2/pi = prod * 2^(q - 32L) (mod 4): the binary point sits at bit 32L - q.
+  const int point = 32 * static_cast<int>(L) - q;
+  unsigned quadrant = static_cast<unsigned>(bits64(prod, point) & 3u);
+  std::uint64_t fh = bits64(prod, point - 64);
+  std::uint64_t fl = bits64(prod, point - 128);
+  bool negative = false;
+  if ((fh >> 63) != 0) {  // fraction >= 1/2: take the next quadrant and a negative remainder
+    quadrant = (quadrant + 1) & 3u;
+    negative = true;
+    fl = ~fl + 1;
+    fh = ~fh + (fl == 0 ? 1u : 0u);
+  }
+
+  dword<T> r{T(0), T(0)};
+  if (fh != 0 || fl != 0) {
+    int lz = 0;
+    if (fh == 0) {
+      fh = fl;
+      fl = 0;
+      lz = 64;
+    }
+    const int s = clz64(fh);
+    if (s != 0) {
+      fh = (fh << s) | (fl >> (64 - s));
+      fl <<= s;
+    }
+    lz += s;
+    const T hi = scale2(static_cast<T>(fh >> (64 - P)), -P - lz);
+    const std::uint64_t rest = (fh << P) | (fl >> (64 - P));
+    const T lo = scale2(static_cast<T>(rest), -64 - P - lz);
+    r = mul(fast_two_sum(hi, lo), constants<T>::pi_2);
+  }
+  if (negative) r = {-r.hi, -r.lo};
+  if (sign_bit(x)) {
+    quadrant = (4u - quadrant) & 3u;
+    r = {-r.hi, -r.lo};
+  }
+  return {quadrant, r};
+}
+
+// x = q * pi/2 + r for finite x. Inputs already within [-pi/4, pi/4] pass through unchanged.
+template <class T>
+constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
+  if (abs(x) <= constants<T>::pi_4.hi) return {0u, {x, T(0)}};
+  return payne_hanek(x);
+}
+
+// (b^e) mod p for p < 2^32, by square-and-multiply.
+constexpr std::uint64_t pow_mod(std::uint64_t b, int e, std::uint64_t p) noexcept {
+  std::uint64_t result = 1 % p;
+  b %= p;
+  while (e > 0) {
+    if ((e & 1) != 0) result = (result * b) % p;
+    b = (b * b) % p;
+    e >>= 1;
+  }
+  return result;
+}
+
+// x mod period with the sign of x (like fmod), exact, for finite x and an integer period >= 1.
+template <class T>
+constexpr T mod_period(T x, std::uint32_t period) noexcept {
+  const T ax = abs(x);
+  if (ax < static_cast<T>(period) || ax == T(0)) return x;
+  const decomposed<T> d = decompose(ax);
+  T r = T(0);
+  if (d.e >= 0) {  // an integer: m * 2^e mod P = (m mod P) * (2^e mod P) mod P
+    const std::uint64_t v = ((d.m % period) * pow_mod(2, d.e, period)) % period;
+    r = static_cast<T>(v);
+  } else {  // ax >= P so P * 2^-e <= m < 2^53: reduce m modulo P * 2^-e
+    const std::uint64_t big = std::uint64_t{period} << (-d.e);
+    r = scale2(static_cast<T>(d.m % big), d.e);
+  }
+  return sign_bit(x) ? -r : r;
+}
+
+// x mod period into [-period/2, period/2), exact.
+template <class T>
+constexpr T wrap_period(T x, std::uint32_t period) noexcept {
+  T r = mod_period(x, period);
+  const T p = static_cast<T>(period);
+  const T half = p / T(2);
+  if (r >= half) r -= p;
+  if (r < -half) r += p;
+  return r;
+}
+
+}  // namespace rotkit::detail
+
+#endif  // ROTKIT_DETAIL_REDUCE_HPP

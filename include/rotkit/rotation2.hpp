@@ -1,0 +1,94 @@
+// rotkit/rotation2.hpp — rotations of the plane about the origin.
+//
+//   using namespace rotkit::literals;
+//   constexpr rotkit::rotation2 r(90_deg);               // CTAD: rotation2<double>
+//   static_assert(r.matrix() == rotkit::mat2<double>{0, -1, 1, 0});
+//   static_assert(r * rotkit::vec2<double>{1, 0} == rotkit::vec2<double>{0, 1});  // x toward y
+//
+// The derivation's 2D rotation (docs/derivation.md, eq. 2D): positive angles turn
+// counter-clockwise, p' = R p with
+//     R = [cos t  -sin t]      rows: x' = (cos t, -sin t), y' = (sin t, cos t)
+//         [sin t   cos t]
+// Stored as (cos t, sin t), computed once from the angle; inverse = transpose = (cos t, -sin t).
+#ifndef ROTKIT_ROTATION2_HPP
+#define ROTKIT_ROTATION2_HPP
+
+#include <type_traits>
+
+#include "angle.hpp"
+#include "mat.hpp"
+#include "trig.hpp"
+#include "vec.hpp"
+
+namespace rotkit {
+
+/// rotation2<T>: a rotation of the plane. Invariant: (c, s) come from sincos of an angle, or
+/// from products of such pairs, so c^2 + s^2 = 1 to rounding.
+template <class T>
+class rotation2 {
+  static_assert(detail::is_supported_float_v<T>, "rotkit: rotation2<T> needs float or double");
+
+ public:
+  using value_type = T;
+
+  /// The identity.
+  constexpr rotation2() noexcept = default;
+
+  /// Rotation by `a` (any unit; degrees, turns and gradians use the exact reduction).
+  template <class U>
+  constexpr explicit rotation2(rotkit::angle<T, U> a) noexcept : rotation2(sincos(a)) {}
+
+  /// The rotation angle in (-pi, pi], from atan2(sin, cos).
+  [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
+  [[nodiscard]] constexpr T cos() const noexcept { return c_; }
+  [[nodiscard]] constexpr T sin() const noexcept { return s_; }
+
+  /// [[cos, -sin], [sin, cos]].
+  [[nodiscard]] constexpr mat2<T> matrix() const noexcept { return {c_, -s_, s_, c_}; }
+
+  /// Row i: the i-th axis of the derivation's rotated frame (x' for 0, y' for 1).
+  [[nodiscard]] constexpr vec2<T> row(std::size_t i) const noexcept { return matrix().row(i); }
+  /// Column i: the image R e_i of the i-th basis vector.
+  [[nodiscard]] constexpr vec2<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+
+  /// The opposite rotation; equal to transpose().
+  [[nodiscard]] constexpr rotation2 inverse() const noexcept { return rotation2{c_, -s_}; }
+  [[nodiscard]] constexpr rotation2 transpose() const noexcept { return inverse(); }
+
+  /// p' = R p: (c x - s y, s x + c y).
+  constexpr vec2<T> operator*(const vec2<T>& p) const noexcept {
+    return {c_ * p[0] - s_ * p[1], s_ * p[0] + c_ * p[1]};
+  }
+
+  /// Composition: (A * B) p = A (B p); the angles add. Same arithmetic as the matrix product.
+  constexpr rotation2 operator*(const rotation2& b) const noexcept {
+    return rotation2{c_ * b.c_ - s_ * b.s_, s_ * b.c_ + c_ * b.s_};
+  }
+
+  /// A 3D vector cannot be rotated by a plane rotation: say so.
+  template <class V, class = std::enable_if_t<std::is_same_v<V, vec3<T>>>>
+  constexpr void operator*(const V&) const noexcept {
+    static_assert(detail::dependent_false<V>::value,
+                  "rotkit: a 2D rotation (rotation2) cannot be applied to a 3D vector; use rot_z(angle) for a rotation in the xy-plane of 3D space");
+  }
+
+  /// Exact equality of the stored (cos, sin).
+  friend constexpr bool operator==(const rotation2& a, const rotation2& b) noexcept {
+    return a.matrix() == b.matrix();
+  }
+  friend constexpr bool operator!=(const rotation2& a, const rotation2& b) noexcept { return !(a == b); }
+
+ private:
+  constexpr explicit rotation2(sincos_result<T> sc) noexcept : c_(sc.cos), s_(sc.sin) {}
+  constexpr rotation2(T c, T s) noexcept : c_(c), s_(s) {}
+
+  T c_{1};
+  T s_{0};
+};
+
+template <class T, class U>
+rotation2(angle<T, U>) -> rotation2<T>;
+
+}  // namespace rotkit
+
+#endif  // ROTKIT_ROTATION2_HPP

@@ -1,0 +1,136 @@
+// rotkit/rotation3.hpp — general proper rotations of 3D space, rotation3<T>.
+//
+//   constexpr auto R = rotkit::rotation3<double>::from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0, 1});
+//   static_assert(R * rotkit::vec3<double>{1, 0, 0} == rotkit::vec3<double>{0, -1, 0});
+//   // rotkit::rotation3<double>::from_matrix(m) with a non-orthonormal m in a constant
+//   // expression does not compile; the error names the problem.
+//
+// Invariant: the stored matrix is a proper rotation (orthonormal, det +1) within
+// default_tolerance<T> when it was made, by construction from checked matrices, principal-axis
+// rotations or products of rotations (a product adds at most a few roundings per entry).
+//
+// Meaning of rows and columns (the derivation, docs/derivation.md): p' = R p and
+// p'_i = p . row_i. Row i is the i-th axis (x', y', z') of the derivation's rotated frame: the
+// frame turned by the inverse rotation, expressed in the original frame. Column i is R e_i, the
+// image of the i-th original axis. The inverse is the transpose.
+#ifndef ROTKIT_ROTATION3_HPP
+#define ROTKIT_ROTATION3_HPP
+
+#include <optional>
+
+#include "checks.hpp"
+#include "detail/float_bits.hpp"
+#include "mat.hpp"
+#include "vec.hpp"
+
+namespace rotkit {
+namespace detail {
+
+// Reaching one of these in a constant expression is the compile error: their names are the
+// message (a throw would not compile under -fno-exceptions even when never evaluated).
+inline void rotation3_from_matrix_error_matrix_has_non_finite_entries() noexcept {}
+inline void rotation3_from_matrix_error_matrix_is_not_orthonormal() noexcept {}
+inline void rotation3_from_matrix_error_matrix_is_a_reflection_determinant_is_minus_1() noexcept {}
+
+struct rotation_access;
+
+enum class matrix_defect { none, non_finite, not_orthonormal, reflection };
+
+template <class T>
+constexpr matrix_defect classify_rotation_matrix(const mat3<T>& m, T tol) noexcept {
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      if (!is_finite(m(i, j))) return matrix_defect::non_finite;
+  if (!is_orthonormal(m, tol)) return matrix_defect::not_orthonormal;
+  if (!(abs(determinant(m) - T(1)) <= tol)) return matrix_defect::reflection;
+  return matrix_defect::none;
+}
+
+}  // namespace detail
+
+/// rotation3<T>: a proper rotation of 3D space, stored as its matrix.
+template <class T>
+class rotation3 {
+  static_assert(detail::is_supported_float_v<T>, "rotkit: rotation3<T> needs float or double");
+
+ public:
+  using value_type = T;
+
+  /// The identity.
+  constexpr rotation3() noexcept : m_(identity<T, 3>()) {}
+
+  /// From a matrix that must be a rotation within tol (default: default_tolerance<T>).
+  /// In a constant expression a bad matrix is a compile error naming the defect (non-finite
+  /// entries / not orthonormal / a reflection, det = -1). At run time it yields a rotation whose
+  /// matrix is all NaN, which every check rejects: at run time use try_from_matrix.
+  static constexpr rotation3 from_matrix(const mat3<T>& m, T tol = default_tolerance<T>) noexcept {
+    switch (detail::classify_rotation_matrix(m, tol)) {
+      case detail::matrix_defect::none: return rotation3{m};
+      case detail::matrix_defect::non_finite:
+        detail::rotation3_from_matrix_error_matrix_has_non_finite_entries();
+        break;
+      case detail::matrix_defect::not_orthonormal:
+        detail::rotation3_from_matrix_error_matrix_is_not_orthonormal();
+        break;
+      case detail::matrix_defect::reflection:
+        detail::rotation3_from_matrix_error_matrix_is_a_reflection_determinant_is_minus_1();
+        break;
+    }
+    const T n = detail::quiet_nan<T>();
+    return rotation3{mat3<T>{n, n, n, n, n, n, n, n, n}};
+  }
+
+  /// The run-time form: empty unless m is a rotation within tol.
+  static constexpr std::optional<rotation3> try_from_matrix(const mat3<T>& m,
+                                                            T tol = default_tolerance<T>) noexcept {
+    if (detail::classify_rotation_matrix(m, tol) != detail::matrix_defect::none) return std::nullopt;
+    return rotation3{m};
+  }
+
+  /// The derivation's construction: the rotated frame's axes x', y', z' become the rows.
+  /// Checked like from_matrix (a left-handed frame is a reflection).
+  static constexpr rotation3 from_rows(const vec3<T>& x_axis, const vec3<T>& y_axis, const vec3<T>& z_axis,
+                                       T tol = default_tolerance<T>) noexcept {
+    return from_matrix(rotkit::from_rows(x_axis, y_axis, z_axis), tol);
+  }
+
+  [[nodiscard]] constexpr const mat3<T>& matrix() const noexcept { return m_; }
+  /// Row i: axis i of the rotated frame (see the header comment).
+  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return m_.row(i); }
+  /// Column i: R e_i.
+  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return m_.col(i); }
+
+  /// The inverse rotation: the transpose (exact, no arithmetic).
+  [[nodiscard]] constexpr rotation3 inverse() const noexcept { return rotation3{rotkit::transpose(m_)}; }
+  [[nodiscard]] constexpr rotation3 transpose() const noexcept { return inverse(); }
+
+  /// p' = R p, component i = row i . p.
+  constexpr vec3<T> operator*(const vec3<T>& p) const noexcept { return m_ * p; }
+
+  /// Composition: (A * B) p = A (B p).
+  constexpr rotation3 operator*(const rotation3& b) const noexcept { return rotation3{m_ * b.m_}; }
+
+  /// Exact equality of the matrices.
+  friend constexpr bool operator==(const rotation3& a, const rotation3& b) noexcept { return a.m_ == b.m_; }
+  friend constexpr bool operator!=(const rotation3& a, const rotation3& b) noexcept { return !(a == b); }
+
+ private:
+  friend struct detail::rotation_access;
+  constexpr explicit rotation3(const mat3<T>& m) noexcept : m_(m) {}
+
+  mat3<T> m_;
+};
+
+namespace detail {
+struct rotation_access {
+  // For rotkit's own constructions whose result is a rotation by the mathematics.
+  template <class T>
+  static constexpr rotation3<T> unchecked(const mat3<T>& m) noexcept {
+    return rotation3<T>{m};
+  }
+};
+}  // namespace detail
+
+}  // namespace rotkit
+
+#endif  // ROTKIT_ROTATION3_HPP

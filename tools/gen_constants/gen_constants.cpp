@@ -1,0 +1,62 @@
+// Prints the numeric constants that rotkit's math kernels use, computed with MPFR at 2048 bits and
+// rounded once to the target format. Run: tools/gen_constants/run.sh
+// The output is pasted into include/rotkit/math/constants.hpp; tests/constants_test.cpp re-derives
+// every value with MPFR at test time, so a wrong paste fails the test run.
+#include <mpfr.h>
+#include <cstdio>
+#include <cstdint>
+#include <cstring>
+
+namespace {
+constexpr mpfr_prec_t work = 2048;
+
+void print_split(const char* name, mpfr_t v) {
+  // hi = RN(v), lo = RN(v - hi): an unevaluated sum good to ~2^-106 relative (double), ~2^-48 (float).
+  mpfr_t t; mpfr_init2(t, work);
+  double hi = mpfr_get_d(v, MPFR_RNDN);
+  mpfr_sub_d(t, v, hi, MPFR_RNDN);
+  double lo = mpfr_get_d(t, MPFR_RNDN);
+  float fhi = mpfr_get_flt(v, MPFR_RNDN);
+  mpfr_sub_d(t, v, static_cast<double>(fhi), MPFR_RNDN);
+  float flo = mpfr_get_flt(t, MPFR_RNDN);
+  std::printf("%-14s double {%a, %a}  float {%af, %af}\n", name, hi, lo, static_cast<double>(fhi),
+              static_cast<double>(flo));
+  mpfr_clear(t);
+}
+}  // namespace
+
+int main() {
+  mpfr_t pi, v, t;
+  mpfr_inits2(work, pi, v, t, static_cast<mpfr_ptr>(nullptr));
+  mpfr_const_pi(pi, MPFR_RNDN);
+
+  mpfr_div_ui(v, pi, 2, MPFR_RNDN); print_split("pi/2", v);
+  print_split("pi", pi);
+  mpfr_div_ui(v, pi, 4, MPFR_RNDN); print_split("pi/4", v);
+  mpfr_div_ui(v, pi, 180, MPFR_RNDN); print_split("pi/180", v);
+  mpfr_div_ui(v, pi, 200, MPFR_RNDN); print_split("pi/200", v);
+  mpfr_mul_ui(v, pi, 2, MPFR_RNDN); print_split("2pi", v);
+  mpfr_ui_div(v, 180, pi, MPFR_RNDN); print_split("180/pi", v);
+  mpfr_ui_div(v, 200, pi, MPFR_RNDN); print_split("200/pi", v);
+  mpfr_ui_div(v, 1, pi, MPFR_RNDN); mpfr_div_ui(v, v, 2, MPFR_RNDN); print_split("1/(2pi)", v);
+  mpfr_sqrt_ui(v, 2, MPFR_RNDN); mpfr_div_ui(v, v, 2, MPFR_RNDN); print_split("sqrt2/2", v);
+  mpfr_sqrt_ui(v, 3, MPFR_RNDN); mpfr_div_ui(v, v, 2, MPFR_RNDN); print_split("sqrt3/2", v);
+  mpfr_set_d(v, 0.5, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(1/2)", v);
+  mpfr_set_d(v, 1.0, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(1)", v);
+  mpfr_set_d(v, 1.5, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(3/2)", v);
+
+  // 2/pi as 32-bit limbs: limb j holds bits 32j+1 .. 32j+32 after the binary point.
+  constexpr int limbs = 40;
+  mpfr_ui_div(v, 2, pi, MPFR_RNDN);
+  std::printf("two_over_pi limbs (%d):\n", limbs);
+  for (int j = 0; j < limbs; ++j) {
+    mpfr_mul_2ui(v, v, 32, MPFR_RNDN);
+    mpfr_floor(t, v);
+    const unsigned long limb = mpfr_get_ui(t, MPFR_RNDN);
+    mpfr_sub(v, v, t, MPFR_RNDN);
+    std::printf("0x%08lXu,%s", limb, (j % 6 == 5) ? "\n" : " ");
+  }
+  std::printf("\n");
+  mpfr_clears(pi, v, t, static_cast<mpfr_ptr>(nullptr));
+  return 0;
+}
