@@ -171,7 +171,7 @@ class angle {
   using unit = Unit;
 
   constexpr angle() noexcept = default;
-  constexpr explicit angle(T v) noexcept : v_(v) {}
+  constexpr explicit angle(T number) noexcept : v_(number) {}
 
   /// From another unit with the same value type (implicit, like chrono's lossless conversions:
   /// the value is rounded once).

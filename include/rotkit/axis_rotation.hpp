@@ -90,8 +90,8 @@ class axis_rotation {
   }
 
  private:
-  constexpr explicit axis_rotation(sincos_result<T> sc) noexcept : c_(sc.cos), s_(sc.sin) {}
-  constexpr axis_rotation(T c, T s) noexcept : c_(c), s_(s) {}
+  constexpr explicit axis_rotation(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
+  constexpr axis_rotation(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
 
   T c_{1};
   T s_{0};

@@ -79,8 +79,8 @@ class rotation2 {
   friend constexpr bool operator!=(const rotation2& a, const rotation2& b) noexcept { return !(a == b); }
 
  private:
-  constexpr explicit rotation2(sincos_result<T> sc) noexcept : c_(sc.cos), s_(sc.sin) {}
-  constexpr rotation2(T c, T s) noexcept : c_(c), s_(s) {}
+  constexpr explicit rotation2(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
+  constexpr rotation2(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
 
   T c_{1};
   T s_{0};

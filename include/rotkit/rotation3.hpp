@@ -116,7 +116,7 @@ class rotation3 {
 
  private:
   friend struct detail::rotation_access;
-  constexpr explicit rotation3(const mat3<T>& m) noexcept : m_(m) {}
+  constexpr explicit rotation3(const mat3<T>& checked) noexcept : m_(checked) {}
 
   mat3<T> m_;
 };

@@ -105,7 +105,8 @@ template <class T>
 constexpr T atan2(T y, T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::atan2 takes float or double");
   using c = detail::constants<T>;
-  if (detail::is_nan(x) || detail::is_nan(y)) return x + y;
+  if (detail::is_nan(x)) return x;  // no arithmetic on NaN: Clang rejects it in constant evaluation
+  if (detail::is_nan(y)) return y;
   const bool y_neg = detail::sign_bit(y);
   const bool x_neg = detail::sign_bit(x);
   const auto with_sign = [y_neg](T v) { return y_neg ? -v : v; };

@@ -66,7 +66,8 @@ template <class T>
 constexpr T hypot(T x, T y) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::hypot takes float or double");
   if (detail::is_inf(x) || detail::is_inf(y)) return detail::infinity<T>();
-  if (detail::is_nan(x) || detail::is_nan(y)) return x + y;
+  if (detail::is_nan(x)) return x;  // no arithmetic on NaN: Clang rejects it in constant evaluation
+  if (detail::is_nan(y)) return y;
   T a = detail::abs(x);
   T b = detail::abs(y);
   if (a < b) {
