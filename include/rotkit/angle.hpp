@@ -101,22 +101,26 @@ struct unit_traits<turn> {
   static constexpr dword<T> from_radians = constants<T>::turn_per_rad;
 };
 
-// a * num / den rounded once (to within a hair of correct rounding), for integer num, den.
+// a * num / den rounded once (to within a hair of correct rounding), for integer num, den and
+// every finite a: scaled by a power of two at both ends of the range (see mul_rounded).
 template <class T>
 constexpr T mul_ratio(T a, std::uint32_t num, std::uint32_t den) noexcept {
   if (num == den || !is_finite(a) || a == T(0)) return a;
-  // Keep a*num away from overflow; powers of two scale exactly.
-  int shift = 0;
-  if (abs(a) > pow2<T>(float_format<T>::max_exponent - 16)) {
-    a = scale2(a, -16);
-    shift = 16;
+  constexpr int D = float_format<T>::digits;
+  int e = 0;
+  if (abs(a) < pow2<T>(float_format<T>::min_exponent + 2 * D)) {
+    a = scale2(a, 3 * D + 10);
+    e = -(3 * D + 10);
+  } else if (abs(a) > pow2<T>(float_format<T>::max_exponent - 2 * D)) {
+    a = scale2(a, -2 * D);
+    e = 2 * D;
   }
   const dword<T> p = two_prod(a, static_cast<T>(num));  // exact
   const T d = static_cast<T>(den);
   const T q = p.hi / d;
   const dword<T> qd = two_prod(q, d);  // exact
   const T corr = ((p.hi - qd.hi) - qd.lo + p.lo) / d;
-  return scale2(q + corr, shift);
+  return scale_rounded(fast_two_sum(q, corr), e);
 }
 
 // The value of an angle of unit From expressed in unit To, same T, rounded once.
@@ -127,11 +131,9 @@ constexpr T convert_unit(T v) noexcept {
   } else if constexpr (unit_traits<From>::periodic && unit_traits<To>::periodic) {
     return mul_ratio(v, To::period, From::period);
   } else if constexpr (std::is_same_v<From, radian>) {
-    const dword<T> r = mul(v, unit_traits<To>::template from_radians<T>);
-    return r.hi;
+    return mul_rounded(v, unit_traits<To>::template from_radians<T>);
   } else {
-    const dword<T> r = mul(v, unit_traits<From>::template to_radians<T>);
-    return r.hi;
+    return mul_rounded(v, unit_traits<From>::template to_radians<T>);
   }
 }
 

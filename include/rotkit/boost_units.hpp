@@ -12,14 +12,17 @@
 //   constexpr auto q = rotkit::to_boost(rotkit::turns<double>{0.25});         // 0.25 revolution
 //   constexpr auto r = rotkit::make_rotation2(0.25 * bu::revolution::revolutions);
 //   constexpr auto z = rotkit::rot_z(100.0 * bu::gradian::gradians);
-//   constexpr auto s = 30_deg + rotkit::from_boost(q);  // mixed arithmetic: convert explicitly
+//   using namespace rotkit::literals;
+//   constexpr auto s = 30_deg + rotkit::from_boost(60.0 * bu::degree::degrees);  // explicit
 //
-// Why not Boost's own conversions: they are not constant expressions, and Boost 1.74 converts
-// degrees and gradians to radians with the factor 6.28318530718/360 (or /400), 12 digits of
-// 2 pi (about 7e-14 relative error, hundreds of ulp). rotkit never goes through them.
+// Why not Boost's own conversions: Boost 1.74 converts degrees, gradians and revolutions via
+// radians with the factor 6.28318530718/360 (12 digits of 2 pi, about 7e-14 relative error):
+// quantity<si::plane_angle>(180.0 * degree::degrees) is 3.14159265359, 466 ulp from pi, and
+// 90 degrees become 99.999999999999986 gradians. rotkit never goes through them.
 //
-// What is provided (all constexpr and noexcept; call them qualified, rotkit::sin(q): an
-// unqualified sin(q) finds boost::units::sin by ADL when <boost/units/cmath.hpp> is included):
+// What is provided (all constexpr and noexcept; call them qualified, rotkit::sin(q): when
+// <boost/units/cmath.hpp> is included, an unqualified sin(q) finds boost::units::sin by ADL, a
+// better match, which converts through radians and returns a Boost dimensionless quantity):
 //
 //   from_boost(q)      the rotkit angle with q's value type and q's unit, the same number:
 //                        radian (si::plane_angle)       -> radians<T>
@@ -55,19 +58,35 @@
 //     dimension other than plane angle cannot be used as an angle";
 //   * a rotkit angle plus or minus a Boost angle quantity: there is no implicit mixing, the
 //     message says to write a + rotkit::from_boost(q).
-// These overloads are declared to return void, so detection (std::is_invocable_r and the like)
-// sees them as unusable without instantiating the static_assert.
+// The message is the first diagnostic on GCC and Clang. The rejecting overloads deduce their
+// return type to get there, so they are not SFINAE-detectable: a decltype or std::is_invocable of
+// such a call is itself the error. Generic code tests rotkit::is_boost_angle_v<Q> first. Arguments
+// that are not Boost quantities at all (a Boost unit, a plain number) match no overload here.
 //
-// Constant evaluation: Boost 1.74 declares the quantity constructors, value(), from_value(),
-// number * unit (90.0 * degree::degrees), unit constants, +, -, == on same-unit quantities
-// BOOST_CONSTEXPR, i.e. constexpr in C++11 and later. Its unit conversions (quantity<U2>(q) for a
-// different unit, conversion_factor) are not. This header uses only the constexpr parts.
+// Constant evaluation (checked with GCC 12 and Clang 19, C++17/20/23): Boost 1.74 marks
+// quantity's constructors, value(), from_value(), number * unit (90.0 * degree::degrees), the
+// unit constants and same-unit +, -, ==, < BOOST_CONSTEXPR (constexpr since C++11; compound
+// assignments since C++14), and they are constant expressions. So are its unit conversions
+// (quantity<si::plane_angle>(q) from degrees), though inexact as above. Not constant:
+// boost::units::sin/cos/... of <boost/units/cmath.hpp>, which call std::sin (GCC folds them
+// as builtins, Clang does not). This header needs only from_value(), value() and copies.
 #ifndef ROTKIT_BOOST_UNITS_HPP
 #define ROTKIT_BOOST_UNITS_HPP
 
 #include <cstdint>
 #include <type_traits>
 
+// Boost's headers are not clean under rotkit's warning flags (old-style casts in its MPL
+// assertions, sign conversions). From /usr/include, or any -isystem directory, they are system
+// headers and stay quiet; for a Boost found through a plain -I, silence them here, and only them.
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
+#endif
 #include <boost/units/base_units/angle/arcminute.hpp>
 #include <boost/units/base_units/angle/arcsecond.hpp>
 #include <boost/units/base_units/angle/degree.hpp>
@@ -84,6 +103,9 @@
 #include <boost/units/systems/angle/revolutions.hpp>
 #include <boost/units/systems/si/plane_angle.hpp>
 #include <boost/units/unit.hpp>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
 
 #include "rotkit.hpp"
 
@@ -97,7 +119,8 @@ namespace bu = ::boost::units;
 template <class BoostUnit>
 struct is_plane_angle_unit : std::false_type {};
 template <class Dim, class System, class Enable>
-struct is_plane_angle_unit<bu::unit<Dim, System, Enable>> : std::is_same<Dim, bu::plane_angle_dimension> {};
+struct is_plane_angle_unit<bu::unit<Dim, System, Enable>>
+    : std::is_same<Dim, bu::plane_angle_dimension> {};
 template <class BoostUnit>
 inline constexpr bool is_plane_angle_unit_v = is_plane_angle_unit<BoostUnit>::value;
 
@@ -146,7 +169,8 @@ struct single_base_unit {
 };
 template <class List>
 struct single_base_unit<bu::unit<bu::plane_angle_dimension, bu::homogeneous_system<List>>> {
-  using type = std::conditional_t<find_angle_base<List>::count == 1, typename find_angle_base<List>::type, void>;
+  using type =
+      std::conditional_t<find_angle_base<List>::count == 1, typename find_angle_base<List>::type, void>;
 };
 template <class BaseUnit>
 struct single_base_unit<bu::unit<
@@ -177,11 +201,13 @@ struct checked {
                 "write 90.0 * degree::degrees, not 90 * degree::degrees, or convert the value type");
   using type = radians<double>;  // placeholder after the error, to keep the diagnostics short
   using value_type = double;
+  static constexpr std::uint32_t divisor = 1;
 };
 template <class BoostUnit, class Y>
 struct checked<BoostUnit, Y, true> {
   using type = angle<Y, typename mapping<BoostUnit>::unit>;
   using value_type = Y;
+  static constexpr std::uint32_t divisor = mapping<BoostUnit>::divisor;
 };
 
 // The Boost unit to_boost gives for each rotkit unit.
@@ -234,9 +260,10 @@ inline constexpr bool is_boost_angle_v = is_boost_angle<Q>::value;
 template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
 constexpr typename detail::boost_bridge::checked<BoostUnit, Y>::type from_boost(
     const boost::units::quantity<BoostUnit, Y>& q) noexcept {
-  using result = typename detail::boost_bridge::checked<BoostUnit, Y>::type;
-  using value_type = typename detail::boost_bridge::checked<BoostUnit, Y>::value_type;
-  constexpr std::uint32_t divisor = detail::boost_bridge::mapping<BoostUnit>::divisor;
+  using checked = detail::boost_bridge::checked<BoostUnit, Y>;
+  using result = typename checked::type;
+  using value_type = typename checked::value_type;
+  constexpr std::uint32_t divisor = checked::divisor;
   if constexpr (divisor == 1) {
     return result{static_cast<value_type>(q.value())};
   } else {
@@ -296,15 +323,19 @@ constexpr rotation2<typename detail::boost_bridge::checked<BoostUnit, Y>::value_
 /// angle_cast<To>(q): angle_cast<To>(from_boost(q)).
 template <class To, class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
 constexpr To angle_cast(const boost::units::quantity<BoostUnit, Y>& q) noexcept {
-  static_assert(is_angle_v<To>, "rotkit: angle_cast<To> needs an angle type, e.g. angle_cast<radians<float>>(q)");
+  static_assert(is_angle_v<To>,
+                "rotkit: angle_cast<To> needs an angle type, e.g. angle_cast<radians<float>>(q)");
   return angle_cast<To>(from_boost(q));
 }
 
-// Quantities of other dimensions: say so instead of "no matching function".
+// Quantities of other dimensions: say so instead of "no matching function". The return type is
+// deduced, so the body (the static_assert) is instantiated at the call, before the caller's own
+// use of the result is checked: the message leads on GCC as on Clang. The price: these overloads
+// are not SFINAE-detectable (a decltype of such a call is the error); test is_boost_angle_v<Q>.
 #define ROTKIT_DETAIL_BOOST_REJECT(fn)                                                          \
   template <class BoostUnit, class Y, detail::boost_bridge::if_not_angle<BoostUnit> = 0>        \
-  constexpr void fn(const boost::units::quantity<BoostUnit, Y>&) noexcept {                     \
-    static_assert(detail::dependent_false<BoostUnit>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE); \
+  constexpr auto fn(const boost::units::quantity<BoostUnit, Y>&) noexcept {                     \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);         \
   }
 ROTKIT_DETAIL_BOOST_REJECT(from_boost)
 ROTKIT_DETAIL_BOOST_REJECT(sin)
@@ -317,26 +348,28 @@ ROTKIT_DETAIL_BOOST_REJECT(make_rotation2)
 #undef ROTKIT_DETAIL_BOOST_REJECT
 
 template <class To, class BoostUnit, class Y, detail::boost_bridge::if_not_angle<BoostUnit> = 0>
-constexpr void angle_cast(const boost::units::quantity<BoostUnit, Y>&) noexcept {
-  static_assert(detail::dependent_false<BoostUnit>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);
+constexpr auto angle_cast(const boost::units::quantity<BoostUnit, Y>&) noexcept {
+  static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);
 }
 
 // A rotkit angle plus or minus a Boost quantity: never implicit. Another dimension is refused
-// for what it is; a Boost angle asks for from_boost.
+// for what it is; a Boost angle asks for from_boost. Deduced return types, as above.
 #define ROTKIT_DETAIL_BOOST_MIXED_OP(op, name)                                                  \
-  template <class T, class U, class BoostUnit, class Y>                                        \
-  constexpr void operator op(angle<T, U>, const boost::units::quantity<BoostUnit, Y>&) noexcept { \
-    static_assert(detail::boost_bridge::is_plane_angle_unit_v<BoostUnit>,                     \
-                  ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);                                            \
-    static_assert(!detail::boost_bridge::is_plane_angle_unit_v<BoostUnit>,                    \
-                  ROTKIT_DETAIL_BOOST_MIXED(name));                                             \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_not_angle<BU> = 0>    \
+  constexpr auto operator op(angle<T, U>, const boost::units::quantity<BU, Y>&) noexcept {      \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);         \
   }                                                                                             \
-  template <class T, class U, class BoostUnit, class Y>                                        \
-  constexpr void operator op(const boost::units::quantity<BoostUnit, Y>&, angle<T, U>) noexcept { \
-    static_assert(detail::boost_bridge::is_plane_angle_unit_v<BoostUnit>,                     \
-                  ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);                                            \
-    static_assert(!detail::boost_bridge::is_plane_angle_unit_v<BoostUnit>,                    \
-                  ROTKIT_DETAIL_BOOST_MIXED(name));                                             \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_not_angle<BU> = 0>    \
+  constexpr auto operator op(const boost::units::quantity<BU, Y>&, angle<T, U>) noexcept {      \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);         \
+  }                                                                                             \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_angle<BU> = 0>        \
+  constexpr auto operator op(angle<T, U>, const boost::units::quantity<BU, Y>&) noexcept {      \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_MIXED(name));          \
+  }                                                                                             \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_angle<BU> = 0>        \
+  constexpr auto operator op(const boost::units::quantity<BU, Y>&, angle<T, U>) noexcept {      \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_MIXED(name));          \
   }
 ROTKIT_DETAIL_BOOST_MIXED_OP(+, "+")
 ROTKIT_DETAIL_BOOST_MIXED_OP(-, "-")

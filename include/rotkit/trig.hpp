@@ -50,6 +50,11 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
   } else if (U::period % 12 == 0 && abs(rem) == p / T(12)) {  // 30 degrees, where representable
     s = copysign(T(0.5), rem);
     c = constants<T>::sqrt3_2;
+  } else if (abs(rem) < pow2<T>(float_format<T>::min_exponent + 2 * float_format<T>::digits)) {
+    // So small that sin(r) rounds to r: round r = rem * (radians per unit) once, even where
+    // it is subnormal (the double-word product would lose its low part there).
+    s = mul_rounded(rem, unit_traits<U>::template to_radians<T>);
+    c = T(1);
   } else {
     const dword<T> r = mul(rem, unit_traits<U>::template to_radians<T>);
     s = sin_kernel(r);

@@ -71,6 +71,38 @@ constexpr dword<T> mul(T a, dword<T> c) noexcept {
   return fast_two_sum(p.hi, p.lo);
 }
 
+// RN((v.hi + v.lo) * 2^e) for a normalised pair, rounded once even when the result is subnormal
+// (scaling v.hi alone would round it a second time there and lose v.lo).
+template <class T>
+constexpr T scale_rounded(dword<T> v, int e) noexcept {
+  const T h = scale2(v.hi, e);
+  if (e >= 0 || !(abs(h) <= pow2<T>(float_format<T>::min_exponent))) return h;  // exact
+  // h is v.hi rounded to the subnormal grid; d is what is left of v, in v's scale.
+  const T d = (v.hi - scale2(h, -e)) + v.lo;
+  const T half_ulp = scale2(T(0.5), float_format<T>::min_exponent - float_format<T>::digits + 1 - e);
+  const T ulp = from_bits<T>(1);  // the smallest subnormal
+  if (d > half_ulp) return h + ulp;
+  if (d < -half_ulp) return h - ulp;
+  return h;
+}
+
+// RN(a * (c.hi + c.lo)) for every finite a, without overflow in Dekker's split and without
+// losing the error term in the subnormal range: |a| is first scaled by a power of two.
+template <class T>
+constexpr T mul_rounded(T a, dword<T> c) noexcept {
+  if (!is_finite(a) || a == T(0)) return is_nan(a) ? a : a * c.hi;
+  constexpr int D = float_format<T>::digits;
+  int e = 0;
+  if (abs(a) < pow2<T>(float_format<T>::min_exponent + 2 * D)) {
+    a = scale2(a, 3 * D + 10);
+    e = -(3 * D + 10);
+  } else if (abs(a) > pow2<T>(float_format<T>::max_exponent - 2 * D)) {
+    a = scale2(a, -2 * D);
+    e = 2 * D;
+  }
+  return scale_rounded(mul(a, c), e);
+}
+
 }  // namespace rotkit::detail
 
 #endif  // ROTKIT_DETAIL_DOUBLE_WORD_HPP

@@ -22,16 +22,18 @@
 //
 // Limits:
 //  - Only the first 800 significant decimal digits are kept; when more are given, a nonzero digit is
-//    appended in their place (a sticky digit). This is still exact rounding: any rounding boundary of
-//    a double (a double or a midpoint of two) has at most 767 significant digits, so it cannot fall
-//    strictly between the kept digits and the true value. Any number of digits is accepted.
-//  - Any exponent is accepted (it saturates at +-10^6 while being read); a result that is too large
-//    for T, or a nonzero literal that rounds to zero in T, is a compile error ("rotkit: ... out of
-//    range for the type"). Zero literals (0, 0.0, 0x0p0) give +0.
-//  - Cost: a 40-digit literal or 1e-300 takes a few thousand constant-evaluation steps; the worst
-//    case (800+ digits, value near the subnormal range) stays far below the default limits of GCC
-//    (-fconstexpr-ops-limit=2^25) and Clang (-fconstexpr-steps=1048576). See
-//    tools/literal_check/gen.py --cost.
+//    appended in their place (a sticky digit). This is still exact rounding: every rounding boundary
+//    of a double (a double, or the midpoint of two) has at most 768 significant digits (113 for
+//    float), so none can lie strictly between the kept digits and the true value. Any number of
+//    digits is accepted.
+//  - Any exponent is accepted (it saturates at +-10^15 while being read, far beyond any literal's
+//    digit count, so the result is unaffected). A result too large for T, or a nonzero literal that
+//    rounds to zero in T, is a compile error ("rotkit: angle literal is out of range for the type:
+//    ..."). Zero literals (0, 0.0, 0x0p0) give +0.
+//  - Cost (measured with tools/literal_check/gen.py --cost): 1e-300 takes ~12k Clang constexpr steps
+//    and ~160k GCC ops, a 40-digit literal ~4k / ~41k; the worst case (more than 800 digits, value
+//    near the subnormal range) ~89k / ~975k, i.e. 9% of Clang's default -fconstexpr-steps=1048576
+//    and 3% of GCC's default -fconstexpr-ops-limit=2^25.
 //  - T must be float or double with IEEE binary32 / binary64 formats (checked).
 #ifndef ROTKIT_DETAIL_PARSE_LITERAL_HPP
 #define ROTKIT_DETAIL_PARSE_LITERAL_HPP
@@ -269,7 +271,9 @@ constexpr int digit_value(char c) noexcept {
 
 constexpr bool is_decimal_digit(char c) noexcept { return c >= '0' && c <= '9'; }
 
-// Reads [sign] digit-sequence (separators allowed) from s[i..n) into e, saturating at +-10^6.
+inline constexpr std::int64_t exponent_cap = 1000000000000000;  // 10^15
+
+// Reads [sign] digit-sequence (separators allowed) from s[i..n) into e, saturating at +-10^15.
 // Returns false if malformed.
 constexpr bool read_exponent(const char* s, int n, int i, std::int64_t& e) noexcept {
   bool negative = false;
@@ -284,7 +288,7 @@ constexpr bool read_exponent(const char* s, int n, int i, std::int64_t& e) noexc
     if (!is_decimal_digit(s[i])) return false;
     any = true;
     v = v * 10 + (s[i] - '0');
-    if (v > 1000000) v = 1000000;
+    if (v > exponent_cap) v = exponent_cap;
   }
   e = negative ? -v : v;
   return any;

@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(rotkit VERSION 0.1.0 LANGUAGES CXX)
+
+include(GNUInstallDirs)
+
+# Rotkit guarantees that a rotation evaluated at compile time and the same
+# rotation evaluated at run time are bit-identical. With FP contraction the
+# compiler may fuse a*b+c into an FMA at run time (it never does so in constant
+# evaluation), which breaks that guarantee, so consumers get
+# -ffp-contract=off by default.
+option(ROTKIT_NO_FP_CONTRACT "Add -ffp-contract=off to rotkit's usage requirements" ON)
+
+# Tests, examples and install rules are only wanted when rotkit is the
+# project being built, not when it is pulled in with add_subdirectory.
+option(ROTKIT_BUILD_TESTS "Build rotkit's tests" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_BUILD_EXAMPLES "Build rotkit's examples" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_INSTALL "Generate rotkit's install rules" ${PROJECT_IS_TOP_LEVEL})
+# Firmware users build without exceptions and RTTI; this builds the static
+# tests and examples that way too (Catch2 itself needs exceptions).
+option(ROTKIT_FIRMWARE_FLAGS "Build static tests and examples with -fno-exceptions -fno-rtti" OFF)
+# For the Catch2 test executable, e.g. address,undefined (the sanitize preset).
+set(ROTKIT_SANITIZE "" CACHE STRING "Sanitizers for rotkit_tests, as a -fsanitize= list")
+
+add_library(rotkit INTERFACE)
+add_library(rotkit::rotkit ALIAS rotkit)
+target_compile_features(rotkit INTERFACE cxx_std_17)
+target_include_directories(rotkit INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+if(ROTKIT_NO_FP_CONTRACT)
+  target_compile_options(rotkit INTERFACE
+    $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
+endif()
+
+if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES)
+  # The project's own targets follow the standard chosen by the preset
+  # (17, 20 or 23), strictly: no GNU extensions.
+  if(NOT DEFINED CMAKE_CXX_STANDARD)
+    set(CMAKE_CXX_STANDARD 17)
+  endif()
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+
+  # Warnings for rotkit's own tests and examples only: they are not part of
+  # rotkit's usage requirements, consumers choose their own.
+  set(ROTKIT_WARNING_FLAGS
+    -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow
+    -Wdouble-promotion -Wold-style-cast -Werror)
+  set(ROTKIT_FIRMWARE_COMPILE_FLAGS -fno-exceptions -fno-rtti)
+  add_library(rotkit_warnings INTERFACE)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang|AppleClang)$")
+    target_compile_options(rotkit_warnings INTERFACE ${ROTKIT_WARNING_FLAGS})
+  endif()
+
+  # Tests and examples both register CTest tests (the demo preset runs the
+  # demo as a test even with ROTKIT_BUILD_TESTS off).
+  enable_testing()
+endif()
+
+if(ROTKIT_BUILD_TESTS)
+  add_subdirectory(static_tests)
+  add_subdirectory(tests)
+endif()
+
+if(ROTKIT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(ROTKIT_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(ROTKIT_CONFIG_DIR "${CMAKE_INSTALL_DATADIR}/cmake/rotkit") # header-only: not libdir
+
+  install(DIRECTORY include/rotkit DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  install(TARGETS rotkit EXPORT rotkitTargets)
+  install(EXPORT rotkitTargets
+    NAMESPACE rotkit::
+    DESTINATION "${ROTKIT_CONFIG_DIR}")
+
+  configure_package_config_file(cmake/rotkitConfig.cmake.in
+    "${PROJECT_BINARY_DIR}/rotkitConfig.cmake"
+    INSTALL_DESTINATION "${ROTKIT_CONFIG_DIR}")
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/rotkitConfigVersion.cmake"
+    COMPATIBILITY SameMajorVersion
+    ARCH_INDEPENDENT)
+  install(FILES
+    "${PROJECT_BINARY_DIR}/rotkitConfig.cmake"
+    "${PROJECT_BINARY_DIR}/rotkitConfigVersion.cmake"
+    DESTINATION "${ROTKIT_CONFIG_DIR}")
+  # The Boost Software License asks that its text travel with every copy.
+  install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+endif()

@@ -1,0 +1,75 @@
+# Compile-time tests. Each is a CTest test that runs the compiler on one file,
+# so a failing static_assert fails `ctest`, not the build of everything else.
+#
+#   static_tests/<stem>.cpp       test static.<stem>: must compile
+#                                 (namespace-scope static_asserts).
+#   static_tests/fail/<stem>.cpp  test fail.<stem>: must NOT compile, with
+#                                 diagnostics matching its "// expect:" lines;
+#                                 test fail.<stem>.twin: must compile with
+#                                 -DROTKIT_TWIN. See cmake/compile_check.cmake.
+#
+# All are compiled with -fno-exceptions -fno-rtti, always: firmware users
+# build that way, and the compile-time API must work there.
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang|AppleClang)$")
+  message(WARNING "static_tests: GCC-style compiler needed, ${CMAKE_CXX_COMPILER_ID} found; skipped")
+  return()
+endif()
+
+file(GLOB ROTKIT_STATIC_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+file(GLOB ROTKIT_FAIL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fail/*.cpp")
+
+# The flags a firmware build of rotkit user code would see: the build type's
+# flags (so NDEBUG matches), the standard, the project warnings, rotkit's
+# include dir and usage requirements.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
+separate_arguments(_base_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_config}}")
+set(_flags
+  ${_base_flags}
+  ${CMAKE_CXX${CMAKE_CXX_STANDARD}_STANDARD_COMPILE_OPTION}
+  ${ROTKIT_WARNING_FLAGS}
+  ${ROTKIT_FIRMWARE_COMPILE_FLAGS}
+  "-I${PROJECT_SOURCE_DIR}/include")
+if(ROTKIT_NO_FP_CONTRACT)
+  list(APPEND _flags -ffp-contract=off)
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(_family gcc)
+else()
+  set(_family clang)
+endif()
+
+set(ROTKIT_COMPILE_CHECK_FLAGS "${CMAKE_CURRENT_BINARY_DIR}/compile_check_flags.cmake")
+file(CONFIGURE OUTPUT "${ROTKIT_COMPILE_CHECK_FLAGS}" CONTENT [==[
+set(ROTKIT_CXX [=[@CMAKE_CXX_COMPILER@]=])
+set(ROTKIT_CXX_FAMILY @_family@)
+set(ROTKIT_CXX_FLAGS [=[@_flags@]=])
+]==] @ONLY)
+
+set(_check "${PROJECT_SOURCE_DIR}/cmake/compile_check.cmake")
+function(rotkit_compile_check name source mode)
+  add_test(NAME ${name}
+    COMMAND "${CMAKE_COMMAND}" "-DFLAGS_FILE=${ROTKIT_COMPILE_CHECK_FLAGS}"
+            "-DSOURCE=${source}" -DMODE=${mode} -P "${_check}")
+  set_tests_properties(${name} PROPERTIES LABELS ${ARGN})
+endfunction()
+
+foreach(source IN LISTS ROTKIT_STATIC_SOURCES)
+  get_filename_component(stem "${source}" NAME_WE)
+  rotkit_compile_check(static.${stem} "${source}" pass static)
+endforeach()
+foreach(source IN LISTS ROTKIT_FAIL_SOURCES)
+  get_filename_component(stem "${source}" NAME_WE)
+  rotkit_compile_check(fail.${stem} "${source}" fail fail)
+  rotkit_compile_check(fail.${stem}.twin "${source}" twin fail)
+endforeach()
+
+# The same suites as an ordinary target, kept out of ALL, so that IDEs and
+# compile_commands.json see them (`cmake --build . -t rotkit_static_tests`).
+if(ROTKIT_STATIC_SOURCES)
+  add_library(rotkit_static_tests OBJECT EXCLUDE_FROM_ALL ${ROTKIT_STATIC_SOURCES})
+  target_link_libraries(rotkit_static_tests PRIVATE rotkit::rotkit rotkit_warnings)
+  if(ROTKIT_FIRMWARE_FLAGS)
+    target_compile_options(rotkit_static_tests PRIVATE ${ROTKIT_FIRMWARE_COMPILE_FLAGS})
+  endif()
+endif()

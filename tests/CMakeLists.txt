@@ -1,0 +1,104 @@
+# Run-time tests: one Catch2 executable from every tests/*.cpp, each test case
+# a CTest test named unit.<test case name>; plus the packaging tests.
+
+# Catch2 v3 provides main() in Catch2::Catch2WithMain. Catch2 v2 (Debian 12's
+# catch2 package) is header-only, so tests/main.cpp defines
+# CATCH_CONFIG_MAIN; it is compiled for v2 only. Test sources include the
+# right header by checking ROTKIT_CATCH2_V3.
+find_package(Catch2 3 QUIET)
+file(GLOB ROTKIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+if(Catch2_FOUND)
+  list(REMOVE_ITEM ROTKIT_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp")
+  set(ROTKIT_CATCH2_TARGET Catch2::Catch2WithMain)
+  set(ROTKIT_CATCH2_DEFINITIONS ROTKIT_CATCH2_V3)
+else()
+  find_package(Catch2 2 REQUIRED)
+  set(ROTKIT_CATCH2_TARGET Catch2::Catch2)
+  set(ROTKIT_CATCH2_DEFINITIONS "")
+endif()
+# Both versions ship Catch.cmake (catch_discover_tests) next to their config.
+list(APPEND CMAKE_MODULE_PATH "${Catch2_DIR}")
+include(Catch)
+
+# The tests compare against correctly rounded MPFR results.
+find_path(ROTKIT_MPFR_INCLUDE_DIR mpfr.h)
+find_library(ROTKIT_MPFR_LIBRARY mpfr)
+find_library(ROTKIT_GMP_LIBRARY gmp)
+if(NOT ROTKIT_MPFR_INCLUDE_DIR OR NOT ROTKIT_MPFR_LIBRARY OR NOT ROTKIT_GMP_LIBRARY)
+  message(FATAL_ERROR "rotkit tests need MPFR and GMP (mpfr.h, libmpfr, libgmp): "
+    "install the Debian packages libmpfr-dev and libgmp-dev (tools/install-deps.sh), "
+    "or configure with -DROTKIT_BUILD_TESTS=OFF.")
+endif()
+
+if(ROTKIT_TEST_SOURCES)
+  add_executable(rotkit_tests ${ROTKIT_TEST_SOURCES})
+  target_link_libraries(rotkit_tests PRIVATE
+    rotkit::rotkit rotkit_warnings ${ROTKIT_CATCH2_TARGET}
+    ${ROTKIT_MPFR_LIBRARY} ${ROTKIT_GMP_LIBRARY})
+  target_include_directories(rotkit_tests SYSTEM PRIVATE "${ROTKIT_MPFR_INCLUDE_DIR}")
+  target_compile_definitions(rotkit_tests PRIVATE ${ROTKIT_CATCH2_DEFINITIONS})
+
+  if(ROTKIT_SANITIZE)
+    set(_sanitize "${ROTKIT_SANITIZE}")
+    string(REPLACE "," ";" _sanitizers "${ROTKIT_SANITIZE}")
+    # "undefined" leaves out floating-point checks (GCC both of these, Clang
+    # the first); rotkit's conversions and divisions are where they matter.
+    if("undefined" IN_LIST _sanitizers)
+      if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        string(APPEND _sanitize ",float-divide-by-zero,float-cast-overflow")
+      elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        string(APPEND _sanitize ",float-divide-by-zero")
+      endif()
+    endif()
+    set(_sanitize_flags -fsanitize=${_sanitize} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_compile_options(rotkit_tests PRIVATE ${_sanitize_flags})
+    # GCC's manual advises against -Werror with sanitizers: they cause false
+    # positives (e.g. -Wmaybe-uninitialized inside <regex> in Catch2's main).
+    # The other presets enforce the warnings on the same sources.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(rotkit_tests PRIVATE -Wno-error)
+    endif()
+    target_link_options(rotkit_tests PRIVATE ${_sanitize_flags})
+  endif()
+
+  # Runs in declaration order (Catch2's default): results are reproducible.
+  catch_discover_tests(rotkit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
+else()
+  message(WARNING "tests/: no *.cpp yet, rotkit_tests not built")
+endif()
+
+# Packaging: rotkit must be usable by a consumer both ways.
+set(_consumer_args
+  --build-generator "${CMAKE_GENERATOR}"
+  --build-makeprogram "${CMAKE_MAKE_PROGRAM}"
+  --build-options
+    "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+    "-DCMAKE_CXX_STANDARD=${CMAKE_CXX_STANDARD}"
+    "-DROTKIT_EXPECT_NO_FP_CONTRACT=${ROTKIT_NO_FP_CONTRACT}")
+set(_consumer_src "${CMAKE_CURRENT_SOURCE_DIR}/package")
+set(_consumer_bin "${CMAKE_CURRENT_BINARY_DIR}/package")
+set(_prefix "${_consumer_bin}/prefix")
+
+# (b) find_package against an installed tree, made by (a).
+if(ROTKIT_INSTALL)
+  add_test(NAME package.install
+    COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DPREFIX=${_prefix}"
+            -P "${_consumer_src}/install.cmake")
+  set_tests_properties(package.install PROPERTIES
+    FIXTURES_SETUP rotkit_installed LABELS package)
+
+  add_test(NAME package.find_package
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${_consumer_src}" "${_consumer_bin}/find_package"
+      ${_consumer_args} -DROTKIT_CONSUME=find_package "-DCMAKE_PREFIX_PATH=${_prefix}"
+      --test-command "${_consumer_bin}/find_package/rotkit_consumer")
+  set_tests_properties(package.find_package PROPERTIES
+    FIXTURES_REQUIRED rotkit_installed LABELS package)
+endif()
+
+# (c) add_subdirectory of the source tree.
+add_test(NAME package.add_subdirectory
+  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${_consumer_src}" "${_consumer_bin}/add_subdirectory"
+    ${_consumer_args} -DROTKIT_CONSUME=add_subdirectory "-DROTKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    --test-command "${_consumer_bin}/add_subdirectory/rotkit_consumer")
+set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)

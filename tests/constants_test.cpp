@@ -1,0 +1,159 @@
+// tests/constants_test.cpp — every constant of include/rotkit/detail/constants.hpp, re-derived
+// with MPFR at 2048 bits and compared bit for bit.
+//
+// A pair {hi, lo} must be hi = RN(c) and lo = RN(c - hi) in its type (both rounded once from the
+// exact c); a single constant must be RN(c); two_over_pi_bits[j] must be bits 32j+1 .. 32j+32
+// of 2/pi after the binary point.
+#include <rotkit/detail/constants.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+
+#include "catch.hpp"
+#include "mpfr_oracle.hpp"
+
+namespace {
+
+using rotkit::detail::constants;
+using rotkit::detail::dword;
+using rotkit_test::mp;
+
+constexpr mpfr_prec_t prec = 2048;
+
+std::string hex(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", v);
+  return buf;
+}
+
+// The exact constants, by name.
+enum class c_id { pi_2, pi, pi_4, two_pi, pi_180, pi_200, deg_per_rad, grad_per_rad, turn_per_rad,
+                  sqrt1_2, sqrt3_2, atan_half, atan_3_2 };
+
+void exact(mpfr_ptr v, c_id id) {
+  switch (id) {
+    case c_id::pi_2:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_div_2ui(v, v, 1, MPFR_RNDN);
+      break;
+    case c_id::pi:
+      mpfr_const_pi(v, MPFR_RNDN);
+      break;
+    case c_id::pi_4:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_div_2ui(v, v, 2, MPFR_RNDN);
+      break;
+    case c_id::two_pi:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_mul_2ui(v, v, 1, MPFR_RNDN);
+      break;
+    case c_id::pi_180:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_div_ui(v, v, 180, MPFR_RNDN);
+      break;
+    case c_id::pi_200:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_div_ui(v, v, 200, MPFR_RNDN);
+      break;
+    case c_id::deg_per_rad:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_ui_div(v, 180, v, MPFR_RNDN);
+      break;
+    case c_id::grad_per_rad:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_ui_div(v, 200, v, MPFR_RNDN);
+      break;
+    case c_id::turn_per_rad:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_mul_2ui(v, v, 1, MPFR_RNDN);
+      mpfr_ui_div(v, 1, v, MPFR_RNDN);
+      break;
+    case c_id::sqrt1_2:
+      mpfr_sqrt_ui(v, 2, MPFR_RNDN);
+      mpfr_div_2ui(v, v, 1, MPFR_RNDN);
+      break;
+    case c_id::sqrt3_2:
+      mpfr_sqrt_ui(v, 3, MPFR_RNDN);
+      mpfr_div_2ui(v, v, 1, MPFR_RNDN);
+      break;
+    case c_id::atan_half:
+      mpfr_set_d(v, 0.5, MPFR_RNDN);
+      mpfr_atan(v, v, MPFR_RNDN);
+      break;
+    case c_id::atan_3_2:
+      mpfr_set_d(v, 1.5, MPFR_RNDN);
+      mpfr_atan(v, v, MPFR_RNDN);
+      break;
+  }
+}
+
+template <class T>
+void check_single(const char* name, T value, c_id id) {
+  mp c(prec);
+  exact(c, id);
+  const T want = rotkit_test::round_to<T>(c);
+  INFO(name << " (" << (std::is_same_v<T, float> ? "float" : "double") << "): header " << hex(static_cast<double>(value))
+            << ", RN(c) = " << hex(static_cast<double>(want)));
+  CHECK(rotkit_test::same_bits(value, want));
+}
+
+template <class T>
+void check_pair(const char* name, dword<T> value, c_id id) {
+  mp c(prec);
+  exact(c, id);
+  const T hi = rotkit_test::round_to<T>(c);
+  mp rest(prec);
+  mpfr_sub_d(rest, c, static_cast<double>(hi), MPFR_RNDN);  // exact: c has 2048 bits, hi few
+  const T lo = rotkit_test::round_to<T>(rest);
+  INFO(name << " (" << (std::is_same_v<T, float> ? "float" : "double") << "): header {"
+            << hex(static_cast<double>(value.hi)) << ", " << hex(static_cast<double>(value.lo)) << "}, MPFR {"
+            << hex(static_cast<double>(hi)) << ", " << hex(static_cast<double>(lo)) << "}");
+  CHECK(rotkit_test::same_bits(value.hi, hi));
+  CHECK(rotkit_test::same_bits(value.lo, lo));
+}
+
+template <class T>
+void check_all() {
+  using k = constants<T>;
+  check_pair<T>("pi_2", k::pi_2, c_id::pi_2);
+  check_pair<T>("pi", k::pi, c_id::pi);
+  check_pair<T>("pi_4", k::pi_4, c_id::pi_4);
+  check_pair<T>("two_pi", k::two_pi, c_id::two_pi);
+  check_pair<T>("pi_180", k::pi_180, c_id::pi_180);
+  check_pair<T>("pi_200", k::pi_200, c_id::pi_200);
+  check_pair<T>("deg_per_rad", k::deg_per_rad, c_id::deg_per_rad);
+  check_pair<T>("grad_per_rad", k::grad_per_rad, c_id::grad_per_rad);
+  check_pair<T>("turn_per_rad", k::turn_per_rad, c_id::turn_per_rad);
+  check_single<T>("sqrt1_2", k::sqrt1_2, c_id::sqrt1_2);
+  check_single<T>("sqrt3_2", k::sqrt3_2, c_id::sqrt3_2);
+  check_pair<T>("atan_half", k::atan_half, c_id::atan_half);
+  check_pair<T>("atan_3_2", k::atan_3_2, c_id::atan_3_2);
+}
+
+}  // namespace
+
+TEST_CASE("constants: double pairs and values equal MPFR", "[constants][mpfr]") { check_all<double>(); }
+
+TEST_CASE("constants: float pairs and values equal MPFR", "[constants][mpfr]") { check_all<float>(); }
+
+TEST_CASE("constants: 40 limbs of 2/pi equal MPFR", "[constants][mpfr]") {
+  constexpr std::size_t limbs = sizeof(rotkit::detail::two_over_pi_bits) / sizeof(rotkit::detail::two_over_pi_bits[0]);
+  STATIC_REQUIRE(limbs == 40);
+  mp f(prec);  // 1280 bits are used; 768 more guard them
+  mpfr_const_pi(f, MPFR_RNDN);
+  mpfr_ui_div(f, 2, f, MPFR_RNDN);  // 2/pi < 1: every bit is after the binary point
+  mp ip(prec);
+  for (std::size_t j = 0; j < limbs; ++j) {
+    mpfr_mul_2ui(f, f, 32, MPFR_RNDN);       // exact
+    mpfr_rint_floor(ip, f, MPFR_RNDN);       // the next 32 bits
+    const auto want = static_cast<std::uint32_t>(mpfr_get_ui(ip, MPFR_RNDN));
+    mpfr_sub(f, f, ip, MPFR_RNDN);           // exact
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "limb %zu: header 0x%08X, MPFR 0x%08X", j,
+                  static_cast<unsigned>(rotkit::detail::two_over_pi_bits[j]), static_cast<unsigned>(want));
+    INFO(buf);
+    CHECK(rotkit::detail::two_over_pi_bits[j] == want);
+  }
+}

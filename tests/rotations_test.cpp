@@ -1,0 +1,148 @@
+// Run-time checks of the rotation types: the static suites' properties with non-constant inputs,
+// plus random-angle properties (composition = matrix product, R R^T = I, det R = 1).
+#include <rotkit/rotkit.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+#include "catch.hpp"
+
+namespace {
+using namespace rotkit::literals;
+using rotkit::mat3;
+using rotkit::vec3;
+
+// Run-time values the optimiser cannot fold.
+template <class T>
+T opaque(T v) {
+  volatile T x = v;
+  return x;
+}
+
+template <class T, std::size_t R, std::size_t C>
+T max_abs_diff(const rotkit::mat<T, R, C>& a, const rotkit::mat<T, R, C>& b) {
+  T worst = 0;
+  for (std::size_t i = 0; i < R; ++i)
+    for (std::size_t j = 0; j < C; ++j) worst = std::max(worst, std::abs(a(i, j) - b(i, j)));
+  return worst;
+}
+
+constexpr int samples = 20000;
+
+}  // namespace
+
+TEST_CASE("derivation matrices at run time equal the compile-time ones", "[derivation]") {
+  constexpr auto z30 = rotkit::rot_z(30_deg).matrix();
+  constexpr auto x45 = rotkit::rot_x(45_deg).matrix();
+  constexpr auto y60 = rotkit::rot_y(60_deg).matrix();
+  constexpr auto r2 = rotkit::rotation2(1.25_rad).matrix();
+  CHECK(rotkit::rot_z(rotkit::degrees<double>{opaque(30.0)}).matrix() == z30);
+  CHECK(rotkit::rot_x(rotkit::degrees<double>{opaque(45.0)}).matrix() == x45);
+  CHECK(rotkit::rot_y(rotkit::degrees<double>{opaque(60.0)}).matrix() == y60);
+  CHECK(rotkit::rotation2(rotkit::radians<double>{opaque(1.25)}).matrix() == r2);
+  const double c = std::cos(opaque(0.7)), s = std::sin(opaque(0.7));
+  const auto rz = rotkit::rot_z(rotkit::radians<double>{opaque(0.7)}).matrix();
+  CHECK(std::abs(rz(0, 0) - c) <= 2e-16);
+  CHECK(std::abs(rz(0, 1) + s) <= 2e-16);
+  CHECK(rz(2, 2) == 1.0);
+  const auto ry = rotkit::rot_y(rotkit::radians<double>{opaque(0.7)}).matrix();
+  CHECK(ry(0, 2) == rz(1, 0));  // +sin above the diagonal for y: z toward x
+  CHECK(ry(2, 0) == rz(0, 1));
+}
+
+TEST_CASE("right-hand rule at run time", "[derivation]") {
+  const auto q = rotkit::degrees<double>{opaque(90.0)};
+  CHECK(rotkit::rot_z(q) * vec3<double>{1, 0, 0} == vec3<double>{0, 1, 0});
+  CHECK(rotkit::rot_x(q) * vec3<double>{0, 1, 0} == vec3<double>{0, 0, 1});
+  CHECK(rotkit::rot_y(q) * vec3<double>{0, 0, 1} == vec3<double>{1, 0, 0});
+  CHECK(rotkit::rotation2(q) * rotkit::vec2<double>{1, 0} == rotkit::vec2<double>{0, 1});
+}
+
+TEST_CASE("random rotations: composition, orthonormality, determinant, inverse", "[property]") {
+  std::mt19937_64 gen(20261213);
+  std::uniform_real_distribution<double> angle(-720.0, 720.0);
+  std::uniform_real_distribution<double> coord(-10.0, 10.0);
+  // Entries are products of at most 3 factors of < 1 ULP sin/cos plus 2 sums: a few epsilon.
+  const double tol = 16 * std::numeric_limits<double>::epsilon();
+  double worst_orth = 0, worst_det = 0, worst_apply = 0;
+  for (int i = 0; i < samples; ++i) {
+    const rotkit::degrees<double> a{angle(gen)}, b{angle(gen)}, c{angle(gen)};
+    const rotkit::rotation3<double> R = rotkit::rot_z(a) * rotkit::rot_y(b) * rotkit::rot_x(c);
+    // composition equals the matrix product, bit for bit (same operations in the same order)
+    REQUIRE(R.matrix() == rotkit::rot_z(a).matrix() * rotkit::rot_y(b).matrix() * rotkit::rot_x(c).matrix());
+    worst_orth = std::max(worst_orth, rotkit::orthonormality_error(R.matrix()));
+    worst_det = std::max(worst_det, std::abs(rotkit::determinant(R.matrix()) - 1));
+    REQUIRE(rotkit::is_rotation(R.matrix()));
+    REQUIRE(R.inverse().matrix() == rotkit::transpose(R.matrix()));
+    REQUIRE(max_abs_diff((R * R.inverse()).matrix(), rotkit::identity<double, 3>()) <= tol);
+    const vec3<double> p{coord(gen), coord(gen), coord(gen)};
+    // applying the composition = applying the factors in turn
+    const vec3<double> d = R * p - rotkit::rot_z(a) * (rotkit::rot_y(b) * (rotkit::rot_x(c) * p));
+    worst_apply = std::max(worst_apply, rotkit::norm(d) / rotkit::norm(p));
+    // same-axis composition adds the angles: 2 products and a sum of < 1 ULP factors, plus the
+    // rounding of a + b itself (half an ulp of the sum, in degrees, times pi/180)
+    const auto zz = rotkit::rot_z(a) * rotkit::rot_z(b);
+    const auto zab = rotkit::rot_z(a + b);
+    const double sum_tol = 4 * std::numeric_limits<double>::epsilon() +
+                           0.5 * std::abs((a + b).value()) * std::numeric_limits<double>::epsilon() * 0.0174533;
+    REQUIRE(std::abs(zz.cos() - zab.cos()) <= sum_tol);
+    REQUIRE(std::abs(zz.sin() - zab.sin()) <= sum_tol);
+    // lengths are preserved
+    REQUIRE(std::abs(rotkit::norm(R * p) - rotkit::norm(p)) <= tol * rotkit::norm(p));
+  }
+  INFO("worst |R R^T - I| = " << worst_orth << ", worst |det - 1| = " << worst_det << ", worst apply = " << worst_apply);
+  CHECK(worst_orth <= tol);
+  CHECK(worst_det <= tol);
+  CHECK(worst_apply <= tol);
+}
+
+TEST_CASE("random float rotations stay rotations", "[property][float]") {
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<float> angle(-3.5f, 3.5f);
+  for (int i = 0; i < samples; ++i) {
+    const rotkit::radians<float> a{angle(gen)}, b{angle(gen)};
+    const auto R = rotkit::rot_x(a) * rotkit::rot_y(b);
+    REQUIRE(rotkit::is_rotation(R.matrix()));
+    REQUIRE(rotkit::is_rotation(rotkit::rotation2(a).matrix()));
+  }
+}
+
+TEST_CASE("rotation3 from matrices at run time", "[rotation3]") {
+  const double e = opaque(0.01);
+  const mat3<double> skewed{1, e, 0, 0, 1, 0, 0, 0, 1};
+  CHECK_FALSE(rotkit::rotation3<double>::try_from_matrix(skewed).has_value());
+  CHECK(rotkit::rotation3<double>::try_from_matrix(skewed, 0.1).has_value());
+  const mat3<double> reflection{opaque(-1.0), 0, 0, 0, 1, 0, 0, 0, 1};
+  CHECK_FALSE(rotkit::rotation3<double>::try_from_matrix(reflection).has_value());
+  const mat3<double> nan_m{opaque(std::numeric_limits<double>::quiet_NaN()), 0, 0, 0, 1, 0, 0, 0, 1};
+  CHECK_FALSE(rotkit::rotation3<double>::try_from_matrix(nan_m).has_value());
+  // from_matrix at run time with a bad matrix: all-NaN, rejected by every check (documented)
+  const auto poisoned = rotkit::rotation3<double>::from_matrix(skewed);
+  CHECK_FALSE(rotkit::is_rotation(poisoned.matrix()));
+  CHECK(std::isnan(poisoned.matrix()(1, 1)));
+  const auto ok = rotkit::rotation3<double>::try_from_matrix(rotkit::rot_x(rotkit::radians<double>{opaque(0.3)}).matrix());
+  REQUIRE(ok.has_value());
+  CHECK(ok->matrix() == rotkit::rot_x(0.3_rad).matrix());
+}
+
+TEST_CASE("angles at run time: conversion and normalisation", "[angle]") {
+  std::mt19937_64 gen(99);
+  std::uniform_real_distribution<double> mag(-1e6, 1e6);
+  for (int i = 0; i < samples; ++i) {
+    const double x = mag(gen);
+    const auto n = rotkit::degrees<double>{x}.normalized().value();
+    REQUIRE(n >= -180.0);
+    REQUIRE(n < 180.0);
+    // exact: x - n is a multiple of 360 (checked exactly with fmod, which is exact too)
+    const double back = std::fmod(x - n, 360.0);
+    REQUIRE((back == 0.0 || std::abs(back) == 360.0));
+    const double r = rotkit::radians<double>{x}.normalized().value();
+    REQUIRE(r >= -3.141592653589793);
+    REQUIRE(r < 3.141592653589794);
+    REQUIRE(std::abs(std::remainder(x, 2 * 3.14159265358979323846) - r) <= 1e-9);
+  }
+  CHECK(rotkit::radians<double>(rotkit::degrees<double>{opaque(180.0)}).value() == 3.141592653589793);
+  CHECK(rotkit::angle_cast<rotkit::degrees<float>>(rotkit::turns<double>{opaque(0.25)}).value() == 90.0f);
+}
