@@ -16,6 +16,8 @@ option(ROTKIT_NO_FP_CONTRACT "Add -ffp-contract=off to rotkit's usage requiremen
 option(ROTKIT_BUILD_TESTS "Build rotkit's tests" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_BUILD_EXAMPLES "Build rotkit's examples" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_INSTALL "Generate rotkit's install rules" ${PROJECT_IS_TOP_LEVEL})
+# Benchmarks are built (never run as tests) when asked for; see benchmarks/README.md.
+option(ROTKIT_BUILD_BENCHMARKS "Build rotkit's benchmarks (Google Benchmark)" OFF)
 # Firmware users build without exceptions and RTTI; this builds the static
 # tests and examples that way too (Catch2 itself needs exceptions).
 option(ROTKIT_FIRMWARE_FLAGS "Build static tests and examples with -fno-exceptions -fno-rtti" OFF)
@@ -33,7 +35,7 @@ if(ROTKIT_NO_FP_CONTRACT)
     $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
 endif()
 
-if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES)
+if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS)
   # The project's own targets follow the standard chosen by the preset
   # (17, 20 or 23), strictly: no GNU extensions.
   if(NOT DEFINED CMAKE_CXX_STANDARD)
@@ -65,6 +67,10 @@ endif()
 
 if(ROTKIT_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(ROTKIT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 if(ROTKIT_INSTALL)

@@ -10,7 +10,9 @@ if [[ "${1:-}" != "--demo" ]]; then
     clang-19 libclang-rt-19-dev  # clang presets; clang's sanitizer runtimes
     catch2                       # Catch2 v2 (catch2/catch.hpp, CMake package Catch2)
     libmpfr-dev libgmp-dev       # reference results in the tests
-    libboost-dev                 # Boost.Units interop cases in static_tests/fail
+    libboost-dev                 # Boost.Units bridge and its tests
+    libeigen3-dev libglm-dev     # independent oracles in the tests, peers in the benchmarks
+    libbenchmark-dev             # benchmarks/ (Google Benchmark)
   )
 fi
 

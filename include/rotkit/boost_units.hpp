@@ -15,8 +15,9 @@
 //   using namespace rotkit::literals;
 //   constexpr auto s = 30_deg + rotkit::from_boost(60.0 * bu::degree::degrees);  // explicit
 //
-// Why not Boost's own conversions: Boost 1.74 converts degrees, gradians and revolutions via
-// radians with the factor 6.28318530718/360 (12 digits of 2 pi, about 7e-14 relative error):
+// Why not Boost's own conversions: Boost 1.74 converts degrees and gradians to radians (and to
+// each other, through radians) with 6.28318530718/360 and /400, 12 digits of 2 pi, an error of
+// about 7e-14 relative:
 // quantity<si::plane_angle>(180.0 * degree::degrees) is 3.14159265359, 466 ulp from pi, and
 // 90 degrees become 99.999999999999986 gradians. rotkit never goes through them.
 //
@@ -31,9 +32,9 @@
 //                        revolution (revolution::...)   -> turns<T>
 //                        arcminute, arcsecond           -> degrees<T>, value / 60 or / 3600
 //                      rotkit has no arcminute or arcsecond unit: those are divided into degrees,
-//                      rounded once (to within a hair of correct rounding, like rotkit's own
-//                      periodic unit conversions), exact whenever the number of degrees is
-//                      representable (5400 arcmin -> 90 deg, 30 arcmin -> 0.5 deg).
+//                      rounded once (the correctly rounded x / 60 or x / 3600), so exact whenever
+//                      the number of degrees is representable (5400 arcmin -> 90 deg, 30 arcmin
+//                      -> 0.5 deg), and then take the exact degree path. to_boost gives degrees.
 //   to_boost(a)        the Boost quantity of the matching unit, the same number: radians<T> ->
 //                      quantity<si::plane_angle, T>, degrees<T> -> quantity<degree::plane_angle, T>,
 //                      gradians<T> -> gradian::plane_angle, turns<T> -> revolution::plane_angle.
@@ -256,7 +257,7 @@ template <class Q>
 inline constexpr bool is_boost_angle_v = is_boost_angle<Q>::value;
 
 /// from_boost(q): the rotkit angle of q's unit and value type holding q's number (arcminutes and
-/// arcseconds: degrees, divided once-rounded). Exact and constexpr.
+/// arcseconds: degrees, x / 60 or x / 3600 correctly rounded). Constexpr.
 template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
 constexpr typename detail::boost_bridge::checked<BoostUnit, Y>::type from_boost(
     const boost::units::quantity<BoostUnit, Y>& q) noexcept {

@@ -27,7 +27,8 @@
 // "% CR" counts results equal to RN(exact) (MPFR value rounded once to the target type).
 // Each random row takes its N samples half uniform in the range and half log-uniform in
 // magnitude (from 2^-40, double, or 2^-20, float, up to the bound), random sign; "all finite"
-// rows draw random bit patterns and keep the finite ones. Two-argument functions draw both
+// rows draw random bit patterns and keep the finite ones; "tiny" rows are log-uniform over the
+// subnormals and just above them (|x| from 2^-1074 to 2^-1000, float 2^-149 to 2^-120). Two-argument functions draw both
 // arguments that way, independently. The glibc columns evaluate std::sin, std::cos, ::sincos,
 // std::atan, std::atan2, std::sqrt, std::hypot (float overloads: sinf, ...) on the same samples;
 // for degrees/turns/gradians, glibc has no such function, so the column shows what plain code
@@ -52,6 +53,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <mutex>
@@ -123,9 +125,9 @@ std::uint64_t to_bits(T x) noexcept {
 // ---------------------------------------------------------------------------------------------
 // Ranges.
 
-enum class range_id { eighth, half, e5, e22, all_finite };
+enum class range_id { eighth, half, e5, e22, all_finite, tiny };
 constexpr range_id all_ranges[] = {range_id::eighth, range_id::half, range_id::e5, range_id::e22,
-                                   range_id::all_finite};
+                                   range_id::all_finite, range_id::tiny};
 
 // Bound of a range for a unit whose full turn is `period` units (2 pi for radians).
 double range_bound(range_id r, double period) {
@@ -138,7 +140,8 @@ double range_bound(range_id r, double period) {
   }
 }
 
-// A value drawn for range r: half uniform on [-B, B], half log-uniform in magnitude.
+// A value drawn for range r: half uniform on [-B, B], half log-uniform in magnitude; "tiny" is
+// log-uniform over the subnormals and a little above (2^-1074 .. 2^-1000, 2^-149 .. 2^-120).
 template <class T>
 T draw(sample_rng& g, range_id r, double period) {
   if (r == range_id::all_finite) {
@@ -146,6 +149,12 @@ T draw(sample_rng& g, range_id r, double period) {
       const T x = from_bits<T>(g.next());
       if (std::isfinite(x)) return x;
     }
+  }
+  if (r == range_id::tiny) {
+    const double lo = std::is_same_v<T, float> ? -149.0 : -1074.0;
+    const double hi = std::is_same_v<T, float> ? -120.0 : -1000.0;
+    const double mag = std::exp2(lo + (hi - lo) * g.unit());
+    return static_cast<T>((g.next() & 1u) != 0 ? -mag : mag);
   }
   const double b = range_bound(r, period);
   const T bt = static_cast<T>(b);
@@ -259,6 +268,18 @@ void record(err_stat& s, T got, const ref<T>& exact, double x, double y = 0) {
 // Runs body(i, accs) for i in [0, n) on `threads` threads; each thread owns a Body built from
 // args (MPFR variables are per thread) and a private copy of the accumulators, merged in thread
 // order at the end so that the result does not depend on timing.
+// CPU seconds (all threads) per function group, for the summary on stderr.
+constexpr const char* group_names[8] = {"sin/cos/sincos", "degrees", "turns", "gradians", "atan", "atan2", "sqrt", "hypot"};
+double g_group_cpu[8] = {};
+
+template <class F>
+auto timed(int group, F&& f) {
+  const std::clock_t c0 = std::clock();
+  auto r = f();
+  g_group_cpu[group] += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  return r;
+}
+
 template <class Body, class... Args>
 std::vector<acc> run_parallel(std::uint64_t n, unsigned threads, std::size_t nacc, const Args&... args) {
   std::vector<std::vector<acc>> per(threads, std::vector<acc>(nacc));
@@ -437,8 +458,14 @@ struct hypot_body {
 
 enum class label_kind { radians, degrees, turns, gradians, plain, pair, nonneg };
 
-std::string range_label(range_id r, label_kind k) {
+std::string range_label(range_id r, label_kind k, bool is_float) {
   std::string b;
+  if (r == range_id::tiny) {
+    const std::string t = is_float ? "2^-149 … 2^-120" : "2^-1074 … 2^-1000";
+    if (k == label_kind::pair) return "tiny: \\|x\\|, \\|y\\| in " + t;
+    if (k == label_kind::nonneg) return "tiny: x in " + t;
+    return "tiny: \\|x\\| in " + t;
+  }
   switch (r) {
     case range_id::eighth:
       b = k == label_kind::degrees ? "45" : k == label_kind::turns ? "1/8" : k == label_kind::gradians ? "50" : "π/4";
@@ -461,7 +488,7 @@ void add_rows(const std::vector<acc>& res, const std::vector<std::string>& names
               const char* type, range_id r, label_kind k, bool two_args, bool mismatch) {
   for (std::size_t j = 0; j < names.size(); ++j) {
     g_rows.push_back(row{func_order0 + static_cast<int>(j), names[j], type, range_index(r),
-                         range_label(r, k), two_args, mismatch, res[j]});
+                         range_label(r, k, std::strcmp(type, "float") == 0), two_args, mismatch, res[j]});
   }
 }
 
@@ -497,38 +524,38 @@ void run_random_rows(const options& o, std::chrono::steady_clock::time_point t0)
     auto params = [&](std::uint64_t func) { return job_params{o.seed, tstream + 10 * func + rs, r}; };
     {
       const bool hist = !o.histogram_file.empty();
-      auto res = run_parallel<radian_trig_body<T>>(o.samples, o.threads, 3, params(0), hist);
+      auto res = timed(0, [&] { return run_parallel<radian_trig_body<T>>(o.samples, o.threads, 3, params(0), hist); });
       add_rows(res, {"math::sin", "math::cos", "math::sincos"}, 0, tn, r, label_kind::radians, false, true);
     }
     {
-      auto res = run_parallel<periodic_trig_body<T, rotkit::degree>>(o.samples, o.threads, 2, params(1),
-                                                                    rn_two_pi_over<T>(360));
+      auto res = timed(1, [&] { return run_parallel<periodic_trig_body<T, rotkit::degree>>(o.samples, o.threads, 2, params(1),
+                                                                    rn_two_pi_over<T>(360)); });
       add_rows(res, {"sin(degrees)", "cos(degrees)"}, 10, tn, r, label_kind::degrees, false, true);
     }
     {
-      auto res = run_parallel<periodic_trig_body<T, rotkit::turn>>(o.samples, o.threads, 2, params(2),
-                                                                  rn_two_pi_over<T>(1));
+      auto res = timed(2, [&] { return run_parallel<periodic_trig_body<T, rotkit::turn>>(o.samples, o.threads, 2, params(2),
+                                                                  rn_two_pi_over<T>(1)); });
       add_rows(res, {"sin(turns)", "cos(turns)"}, 12, tn, r, label_kind::turns, false, true);
     }
     {
-      auto res = run_parallel<periodic_trig_body<T, rotkit::gradian>>(o.samples, o.threads, 2, params(3),
-                                                                     rn_two_pi_over<T>(400));
+      auto res = timed(3, [&] { return run_parallel<periodic_trig_body<T, rotkit::gradian>>(o.samples, o.threads, 2, params(3),
+                                                                     rn_two_pi_over<T>(400)); });
       add_rows(res, {"sin(gradians)", "cos(gradians)"}, 14, tn, r, label_kind::gradians, false, true);
     }
     {
-      auto res = run_parallel<atan_body<T>>(o.samples, o.threads, 1, params(4));
+      auto res = timed(4, [&] { return run_parallel<atan_body<T>>(o.samples, o.threads, 1, params(4)); });
       add_rows(res, {"math::atan"}, 20, tn, r, label_kind::plain, false, false);
     }
     {
-      auto res = run_parallel<atan2_body<T>>(o.samples, o.threads, 1, params(5));
+      auto res = timed(5, [&] { return run_parallel<atan2_body<T>>(o.samples, o.threads, 1, params(5)); });
       add_rows(res, {"math::atan2"}, 21, tn, r, label_kind::pair, true, false);
     }
     {
-      auto res = run_parallel<sqrt_body<T>>(o.samples, o.threads, 1, params(6));
+      auto res = timed(6, [&] { return run_parallel<sqrt_body<T>>(o.samples, o.threads, 1, params(6)); });
       add_rows(res, {"math::sqrt"}, 22, tn, r, label_kind::nonneg, false, false);
     }
     {
-      auto res = run_parallel<hypot_body<T>>(o.samples, o.threads, 1, params(7));
+      auto res = timed(7, [&] { return run_parallel<hypot_body<T>>(o.samples, o.threads, 1, params(7)); });
       add_rows(res, {"math::hypot"}, 23, tn, r, label_kind::pair, true, false);
     }
     std::fprintf(stderr, "[%7.1f s] %s, range %d done\n", elapsed_s(t0), tn, range_index(r));
@@ -838,6 +865,11 @@ int main(int argc, char** argv) {
   if (o.samples > 0) {
     run_random_rows<float>(o, t0);
     run_random_rows<double>(o, t0);
+  }
+  if (o.samples > 0) {
+    std::fprintf(stderr, "CPU seconds per group:");
+    for (int g = 0; g < 8; ++g) std::fprintf(stderr, " %s %.1f;", group_names[g], g_group_cpu[g]);
+    std::fprintf(stderr, "\n");
   }
   if (o.exhaustive) run_exhaustive(o, t0);
   print_tables();
