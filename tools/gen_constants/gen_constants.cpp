@@ -45,6 +45,29 @@ int main() {
   mpfr_set_d(v, 1.0, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(1)", v);
   mpfr_set_d(v, 1.5, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(3/2)", v);
 
+  // Cody-Waite pieces of pi/2: the leading pieces hold `bits` significant bits each (truncated),
+  // so k*piece is exact for |k| < 2^(digits - bits); the last one is RN of what is left.
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool dbl = pass == 0;
+    const int bits = dbl ? 33 : 12;
+    const int pieces = dbl ? 4 : 5;
+    mpfr_t rest, part;
+    mpfr_init2(rest, work);
+    mpfr_init2(part, bits);
+    mpfr_div_ui(rest, pi, 2, MPFR_RNDN);
+    std::printf("cody-waite pi/2 (%s, %d-bit pieces):", dbl ? "double" : "float", bits);
+    for (int i = 0; i < pieces; ++i) {
+      const bool last = i == pieces - 1;
+      mpfr_set_prec(part, last ? (dbl ? 53 : 24) : bits);
+      mpfr_set(part, rest, last ? MPFR_RNDN : MPFR_RNDZ);
+      if (dbl) std::printf(" %a", mpfr_get_d(part, MPFR_RNDN));
+      else std::printf(" %af", static_cast<double>(mpfr_get_flt(part, MPFR_RNDN)));
+      mpfr_sub(rest, rest, part, MPFR_RNDN);
+    }
+    std::printf("\n");
+    mpfr_clears(rest, part, static_cast<mpfr_ptr>(nullptr));
+  }
+
   // 2/pi as 32-bit limbs: limb j holds bits 32j+1 .. 32j+32 after the binary point.
   constexpr int limbs = 40;
   mpfr_ui_div(v, 2, pi, MPFR_RNDN);

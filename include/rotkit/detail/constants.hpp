@@ -30,6 +30,12 @@ struct constants<double> {
   static constexpr double sqrt3_2 = 0x1.bb67ae8584caap-1;  // sqrt(3)/2 correctly rounded, MPFR
   static constexpr dword<double> atan_half{0x1.dac670561bb4fp-2, 0x1.a2b7f222f65e2p-56};    // atan(1/2), MPFR
   static constexpr dword<double> atan_3_2{0x1.f730bd281f69bp-1, 0x1.007887af0cbbdp-56};     // atan(3/2), MPFR
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;  // RN(2/pi), MPFR
+  // Cody-Waite pieces of pi/2 (MPFR): three of 33 bits (truncated), then RN of the rest, so k*piece
+  // is exact for |k| < 2^20 and the sum carries pi/2 to about 2^-157.
+  static constexpr double cody_waite_limit = 0x1p20;  // |x| below it: k < 2^20
+  static constexpr double cody_waite_pi_2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                                0x1.b839a252049c1p-104};
 };
 
 template <>
@@ -47,6 +53,11 @@ struct constants<float> {
   static constexpr float sqrt3_2 = 0x1.bb67aep-1f;  // MPFR
   static constexpr dword<float> atan_half{0x1.dac67p-2f, 0x1.586ed4p-28f};   // MPFR
   static constexpr dword<float> atan_3_2{0x1.f730bep-1f, -0x1.afc12cp-26f};  // MPFR
+  static constexpr float two_over_pi = 0x1.45f306p-1f;  // MPFR
+  // four pieces of 12 bits (k*piece exact for |k| < 2^12), then RN of the rest: pi/2 to ~2^-78.
+  static constexpr float cody_waite_limit = 0x1p12f;
+  static constexpr float cody_waite_pi_2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f,
+                                               0x1.1a6264p-54f};
 };
 
 // Bits of 2/pi after the binary point, 32 per limb, most significant first: limb j holds bits

@@ -120,10 +120,36 @@ constexpr quadrant_reduced<T> payne_hanek(T x) noexcept {
   return {quadrant, r};
 }
 
-// x = q * pi/2 + r for finite x. Inputs already within [-pi/4, pi/4] pass through unchanged.
+// Cody-Waite reduction for |x| < cody_waite_limit: k = nearest integer to x*2/pi, then
+// x - k*pi/2 with pi/2 split into pieces whose products with k are exact, summed error-free.
+// The closest a double below 2^20 comes to a multiple of pi/2 is about 2^-54 (spacing 2^-33 over
+// 2^20 multiples), so the ~2^-150 absolute error left keeps r to far better than working precision;
+// likewise for float (2^-25 against ~2^-66).
+template <class T>
+constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
+  using c = constants<T>;
+  constexpr std::size_t n = sizeof(c::cody_waite_pi_2) / sizeof(c::cody_waite_pi_2[0]);
+  constexpr T shifter = T(1.5) * pow2<T>(float_format<T>::digits - 1);
+  const T k = (x * c::two_over_pi + shifter) - shifter;  // round to nearest integer
+  T hi = x - k * c::cody_waite_pi_2[0];                  // exact (Sterbenz)
+  T lo = T(0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const dword<T> s = two_sum(hi, -(k * c::cody_waite_pi_2[i]));  // the product is exact
+    hi = s.hi;
+    lo += s.lo;
+  }
+  lo -= k * c::cody_waite_pi_2[n - 1];
+  const auto quadrant = static_cast<unsigned>(static_cast<std::int32_t>(k) & 3);
+  return {quadrant, two_sum(hi, lo)};
+}
+
+// x = q * pi/2 + r for finite x. Inputs already within [-pi/4, pi/4] pass through unchanged;
+// moderate ones take Cody-Waite, the rest Payne-Hanek.
 template <class T>
 constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
-  if (abs(x) <= constants<T>::pi_4.hi) return {0u, {x, T(0)}};
+  const T ax = abs(x);
+  if (ax <= constants<T>::pi_4.hi) return {0u, {x, T(0)}};
+  if (ax < constants<T>::cody_waite_limit) return cody_waite(x);
   return payne_hanek(x);
 }
 

@@ -1,0 +1,82 @@
+// Throughput of rotkit's math kernels against glibc's std:: functions on the same inputs.
+//
+//   cmake --workflow --preset bench && build/bench/benchmarks/rotkit_bench_math
+//
+// Each benchmark evaluates the function on a fixed array of 4096 inputs (so the loop is bound by
+// the function, not by memory), and reports items/s; docs/performance.md gives rotkit/glibc time
+// ratios computed from these. Inputs: uniform in the stated range, fixed seed.
+#include <rotkit/rotkit.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstddef>
+#include <random>
+#include <vector>
+
+namespace {
+
+template <class T>
+std::vector<T> inputs(T lo, T hi, unsigned seed = 42) {
+  std::mt19937_64 gen(seed);
+  std::uniform_real_distribution<T> d(lo, hi);
+  std::vector<T> v(4096);
+  for (auto& x : v) x = d(gen);
+  return v;
+}
+
+template <class T, class F>
+void run(benchmark::State& state, const std::vector<T>& xs, F f) {
+  for (auto _ : state) {
+    for (T x : xs) benchmark::DoNotOptimize(f(x));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(xs.size()));
+}
+
+template <class T, class F>
+void run2(benchmark::State& state, const std::vector<T>& ys, const std::vector<T>& xs, F f) {
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < xs.size(); ++i) benchmark::DoNotOptimize(f(ys[i], xs[i]));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(xs.size()));
+}
+
+const auto d_pi = inputs<double>(-3.14159, 3.14159);
+const auto d_1e5 = inputs<double>(-1e5, 1e5);
+const auto d_pos = inputs<double>(0.0, 1e3);
+const auto d_y = inputs<double>(-10.0, 10.0, 7);
+const auto f_pi = inputs<float>(-3.14159f, 3.14159f);
+const auto f_1e5 = inputs<float>(-1e5f, 1e5f);
+const auto f_pos = inputs<float>(0.0f, 1e3f);
+const auto f_y = inputs<float>(-10.0f, 10.0f, 7);
+
+#define ROTKIT_BENCH_PAIR(name, data, rotkit_call, std_call)                         \
+  void rotkit_##name(benchmark::State& s) { run(s, data, [](auto x) { return rotkit_call; }); } \
+  void glibc_##name(benchmark::State& s) { run(s, data, [](auto x) { return std_call; }); }     \
+  BENCHMARK(rotkit_##name);                                                          \
+  BENCHMARK(glibc_##name);
+
+ROTKIT_BENCH_PAIR(sin_double_pi, d_pi, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_double_pi, d_pi, rotkit::math::cos(x), std::cos(x))
+ROTKIT_BENCH_PAIR(sin_double_1e5, d_1e5, rotkit::math::sin(x), std::sin(x))
+// sincos: one rotkit call yielding both, against glibc's two calls (what portable code writes).
+ROTKIT_BENCH_PAIR(sincos_double_pi, d_pi, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(sqrt_double, d_pos, rotkit::math::sqrt(x), std::sqrt(x))
+ROTKIT_BENCH_PAIR(sin_float_pi, f_pi, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_float_pi, f_pi, rotkit::math::cos(x), std::cos(x))
+ROTKIT_BENCH_PAIR(sin_float_1e5, f_1e5, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(sqrt_float, f_pos, rotkit::math::sqrt(x), std::sqrt(x))
+
+void rotkit_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return rotkit::math::atan2(y, x); }); }
+void glibc_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return std::atan2(y, x); }); }
+void rotkit_atan2_float(benchmark::State& s) { run2(s, f_y, f_pi, [](float y, float x) { return rotkit::math::atan2(y, x); }); }
+void glibc_atan2_float(benchmark::State& s) { run2(s, f_y, f_pi, [](float y, float x) { return std::atan2(y, x); }); }
+BENCHMARK(rotkit_atan2_double);
+BENCHMARK(glibc_atan2_double);
+BENCHMARK(rotkit_atan2_float);
+BENCHMARK(glibc_atan2_float);
+
+}  // namespace
+
+BENCHMARK_MAIN();
