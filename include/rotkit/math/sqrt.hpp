@@ -2,20 +2,68 @@
 //
 // sqrt is computed exactly in integers (digit-by-digit, two bits per step), then rounded once to
 // nearest-even, so it is correctly rounded for every input and identical at compile time, at run
-// time and to IEEE-754's sqrt. hypot scales by a power of two (no spurious overflow or underflow)
+// time and to IEEE-754's sqrt. Because IEEE-754 requires the hardware square root to be correctly
+// rounded too, the run-time path uses the instruction where the target has one (SSE2 sqrtsd/sqrtss,
+// ARM VFP vsqrt), through inline assembly rather than __builtin_sqrt, which would keep a call to
+// libm's sqrt for errno. Same bits either way; tests/trig_accuracy_test.cpp checks the run-time
+// path against MPFR and static_tests/trig.cpp the compile-time one. hypot scales by a power of two (no spurious overflow or underflow)
 // and sums the squares in double-word arithmetic, so its error stays below 1 ULP.
 #ifndef ROTKIT_MATH_SQRT_HPP
 #define ROTKIT_MATH_SQRT_HPP
 
 #include <cstdint>
+#include <type_traits>
 
 #include "../detail/double_word.hpp"
 #include "../detail/float_bits.hpp"
 
-namespace rotkit::math {
+namespace rotkit {
+namespace detail {
+
+// The square-root instruction, for a finite x > 0, when the target has one. Returns false if not.
+template <class T>
+inline bool hardware_sqrt(T x, T& out) noexcept {
+#if defined(__GNUC__) && (defined(__x86_64__) || (defined(__i386__) && defined(__SSE2__)))
+  if constexpr (std::is_same_v<T, double>) {
+    __asm__("sqrtsd %1, %0" : "=x"(out) : "x"(x));
+  } else {
+    __asm__("sqrtss %1, %0" : "=x"(out) : "x"(x));
+  }
+  return true;
+#elif defined(__GNUC__) && defined(__ARM_FP) && !defined(__aarch64__)
+  if constexpr (std::is_same_v<T, float>) {
+#if (__ARM_FP & 4) != 0
+    __asm__("vsqrt.f32 %0, %1" : "=t"(out) : "t"(x));
+    return true;
+#endif
+  } else {
+#if (__ARM_FP & 8) != 0
+    __asm__("vsqrt.f64 %P0, %P1" : "=w"(out) : "w"(x));
+    return true;
+#endif
+  }
+  return false;
+#elif defined(__GNUC__) && defined(__aarch64__)
+  if constexpr (std::is_same_v<T, double>) {
+    __asm__("fsqrt %d0, %d1" : "=w"(out) : "w"(x));
+  } else {
+    __asm__("fsqrt %s0, %s1" : "=w"(out) : "w"(x));
+  }
+  return true;
+#else
+  (void)x;
+  (void)out;
+  return false;
+#endif
+}
+
+}  // namespace detail
+
+namespace math {
 
 /// Correctly rounded sqrt(x). sqrt(-0) = -0, sqrt(+Inf) = +Inf, x < 0 or NaN gives NaN.
 /// Example: `static_assert(rotkit::math::sqrt(2.0) * rotkit::math::sqrt(2.0) == 2.0000000000000004);`
+
 template <class T>
 constexpr T sqrt(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sqrt takes float or double");
@@ -24,6 +72,10 @@ constexpr T sqrt(T x) noexcept {
   if (x == T(0)) return x;  // keeps the sign of zero
   if (x < T(0)) return detail::quiet_nan<T>();
   if (detail::is_inf(x)) return x;
+  if (!__builtin_is_constant_evaluated()) {
+    T hw = T(0);
+    if (detail::hardware_sqrt(x, hw)) return hw;
+  }
 
   constexpr int P = fmt::digits;
   const detail::decomposed<T> d = detail::decompose(x);  // x = m * 2^e, 2^(P-1) <= m < 2^P
@@ -95,6 +147,7 @@ constexpr T hypot(T x, T y) noexcept {
   return detail::scale2(r + corr, k);
 }
 
-}  // namespace rotkit::math
+}  // namespace math
+}  // namespace rotkit
 
 #endif  // ROTKIT_MATH_SQRT_HPP
