@@ -149,7 +149,8 @@ static_assert(same(16777217.000000000001_tflt, 16777218.0f));
 static_assert(same(0.5000000000000000555111512312578270211815834045410156250_tdbl, 0.5));
 static_assert(same(1.00000000000000011102230246251565404236316680908203125_tdbl, 1.0));  // tie
 // One rounding, not two: the value is a hair above the tie 1 + 2^-53. Rounded first to an x87
-// long double (64 bits) it would become the tie itself, then round to even, 1.0: wrong.
+// extended-precision value (64-bit significand) it would become the tie itself, then round to even,
+// 1.0: wrong.
 static_assert(same(1.000000000000000111022302462515654042363166809082031250001_tdbl,
                    0x1.0000000000001p0));
 // Likewise for float: via double, 1 + 2^-24 + 1.3e-19 becomes the tie 1 + 2^-24, then 1.0f.

@@ -8,17 +8,17 @@
 // and binary (0b101) integers of any length, decimal floating literals (1.5, .5, 5., 1e10, 1.5E-3,
 // 1e+3) and hex floating literals (0x1.8p3, 0x.8P-1), all with digit separators (1'000).
 //
-// Why: the cooked form `operator""_deg(long double)` would hand the literal over as a long double;
-// converting that to double rounds a second time on targets where long double is wider (x86: 64-bit
-// significand), which gives a wrong last bit for some literals (double rounding), and rotkit uses no
-// long double at all. Reading the characters and rounding once avoids both.
+// Why: the cooked form of a floating literal operator receives the literal as the widest floating
+// type (80-bit extended precision on x86); converting that to double rounds a second time, which
+// gives a wrong last bit for some literals (double rounding), and rotkit uses no extended-precision
+// type at all. Reading the characters and rounding once avoids both.
 //
 // How: decimal literals become an exact big integer D and a power of ten, D * 10^E. For E >= 0 the
 // exact product D * 5^E is formed; for E < 0 a 64-bit quotient of D * 2^s / 5^-E is computed by long
 // division, the remainder giving a sticky bit. Binary-based literals (hex, octal, binary) are exact
 // in a 64-bit accumulator plus a sticky bit. One rounding (guard + sticky, ties to even, gradual
 // underflow) then gives the bits, and __builtin_bit_cast the value. Everything is constexpr, with
-// fixed-size arrays: no heap, no exceptions, no recursion, no long double.
+// fixed-size arrays: no heap, no exceptions, no recursion, no extended-precision type.
 //
 // Limits:
 //  - Only the first 800 significant decimal digits are kept; when more are given, a nonzero digit is
@@ -33,7 +33,8 @@
 //  - Cost (measured with tools/literal_check/gen.py --cost): 1e-300 takes ~12k Clang constexpr steps
 //    and ~160k GCC ops, a 40-digit literal ~4k / ~41k; the worst case (more than 800 digits, value
 //    near the subnormal range) ~89k / ~975k, i.e. 9% of Clang's default -fconstexpr-steps=1048576
-//    and 3% of GCC's default -fconstexpr-ops-limit=2^25.
+//    and 3% of GCC's default -fconstexpr-ops-limit=2^25. Every character costs ~13 Clang steps, so
+//    literals longer than ~70,000 characters exceed Clang's default (not a realistic literal).
 //  - T must be float or double with IEEE binary32 / binary64 formats (checked).
 #ifndef ROTKIT_DETAIL_PARSE_LITERAL_HPP
 #define ROTKIT_DETAIL_PARSE_LITERAL_HPP
