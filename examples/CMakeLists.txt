@@ -19,3 +19,9 @@ if(TARGET rotkit_demo)
   set_tests_properties(example.demo.bad_input PROPERTIES WILL_FAIL TRUE)
   set_tests_properties(example.demo example.demo.angle example.demo.radians example.demo.bad_input PROPERTIES LABELS example)
 endif()
+
+# The frames walk-through (sensor -> body -> world) must run too.
+if(TARGET rotkit_frames)
+  add_test(NAME example.frames COMMAND rotkit_frames)
+  set_tests_properties(example.frames PROPERTIES LABELS example)
+endif()

@@ -67,6 +67,9 @@ else()
   message(WARNING "tests/: no *.cpp yet, rotkit_tests not built")
 endif()
 
+# Zero-overhead evidence: framed and plain code compile to the same instructions.
+add_subdirectory(codegen)
+
 # Packaging: rotkit must be usable by a consumer both ways.
 set(_consumer_args
   --build-generator "${CMAKE_GENERATOR}"

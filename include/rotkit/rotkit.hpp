@@ -15,5 +15,6 @@
 #include "rotation2.hpp"
 #include "rotation3.hpp"
 #include "axis_rotation.hpp"
+#include "frames.hpp"
 
 #endif  // ROTKIT_ROTKIT_HPP

@@ -1,0 +1,62 @@
+# Code-generation checks (cmake/codegen_check.cmake): frame-typed rotations and
+# vectors (rotkit/frames.hpp) must compile to the same instructions as the
+# plain rotkit types. frames_codegen.cpp holds pairs of extern "C" functions,
+# rotkit_codegen_plain_<case> and rotkit_codegen_framed_<case>; each test
+# compiles it to assembly with the project's compiler, standard, warnings and
+# firmware flags and compares every pair.
+#
+#   codegen.frames.O2               -O2: identical instruction sequences
+#                                   (labels renamed, constants by value)
+#   codegen.frames.O1/.O3/.Os       the same multiset of instructions (GCC's
+#                                   scheduler may order them differently there)
+#   codegen.negative_control        pairs that differ must be reported as such
+#
+# Registered from tests/CMakeLists.txt with add_subdirectory(codegen).
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang)$")
+  message(WARNING "tests/codegen: GCC or Clang needed, ${CMAKE_CXX_COMPILER_ID} found; skipped")
+  return()
+endif()
+
+# The user-facing flags without the build type's optimisation level (each test
+# sets its own), so that the comparison is the same in every configuration.
+separate_arguments(_codegen_base_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
+set(_codegen_flags
+  ${_codegen_base_flags}
+  ${CMAKE_CXX${CMAKE_CXX_STANDARD}_STANDARD_COMPILE_OPTION}
+  ${ROTKIT_WARNING_FLAGS}
+  ${ROTKIT_FIRMWARE_COMPILE_FLAGS}
+  -DNDEBUG
+  "-I${PROJECT_SOURCE_DIR}/include")
+if(ROTKIT_NO_FP_CONTRACT)
+  list(APPEND _codegen_flags -ffp-contract=off)
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(_codegen_family gcc)
+else()
+  set(_codegen_family clang)
+endif()
+
+set(_codegen_flags_file "${CMAKE_CURRENT_BINARY_DIR}/codegen_flags.cmake")
+file(CONFIGURE OUTPUT "${_codegen_flags_file}" CONTENT [==[
+set(ROTKIT_CXX [=[@CMAKE_CXX_COMPILER@]=])
+set(ROTKIT_CXX_FAMILY @_codegen_family@)
+set(ROTKIT_CXX_FLAGS [=[@_codegen_flags@]=])
+]==] @ONLY)
+
+set(_codegen_script "${PROJECT_SOURCE_DIR}/cmake/codegen_check.cmake")
+function(rotkit_codegen_check name source opt compare expect)
+  add_test(NAME ${name}
+    COMMAND "${CMAKE_COMMAND}" "-DFLAGS_FILE=${_codegen_flags_file}"
+            "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/${source}"
+            "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.s"
+            "-DOPT=${opt}" "-DCOMPARE=${compare}" "-DEXPECT=${expect}"
+            -P "${_codegen_script}")
+  set_tests_properties(${name} PROPERTIES LABELS codegen)
+endfunction()
+
+rotkit_codegen_check(codegen.frames.O2 frames_codegen.cpp -O2 exact same)
+foreach(opt O1 O3 Os)
+  rotkit_codegen_check(codegen.frames.${opt} frames_codegen.cpp -${opt} mnemonics same)
+endforeach()
+rotkit_codegen_check(codegen.negative_control codegen_negative_control.cpp -O2 exact different)
