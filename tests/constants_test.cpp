@@ -3,9 +3,13 @@
 //
 // A pair {hi, lo} must be hi = RN(c) and lo = RN(c - hi) in its type (both rounded once from the
 // exact c); a single constant must be RN(c); two_over_pi_bits[j] must be bits 32j+1 .. 32j+32
-// of 2/pi after the binary point.
+// of 2/pi after the binary point. The Cody-Waite pieces of pi/2 must be: each but the last pi/2
+// minus the pieces before it, truncated to 33 (double) or 12 (float) significant bits, the last
+// RN of what is left; and cody_waite_limit a power of two small enough that k * piece is exact
+// for every integer |k| < limit (piece bits + log2(limit) <= the type's digits).
 #include <rotkit/detail/constants.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -30,7 +34,7 @@ std::string hex(double v) {
 
 // The exact constants, by name.
 enum class c_id { pi_2, pi, pi_4, two_pi, pi_180, pi_200, deg_per_rad, grad_per_rad, turn_per_rad,
-                  sqrt1_2, sqrt3_2, atan_half, atan_3_2 };
+                  sqrt1_2, sqrt3_2, atan_half, atan_3_2, two_over_pi };
 
 void exact(mpfr_ptr v, c_id id) {
   switch (id) {
@@ -86,7 +90,18 @@ void exact(mpfr_ptr v, c_id id) {
       mpfr_set_d(v, 1.5, MPFR_RNDN);
       mpfr_atan(v, v, MPFR_RNDN);
       break;
+    case c_id::two_over_pi:
+      mpfr_const_pi(v, MPFR_RNDN);
+      mpfr_ui_div(v, 2, v, MPFR_RNDN);
+      break;
   }
+}
+
+// |v| < 2^e.
+bool abs_below_pow2(mpfr_srcptr v, long e) {
+  mp b(64);
+  mpfr_set_ui_2exp(b, 1, e, MPFR_RNDN);
+  return mpfr_zero_p(v) || mpfr_cmpabs(v, b) < 0;
 }
 
 template <class T>
@@ -130,6 +145,50 @@ void check_all() {
   check_single<T>("sqrt3_2", k::sqrt3_2, c_id::sqrt3_2);
   check_pair<T>("atan_half", k::atan_half, c_id::atan_half);
   check_pair<T>("atan_3_2", k::atan_3_2, c_id::atan_3_2);
+  check_single<T>("two_over_pi", k::two_over_pi, c_id::two_over_pi);
+}
+
+template <class T>
+void check_cody_waite() {
+  using k = constants<T>;
+  constexpr const char* tn = std::is_same_v<T, float> ? "float" : "double";
+  constexpr long digits = rotkit_test::target_format<T>::digits;
+  constexpr mpfr_prec_t piece_bits = std::is_same_v<T, float> ? 12 : 33;
+  constexpr std::size_t n = sizeof(k::cody_waite_pi_2) / sizeof(k::cody_waite_pi_2[0]);
+  // The limit: a power of two 2^L with piece_bits + L <= digits.
+  mp lim(64);
+  rotkit_test::set_exact(lim.get(), k::cody_waite_limit);
+  INFO(tn << " cody_waite_limit = " << hex(static_cast<double>(k::cody_waite_limit)));
+  REQUIRE(mpfr_min_prec(lim) == 1);  // a power of two
+  const long log2_limit = static_cast<long>(mpfr_get_exp(lim)) - 1;
+  CHECK(piece_bits + log2_limit <= digits);
+  // The pieces.
+  mp rest(prec);
+  exact(rest, c_id::pi_2);
+  mp piece(prec);
+  for (std::size_t i = 0; i < n; ++i) {
+    T want = T(0);
+    if (i + 1 < n) {
+      mpfr_set_prec(piece, piece_bits);
+      mpfr_set(piece, rest, MPFR_RNDZ);  // truncated to piece_bits significant bits
+      want = static_cast<T>(mpfr_get_d(piece, MPFR_RNDN));  // exact
+    } else {
+      want = rotkit_test::round_to<T>(rest);
+    }
+    INFO(tn << " cody_waite_pi_2[" << i << "]: header " << hex(static_cast<double>(k::cody_waite_pi_2[i]))
+            << ", MPFR " << hex(static_cast<double>(want)));
+    CHECK(rotkit_test::same_bits(k::cody_waite_pi_2[i], want));
+    if (i + 1 < n) {
+      // k * piece exact for |k| < limit: the piece needs at most digits - log2(limit) bits.
+      mp pm(64);
+      rotkit_test::set_exact(pm.get(), k::cody_waite_pi_2[i]);
+      CHECK(static_cast<long>(mpfr_min_prec(pm)) + log2_limit <= digits);
+    }
+    mpfr_sub_d(rest, rest, static_cast<double>(want), MPFR_RNDN);  // exact
+  }
+  // What the pieces leave out of pi/2 (the reduction's error per unit of k).
+  INFO(tn << " pi/2 - sum of pieces = " << mpfr_get_d(rest, MPFR_RNDN));
+  CHECK(abs_below_pow2(rest, std::is_same_v<T, float> ? -75 : -150));
 }
 
 }  // namespace
@@ -137,6 +196,11 @@ void check_all() {
 TEST_CASE("constants: double pairs and values equal MPFR", "[constants][mpfr]") { check_all<double>(); }
 
 TEST_CASE("constants: float pairs and values equal MPFR", "[constants][mpfr]") { check_all<float>(); }
+
+TEST_CASE("constants: Cody-Waite pieces of pi/2 and their limit", "[constants][mpfr]") {
+  check_cody_waite<double>();
+  check_cody_waite<float>();
+}
 
 TEST_CASE("constants: 40 limbs of 2/pi equal MPFR", "[constants][mpfr]") {
   constexpr std::size_t limbs = sizeof(rotkit::detail::two_over_pi_bits) / sizeof(rotkit::detail::two_over_pi_bits[0]);

@@ -6,7 +6,8 @@
 //   math::atan2:                                                     max error < 2 ULP
 //   math::sqrt:                                                      correctly rounded (== RN)
 // for T = float and double, on fixed-seed random samples in each range below (half uniform, half
-// log-uniform in magnitude) plus special values (signed zeros, infinities, NaN, C Annex F).
+// log-uniform in magnitude; a subnormal range; for radian sin/cos also inputs next to multiples of
+// pi/2) plus special values (signed zeros, infinities, NaN, C Annex F).
 // The full-size measurement is tools/accuracy (docs/accuracy.md); this is its fast subset.
 #include <rotkit/trig.hpp>
 
@@ -63,9 +64,12 @@ T bits_to(std::uint64_t b) noexcept {
   return r;
 }
 
-enum class range { eighth_turn, half_turn, e5, e22, all_finite, tiny };
+enum class range { eighth_turn, half_turn, e5, e22, all_finite, tiny, near_half_pi };
 constexpr range all_ranges[] = {range::eighth_turn, range::half_turn, range::e5,
                                 range::e22,         range::all_finite, range::tiny};
+// Radian sin/cos also get inputs next to multiples of pi/2, where the reduction is hardest.
+constexpr range trig_ranges[] = {range::eighth_turn, range::half_turn, range::e5,   range::e22,
+                                 range::all_finite,  range::tiny,      range::near_half_pi};
 
 const char* range_name(range r) {
   switch (r) {
@@ -74,7 +78,8 @@ const char* range_name(range r) {
     case range::e5: return "|x| <= 1e5";
     case range::e22: return "|x| <= 1e22";
     case range::all_finite: return "all finite (random bits)";
-    default: return "tiny: subnormal to 2^-1000 (double) / 2^-120 (float)";
+    case range::tiny: return "tiny: subnormal to 2^-1000 (double) / 2^-120 (float)";
+    default: return "within 3 ULP of k pi/2, k <= 2^30 (double) / 2^14 (float)";
   }
 }
 
@@ -88,6 +93,14 @@ T draw(rng& g, range r, double period) {
       const T x = bits_to<T>(g.next());
       if (std::isfinite(x)) return x;
     }
+  }
+  if (r == range::near_half_pi) {
+    const double k = std::floor(std::exp2((std::is_same_v<T, float> ? 14.0 : 30.0) * g.unit()));
+    T x = static_cast<T>(k * 0x1.921fb54442d18p+0 + k * 0x1.1a62633145c07p-54);  // ~ k pi/2
+    const int steps = static_cast<int>(g.next() % 7) - 3;
+    for (int j = 0; j < steps; ++j) x = std::nextafter(x, std::numeric_limits<T>::infinity());
+    for (int j = 0; j > steps; --j) x = std::nextafter(x, T(0));
+    return (g.next() & 1u) != 0 ? -x : x;
   }
   double lo = std::is_same_v<T, float> ? -20.0 : -40.0;
   double hi = 0;
@@ -161,7 +174,7 @@ const char* type_name() {
 template <class T>
 void check_radian_trig() {
   mp s, c;
-  for (range r : all_ranges) {
+  for (range r : trig_ranges) {
     rng g(stream_id(1, r, std::is_same_v<T, float>));
     worst ws, wc, wsc;
     int mismatches = 0;

@@ -6,7 +6,7 @@
 //       -Wshadow -Wdouble-promotion -Wold-style-cast -Werror -Iinclude -Itests -pthread
 //       tools/accuracy/accuracy.cpp -o build/accuracy/accuracy -lmpfr -lgmp       (one line)
 //   build/accuracy/accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE]
-//                  [--exhaustive-float] [--exhaustive-strict]
+//                  [--exhaustive-float] [--exhaustive-strict] [--exhaustive-slice K]
 //   or simply: tools/accuracy/run.sh [same options]
 //
 // Options:
@@ -14,7 +14,7 @@
 //   --threads N          worker threads (default 2). Results do not depend on timing; the mean
 //                        ULP's last digits may depend on N (sums are split per thread).
 //   --seed S             base seed of the counter-based generator (default 20240601)
-//   --histogram FILE     CSV of the double math::sin errors (all ranges), bins of 0.01 ULP,
+//   --histogram FILE     CSV of the double math::sin errors (all its rows), bins of 0.01 ULP,
 //                        rotkit and glibc counts side by side
 //   --exhaustive-float   add rows for math::sin and math::cos over all 2^32 float bit patterns
 //   --exhaustive-strict  with --exhaustive-float: MPFR for every input (hours, see below)
@@ -23,24 +23,29 @@
 //
 // Method. Every reference value is MPFR's, computed with tests/mpfr_oracle.hpp at 200 bits;
 // error = |computed - exact| / ulp(exact), ulp being that of the target type in the exact
-// value's binade (subnormal spacing below the normal range), computed exactly in MPFR.
-// "% CR" counts results equal to RN(exact) (MPFR value rounded once to the target type).
+// value's binade (subnormal spacing below the normal range). Each exact value is summarised once
+// in MPFR as RN(exact) and (exact - RN(exact)) / ulp (rotkit_test::reference), and each error is
+// finished in double arithmetic, exactly for results within a factor 2 of the exact value.
+// "% CR" counts results equal to RN(exact) (the MPFR value rounded once to the target type).
 // Each random row takes its N samples half uniform in the range and half log-uniform in
 // magnitude (from 2^-40, double, or 2^-20, float, up to the bound), random sign; "all finite"
 // rows draw random bit patterns and keep the finite ones; "tiny" rows are log-uniform over the
-// subnormals and just above them (|x| from 2^-1074 to 2^-1000, float 2^-149 to 2^-120). Two-argument functions draw both
-// arguments that way, independently. The glibc columns evaluate std::sin, std::cos, ::sincos,
-// std::atan, std::atan2, std::sqrt, std::hypot (float overloads: sinf, ...) on the same samples;
-// for degrees/turns/gradians, glibc has no such function, so the column shows what plain code
-// does without rotkit: std::sin(x * k), k = RN(2 pi / period) in the same type.
+// subnormals and just above them (|x| from 2^-1074 to 2^-1000, float 2^-149 to 2^-120).
+// math::sin/cos/sincos also get a row "x ≈ kπ/2": within 3 ULPs of k·π/2, k log-uniform up to
+// 2^30 (float 2^14), where the remainder of the argument reduction is small. Two-argument
+// functions draw both arguments that way, independently. The glibc columns evaluate std::sin,
+// std::cos, ::sincos, std::atan, std::atan2, std::sqrt, std::hypot (float overloads: sinf, ...)
+// on the same samples; for degrees/turns/gradians glibc has no such function, so the column shows
+// what plain code does without rotkit: std::sin(x * k), k = RN(2 pi / period) in the same type.
 //
 // Exhaustive float mode. 2^32 inputs through MPFR would take about 4 core-hours, so by default
 // the reference is glibc's double-precision sincos() (error below 1 double ULP = 2^-29 float
-// ULP) and MPFR at 200 bits recomputes every input whose decision that could affect: estimated
-// error within 1e-6 ULP of 0.5 (correct rounding) or of the running maximum (when above 1/4),
-// or a reference within 8 double ULPs of a power of two other than 1 (the binade of the ULP).
-// Max ULP (when >= 1/4) and % CR are therefore MPFR's; the mean is within 1e-8 ULP of MPFR's. One input in 4096 is also checked against MPFR
-// to confirm the double reference's error bound (reported on stderr; a violation aborts the row).
+// ULP) and MPFR at 200 bits recomputes every input where that could change a decision: an
+// estimated error within 1e-6 ULP of 0.5 (correct rounding) or of the running maximum (when above
+// 1/4), or a reference within 8 double ULPs of a power of two other than 1 (the binade of the
+// ULP). Max ULP (when >= 1/4) and % CR are therefore MPFR's; the mean is within 1e-8 ULP of
+// MPFR's. One input in 4096 is also checked against MPFR to confirm the double reference's error
+// bound (reported on stderr; a violation stops the program with exit status 2).
 // --exhaustive-strict sends every input to MPFR instead.
 #include <rotkit/trig.hpp>
 
@@ -125,7 +130,7 @@ std::uint64_t to_bits(T x) noexcept {
 // ---------------------------------------------------------------------------------------------
 // Ranges.
 
-enum class range_id { eighth, half, e5, e22, all_finite, tiny };
+enum class range_id { eighth, half, e5, e22, all_finite, tiny, near_half_pi };
 constexpr range_id all_ranges[] = {range_id::eighth, range_id::half, range_id::e5, range_id::e22,
                                    range_id::all_finite, range_id::tiny};
 
@@ -149,6 +154,19 @@ T draw(sample_rng& g, range_id r, double period) {
       const T x = from_bits<T>(g.next());
       if (std::isfinite(x)) return x;
     }
+  }
+  if (r == range_id::near_half_pi) {
+    // Within 3 ULPs of k * pi/2 for k log-uniform in [1, 2^30] (float 2^14): small remainders, where
+    // the reduction's absolute error matters most.
+    constexpr double kmax = std::is_same_v<T, float> ? 14.0 : 30.0;
+    const double k = std::floor(std::exp2(kmax * g.unit()));
+    constexpr double pi_2_hi = 0x1.921fb54442d18p+0;
+    constexpr double pi_2_lo = 0x1.1a62633145c07p-54;
+    T x = static_cast<T>(k * pi_2_hi + k * pi_2_lo);  // within about 1 ULP of k * pi/2
+    const int steps = static_cast<int>(g.next() % 7) - 3;
+    for (int j = 0; j < steps; ++j) x = std::nextafter(x, std::numeric_limits<T>::infinity());
+    for (int j = 0; j > steps; --j) x = std::nextafter(x, T(0));
+    return (g.next() & 1u) != 0 ? -x : x;
   }
   if (r == range_id::tiny) {
     const double lo = std::is_same_v<T, float> ? -149.0 : -1074.0;
@@ -460,6 +478,8 @@ enum class label_kind { radians, degrees, turns, gradians, plain, pair, nonneg }
 
 std::string range_label(range_id r, label_kind k, bool is_float) {
   std::string b;
+  if (r == range_id::near_half_pi)
+    return is_float ? "x ≈ kπ/2, k ≤ 2^14 (±3 ULP)" : "x ≈ kπ/2, k ≤ 2^30 (±3 ULP)";
   if (r == range_id::tiny) {
     const std::string t = is_float ? "2^-149 … 2^-120" : "2^-1074 … 2^-1000";
     if (k == label_kind::pair) return "tiny: \\|x\\|, \\|y\\| in " + t;
@@ -559,6 +579,13 @@ void run_random_rows(const options& o, std::chrono::steady_clock::time_point t0)
       add_rows(res, {"math::hypot"}, 23, tn, r, label_kind::pair, true, false);
     }
     std::fprintf(stderr, "[%7.1f s] %s, range %d done\n", elapsed_s(t0), tn, range_index(r));
+  }
+  {
+    const range_id r = range_id::near_half_pi;
+    const job_params p{o.seed, tstream + 90 + static_cast<std::uint64_t>(range_index(r)), r};
+    const bool hist = !o.histogram_file.empty();
+    auto res = timed(0, [&] { return run_parallel<radian_trig_body<T>>(o.samples, o.threads, 3, p, hist); });
+    add_rows(res, {"math::sin", "math::cos", "math::sincos"}, 0, tn, r, label_kind::radians, false, true);
   }
 }
 
