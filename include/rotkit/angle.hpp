@@ -106,21 +106,13 @@ struct unit_traits<turn> {
 template <class T>
 constexpr T mul_ratio(T a, std::uint32_t num, std::uint32_t den) noexcept {
   if (num == den || !is_finite(a) || a == T(0)) return a;
-  constexpr int D = float_format<T>::digits;
-  int e = 0;
-  if (abs(a) < pow2<T>(float_format<T>::min_exponent + 2 * D)) {
-    a = scale2(a, 3 * D + 10);
-    e = -(3 * D + 10);
-  } else if (abs(a) > pow2<T>(float_format<T>::max_exponent - 2 * D)) {
-    a = scale2(a, -2 * D);
-    e = 2 * D;
-  }
-  const dword<T> p = two_prod(a, static_cast<T>(num));  // exact
+  const scaled<T> s = scale_for_products(a);
+  const dword<T> p = two_prod(s.value, static_cast<T>(num));  // exact
   const T d = static_cast<T>(den);
   const T q = p.hi / d;
   const dword<T> qd = two_prod(q, d);  // exact
   const T corr = ((p.hi - qd.hi) - qd.lo + p.lo) / d;
-  return scale_rounded(fast_two_sum(q, corr), e);
+  return scale_rounded(fast_two_sum(q, corr), s.e);
 }
 
 // The value of an angle of unit From expressed in unit To, same T, rounded once.

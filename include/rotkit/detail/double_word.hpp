@@ -88,19 +88,27 @@ constexpr T scale_rounded(dword<T> v, int e) noexcept {
 
 // RN(a * (c.hi + c.lo)) for every finite a, without overflow in Dekker's split and without
 // losing the error term in the subnormal range: |a| is first scaled by a power of two.
+// a * 2^-e with e chosen so that Dekker's split and product of the result by a factor of
+// magnitude below 2^(digits) neither overflow nor lose their error terms to underflow; e = 0 for
+// the usual magnitudes. Finite nonzero a.
+template <class T>
+struct scaled {
+  T value;
+  int e;  // a = value * 2^e
+};
+template <class T>
+constexpr scaled<T> scale_for_products(T a) noexcept {
+  constexpr int D = float_format<T>::digits;
+  if (abs(a) < pow2<T>(float_format<T>::min_exponent + 2 * D)) return {scale2(a, 3 * D + 10), -(3 * D + 10)};
+  if (abs(a) > pow2<T>(float_format<T>::max_exponent - 2 * D)) return {scale2(a, -2 * D), 2 * D};
+  return {a, 0};
+}
+
 template <class T>
 constexpr T mul_rounded(T a, dword<T> c) noexcept {
   if (!is_finite(a) || a == T(0)) return is_nan(a) ? a : a * c.hi;
-  constexpr int D = float_format<T>::digits;
-  int e = 0;
-  if (abs(a) < pow2<T>(float_format<T>::min_exponent + 2 * D)) {
-    a = scale2(a, 3 * D + 10);
-    e = -(3 * D + 10);
-  } else if (abs(a) > pow2<T>(float_format<T>::max_exponent - 2 * D)) {
-    a = scale2(a, -2 * D);
-    e = 2 * D;
-  }
-  return scale_rounded(mul(a, c), e);
+  const scaled<T> s = scale_for_products(a);
+  return scale_rounded(mul(s.value, c), s.e);
 }
 
 }  // namespace rotkit::detail
