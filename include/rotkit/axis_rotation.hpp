@@ -90,6 +90,7 @@ class axis_rotation {
   }
 
  private:
+  friend struct detail::rotation_access;
   constexpr explicit axis_rotation(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
   constexpr axis_rotation(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
 

@@ -21,6 +21,9 @@
 #include "vec.hpp"
 
 namespace rotkit {
+namespace detail {
+struct rotation_access;  // rotkit's own constructions from known-good (cos, sin): rotation3.hpp
+}  // namespace detail
 
 /// rotation2<T>: a rotation of the plane. Invariant: (c, s) come from sincos of an angle, or
 /// from products of such pairs, so c^2 + s^2 = 1 to rounding.
@@ -79,6 +82,7 @@ class rotation2 {
   friend constexpr bool operator!=(const rotation2& a, const rotation2& b) noexcept { return !(a == b); }
 
  private:
+  friend struct detail::rotation_access;
   constexpr explicit rotation2(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
   constexpr rotation2(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
 

@@ -128,6 +128,12 @@ struct rotation_access {
   static constexpr rotation3<T> unchecked(const mat3<T>& m) noexcept {
     return rotation3<T>{m};
   }
+  // rotation2<T> or axis_rotation<A, T> from a (cos, sin) pair that rotkit computed itself
+  // (e.g. correctly rounded table entries): no arithmetic, no check.
+  template <class Rot, class T>
+  static constexpr Rot from_cos_sin(T c, T s) noexcept {
+    return Rot{c, s};
+  }
 };
 }  // namespace detail
 

@@ -16,5 +16,7 @@
 #include "rotation3.hpp"
 #include "axis_rotation.hpp"
 #include "frames.hpp"
+#include "fixed.hpp"
+#include "lut.hpp"
 
 #endif  // ROTKIT_ROTKIT_HPP
