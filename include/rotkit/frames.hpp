@@ -230,7 +230,7 @@ class framed {
       noexcept(std::declval<const R&>() * std::declval<const V&>())) {
     using result = decltype(std::declval<const R&>() * std::declval<const V&>());
     if constexpr (std::is_void_v<result>) {
-      lhs.r_ * rhs.coords();  // R refuses V with its own message (e.g. rotation2 * vec3)
+      static_cast<void>(lhs.r_ * rhs.coords());  // R refuses V with its own message (e.g. rotation2 * vec3)
     } else {
       return vec_in<A, result>(detail::in_place_from, [&] { return lhs.r_ * rhs.coords(); });
     }

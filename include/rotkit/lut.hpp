@@ -250,7 +250,7 @@ constexpr typename grid<V>::rep rounded_sin(std::int64_t m, std::int64_t d) noex
 
 constexpr bool valid_range(lut::turn_range rg, std::size_t n) noexcept {
   constexpr std::int64_t lim = std::int64_t{1} << 48;
-  if (!(rg.den > 0 && rg.first < rg.last && rg.den < lim && static_cast<std::int64_t>(n) < lim / rg.den)) return false;
+  if (rg.den <= 0 || rg.first >= rg.last || rg.den >= lim || static_cast<std::int64_t>(n) >= lim / rg.den) return false;
   const std::int64_t b = rg.den * (std::int64_t{1} << 20);
   return rg.first > -b && rg.first < b && rg.last > -b && rg.last < b;
 }

@@ -99,7 +99,8 @@ constexpr T copysign(T magnitude, T sign) noexcept {
 // A quiet NaN made from bits, so that producing it raises no floating-point exception.
 template <class T>
 constexpr T quiet_nan() noexcept {
-  return from_bits<T>(static_cast<bits_t<T>>(exponent_mask<T> | (bits_t<T>{1} << (fraction_bits<T> - 1))));
+  constexpr bits_t<T> quiet_bit = (bits_t<T>{1} << fraction_bits<T>) >> 1;  // top fraction bit
+  return from_bits<T>(static_cast<bits_t<T>>(exponent_mask<T> | quiet_bit));
 }
 
 // +Infinity made from bits (no division by zero, no exception).

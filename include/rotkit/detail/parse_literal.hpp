@@ -474,7 +474,7 @@ struct parse {
                 "rotkit: literal_value<T, ...>: T must be float or double (IEEE binary32/binary64)");
   static constexpr char chars[sizeof...(Cs) + 1] = {Cs..., '\0'};
   static constexpr result r =
-      is_supported<T> ? convert(format_of<T>(), chars, static_cast<int>(sizeof...(Cs))) : result{};
+      is_supported<T> ? convert(format_of<T>(), static_cast<const char*>(chars), static_cast<int>(sizeof...(Cs))) : result{};
   static_assert(r.st != status::overflow,
                 "rotkit: angle literal is out of range for the type: too large (it would overflow)");
   static_assert(r.st != status::underflow,

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "constants.hpp"
 #include "double_word.hpp"
@@ -128,7 +129,7 @@ constexpr quadrant_reduced<T> payne_hanek(T x) noexcept {
 template <class T>
 constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
   using c = constants<T>;
-  constexpr std::size_t n = sizeof(c::cody_waite_pi_2) / sizeof(c::cody_waite_pi_2[0]);
+  constexpr std::size_t n = std::extent_v<decltype(c::cody_waite_pi_2)>;
   constexpr T shifter = T(1.5) * pow2<T>(float_format<T>::digits - 1);
   const T k = (x * c::two_over_pi + shifter) - shifter;  // round to nearest integer
   T hi = x - k * c::cody_waite_pi_2[0];                  // exact (Sterbenz)
@@ -176,7 +177,8 @@ constexpr T mod_period(T x, std::uint32_t period) noexcept {
     const std::uint64_t v = ((d.m % period) * pow_mod(2, d.e, period)) % period;
     r = static_cast<T>(v);
   } else {  // ax >= P so P * 2^-e <= m < 2^53: reduce m modulo P * 2^-e
-    const std::uint64_t big = std::uint64_t{period} << (-d.e);
+    // ax >= period >= 1 is normal and m < 2^53, so 1 <= -d.e <= 52: the shift is in range.
+    const std::uint64_t big = std::uint64_t{period} << (-d.e);  // NOLINT(clang-analyzer-core.BitwiseShift)
     r = scale2(static_cast<T>(d.m % big), d.e);
   }
   return sign_bit(x) ? -r : r;

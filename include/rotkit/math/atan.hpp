@@ -10,6 +10,7 @@
 #define ROTKIT_MATH_ATAN_HPP
 
 #include <cstddef>
+#include <type_traits>
 
 #include "../detail/constants.hpp"
 #include "../detail/double_word.hpp"
@@ -74,8 +75,9 @@ constexpr dword<T> atan_positive(T t, T dt) noexcept {
     du = dt / (t * t);
   }
   const T z = u * u;
-  T p = k::c[sizeof(k::c) / sizeof(k::c[0]) - 1];
-  for (std::size_t i = sizeof(k::c) / sizeof(k::c[0]) - 1; i-- > 0;) p = k::c[i] + z * p;
+  constexpr std::size_t n = std::extent_v<decltype(k::c)>;
+  T p = k::c[n - 1];
+  for (std::size_t i = n - 1; i-- > 0;) p = k::c[i] + z * p;
   // atan(u) = u - u^3 * (c0 - c1 u^2 + ...) written as u - u*z*Q(z) with alternating signs
   // already in the coefficients.
   const T tail = u * z * p;

@@ -25,9 +25,9 @@ template <class T>
 inline bool hardware_sqrt(T x, T& out) noexcept {
 #if defined(__GNUC__) && (defined(__x86_64__) || (defined(__i386__) && defined(__SSE2__)))
   if constexpr (std::is_same_v<T, double>) {
-    __asm__("sqrtsd %1, %0" : "=x"(out) : "x"(x));
+    __asm__("sqrtsd %1, %0" : "=x"(out) : "x"(x));  // NOLINT(hicpp-no-assembler): see above
   } else {
-    __asm__("sqrtss %1, %0" : "=x"(out) : "x"(x));
+    __asm__("sqrtss %1, %0" : "=x"(out) : "x"(x));  // NOLINT(hicpp-no-assembler): see above
   }
   return true;
 #elif defined(__GNUC__) && defined(__ARM_FP) && !defined(__aarch64__)
@@ -57,28 +57,13 @@ inline bool hardware_sqrt(T x, T& out) noexcept {
 #endif
 }
 
-}  // namespace detail
-
-namespace math {
-
-/// Correctly rounded sqrt(x). sqrt(-0) = -0, sqrt(+Inf) = +Inf, x < 0 or NaN gives NaN.
-/// Example: `static_assert(rotkit::math::sqrt(2.0) * rotkit::math::sqrt(2.0) == 2.0000000000000004);`
-
+// The integer square root for a finite x > 0, correctly rounded: what constant evaluation uses,
+// and what run time uses on targets without a square-root instruction (also tested at run time
+// against the instruction, tests/sqrt_paths_test.cpp).
 template <class T>
-constexpr T sqrt(T x) noexcept {
-  static_assert(detail::is_supported_float_v<T>, "rotkit: math::sqrt takes float or double");
-  using fmt = detail::float_format<T>;
-  if (detail::is_nan(x)) return x;
-  if (x == T(0)) return x;  // keeps the sign of zero
-  if (x < T(0)) return detail::quiet_nan<T>();
-  if (detail::is_inf(x)) return x;
-  if (!__builtin_is_constant_evaluated()) {
-    T hw = T(0);
-    if (detail::hardware_sqrt(x, hw)) return hw;
-  }
-
-  constexpr int P = fmt::digits;
-  const detail::decomposed<T> d = detail::decompose(x);  // x = m * 2^e, 2^(P-1) <= m < 2^P
+constexpr T sqrt_integer(T x) noexcept {
+  constexpr int P = float_format<T>::digits;
+  const decomposed<T> d = decompose(x);  // x = m * 2^e, 2^(P-1) <= m < 2^P
   // R = m * 2^t with R in [2^(2P), 2^(2P+2)) and e - t even, so sqrt(R) has P + 1 bits.
   const int t = ((d.e - (P + 1)) % 2 == 0) ? P + 1 : P + 2;
   // Digit-by-digit square root of R = m * 2^t. R's bits come from m (pairs aligned at t, even
@@ -109,7 +94,27 @@ constexpr T sqrt(T x) noexcept {
   const bool round_bit = (root & 1u) != 0;
   const bool sticky = rem != 0;
   if (round_bit && (sticky || (sig & 1u) != 0)) ++sig;  // sig may become 2^P: still exact in T
-  return detail::scale2(static_cast<T>(sig), (d.e - t) / 2 + 1);
+  return scale2(static_cast<T>(sig), (d.e - t) / 2 + 1);
+}
+
+}  // namespace detail
+
+namespace math {
+
+/// Correctly rounded sqrt(x). sqrt(-0) = -0, sqrt(+Inf) = +Inf, x < 0 or NaN gives NaN.
+/// Example: `static_assert(rotkit::math::sqrt(2.0) * rotkit::math::sqrt(2.0) == 2.0000000000000004);`
+template <class T>
+constexpr T sqrt(T x) noexcept {
+  static_assert(detail::is_supported_float_v<T>, "rotkit: math::sqrt takes float or double");
+  if (detail::is_nan(x)) return x;
+  if (x == T(0)) return x;  // keeps the sign of zero
+  if (x < T(0)) return detail::quiet_nan<T>();
+  if (detail::is_inf(x)) return x;
+  if (!__builtin_is_constant_evaluated()) {
+    T hw = T(0);
+    if (detail::hardware_sqrt(x, hw)) return hw;
+  }
+  return detail::sqrt_integer(x);
 }
 
 /// sqrt(x^2 + y^2) without undue overflow or underflow, below 1 ULP.
