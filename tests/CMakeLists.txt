@@ -30,10 +30,13 @@ if(NOT ROTKIT_MPFR_INCLUDE_DIR OR NOT ROTKIT_MPFR_LIBRARY OR NOT ROTKIT_GMP_LIBR
     "or configure with -DROTKIT_BUILD_TESTS=OFF.")
 endif()
 
+# Eigen 3.4 (Debian's libeigen3-dev) is an independent oracle for the representations.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
 if(ROTKIT_TEST_SOURCES)
   add_executable(rotkit_tests ${ROTKIT_TEST_SOURCES})
   target_link_libraries(rotkit_tests PRIVATE
-    rotkit::rotkit rotkit_warnings ${ROTKIT_CATCH2_TARGET}
+    rotkit::rotkit rotkit_warnings ${ROTKIT_CATCH2_TARGET} Eigen3::Eigen
     ${ROTKIT_MPFR_LIBRARY} ${ROTKIT_GMP_LIBRARY})
   target_include_directories(rotkit_tests SYSTEM PRIVATE "${ROTKIT_MPFR_INCLUDE_DIR}")
   target_compile_definitions(rotkit_tests PRIVATE ${ROTKIT_CATCH2_DEFINITIONS})

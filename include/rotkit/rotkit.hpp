@@ -16,6 +16,11 @@
 #include "rotation3.hpp"
 #include "axis_rotation.hpp"
 #include "frames.hpp"
+#include "quaternion.hpp"
+#include "axis_angle.hpp"
+#include "euler.hpp"
+#include "rotation_cast.hpp"
+#include "nearest_rotation.hpp"
 #include "fixed.hpp"
 #include "lut.hpp"
 

@@ -1,0 +1,457 @@
+// Throughput of rotkit's rotation representations against Eigen 3.4 (Matrix3d, Quaterniond,
+// AngleAxisd) and GLM (dmat3, dquat), on the same inputs, double precision:
+//
+//   apply:   one rotation applied to 10^6 vec3<double> (out[i] = R * in[i])
+//   compose: 10^6 pairs (out[i] = a[i] * b[i])
+//   convert: 10^6 matrices -> quaternions and 10^6 quaternions -> matrices
+//   (also, for information: axis-angle and Euler conversions, which evaluate trigonometry)
+//
+//   cmake --workflow --preset bench
+//   build/bench/benchmarks/rotkit_bench_representations --benchmark_repetitions=3
+//       (add --benchmark_report_aggregates_only=true for the medians only)
+//
+// Every benchmark processes the same 10^6 random rotations (a normalised 4D Gaussian, fixed seed)
+// and vectors, copied element by element into freshly allocated arrays of each library's types
+// before timing starts (rotkit's too, so that every library sees the same kind of memory); the
+// time per item is what docs/performance.md ("Representations") compares. The loops are bound by
+// memory as much as by arithmetic (24 to 216 MB per pass): on a shared machine, interleave the
+// repetitions (--benchmark_enable_random_interleaving=true) and compare medians. All code in this file,
+// Eigen's and GLM's included, is compiled with the same flags (rotkit's target adds
+// -ffp-contract=off; Release: -O3, no -march).
+#include <rotkit/rotkit.hpp>
+#include <rotkit/axis_angle.hpp>
+#include <rotkit/euler.hpp>
+#include <rotkit/quaternion.hpp>
+#include <rotkit/rotation_cast.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
+#pragma GCC diagnostic ignored "-Wpedantic"
+#endif
+#ifdef ROTKIT_HAVE_EIGEN
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#endif
+#ifdef ROTKIT_HAVE_GLM
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#endif
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace {
+
+using rotkit::mat3;
+using rotkit::quaternion;
+using rotkit::rotation3;
+using rotkit::rotation_cast;
+using rotkit::vec3;
+
+constexpr std::size_t count = 1000000;
+
+// The shared inputs: 10^6 rotations as quaternions, two sets (for products), and 10^6 vectors.
+struct inputs {
+  std::vector<quaternion<double>> q1, q2;
+  std::vector<vec3<double>> v;
+  inputs() {
+    std::mt19937_64 gen(20261214);
+    std::normal_distribution<double> n(0.0, 1.0);
+    const auto rot = [&] {
+      for (;;) {
+        const double w = n(gen), x = n(gen), y = n(gen), z = n(gen);
+        if (w * w + x * x + y * y + z * z > 1e-6) return quaternion<double>::from_unnormalized(w, x, y, z);
+      }
+    };
+    q1.reserve(count);
+    q2.reserve(count);
+    v.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      q1.push_back(rot());
+      q2.push_back(rot());
+      v.push_back(vec3<double>{n(gen), n(gen), n(gen)});
+    }
+  }
+};
+const inputs& data() {
+  static const inputs d;
+  return d;
+}
+
+// The one rotation of the apply benchmarks: 30 degrees about z for axis_rotation, and a general
+// rotation (yaw 30, pitch 20, roll 10 degrees) for the others.
+using namespace rotkit::literals;
+const auto rz = rotkit::rot_z(30_deg);
+const rotation3<double> R0 = rotation_cast<rotation3<double>>(rotkit::yaw_pitch_roll<double, rotkit::degree>{30_deg, 20_deg, 10_deg});
+const quaternion<double> Q0 = rotation_cast<quaternion<double>>(R0);
+
+// The output array of every benchmark, of every library: `count` elements starting 64 elements
+// into a larger allocation, so that its page offset differs from the input arrays' (large
+// allocations are page-aligned plus the same header). Without the shift, loads of in[i] and stores
+// to out[i] share their address bits below 4 KiB and some loops stall on 4K aliasing while others
+// do not, depending only on instruction order: that made the ranking of equivalent loops flip
+// between harnesses.
+template <class T>
+struct output {
+  std::vector<T> storage = std::vector<T>(count + 128);
+  T* data() { return storage.data() + 64; }
+  T& operator[](std::size_t i) { return data()[i]; }
+};
+
+template <class Out, class F>
+void run(benchmark::State& state, output<Out>& out, F body) {
+  for (auto _ : state) {
+    body();
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(count));
+}
+
+// ---------------------------------------------------------------------------------------------
+// rotkit
+// ---------------------------------------------------------------------------------------------
+void rotkit_axis_rotation_apply(benchmark::State& state) {
+  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
+  output<vec3<double>> out;
+  const auto r = rz;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = r * in[i];
+  });
+}
+void rotkit_rotation3_apply(benchmark::State& state) {
+  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
+  output<vec3<double>> out;
+  const rotation3<double> r = R0;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = r * in[i];
+  });
+}
+void rotkit_quaternion_apply(benchmark::State& state) {
+  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
+  output<vec3<double>> out;
+  const quaternion<double> q = Q0;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = q * in[i];
+  });
+}
+void rotkit_rotation3_compose(benchmark::State& state) {
+  std::vector<rotation3<double>> a(count), b(count);
+  output<rotation3<double>> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    a[i] = rotation_cast<rotation3<double>>(data().q1[i]);
+    b[i] = rotation_cast<rotation3<double>>(data().q2[i]);
+  }
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+  });
+}
+void rotkit_quaternion_compose(benchmark::State& state) {
+  const std::vector<quaternion<double>> a = data().q1, b = data().q2;
+  output<quaternion<double>> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+  });
+}
+void rotkit_matrix_to_quaternion(benchmark::State& state) {
+  std::vector<rotation3<double>> m(count);
+  for (std::size_t i = 0; i < count; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
+  output<quaternion<double>> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<quaternion<double>>(m[i]);
+  });
+}
+void rotkit_quaternion_to_matrix(benchmark::State& state) {
+  const std::vector<quaternion<double>> q = data().q1;
+  output<rotation3<double>> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotation3<double>>(q[i]);
+  });
+}
+void rotkit_axis_angle_to_matrix(benchmark::State& state) {
+  std::vector<rotkit::axis_angle<double>> a(count);
+  for (std::size_t i = 0; i < count; ++i) a[i] = rotation_cast<rotkit::axis_angle<double>>(data().q1[i]);
+  output<rotation3<double>> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotation3<double>>(a[i]);
+  });
+}
+void rotkit_quaternion_to_axis_angle(benchmark::State& state) {
+  const std::vector<quaternion<double>> q = data().q1;
+  output<rotkit::axis_angle<double>> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotkit::axis_angle<double>>(q[i]);
+  });
+}
+void rotkit_matrix_to_euler_zyx(benchmark::State& state) {
+  std::vector<rotation3<double>> m(count);
+  for (std::size_t i = 0; i < count; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
+  output<rotkit::yaw_pitch_roll<double>> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(m[i]);
+  });
+}
+void rotkit_euler_zyx_to_matrix(benchmark::State& state) {
+  std::vector<rotkit::yaw_pitch_roll<double>> e(count);
+  for (std::size_t i = 0; i < count; ++i) e[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(data().q1[i]);
+  output<rotation3<double>> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotation3<double>>(e[i]);
+  });
+}
+BENCHMARK(rotkit_axis_rotation_apply);
+BENCHMARK(rotkit_rotation3_apply);
+BENCHMARK(rotkit_quaternion_apply);
+BENCHMARK(rotkit_rotation3_compose);
+BENCHMARK(rotkit_quaternion_compose);
+BENCHMARK(rotkit_matrix_to_quaternion);
+BENCHMARK(rotkit_quaternion_to_matrix);
+BENCHMARK(rotkit_axis_angle_to_matrix);
+BENCHMARK(rotkit_quaternion_to_axis_angle);
+BENCHMARK(rotkit_matrix_to_euler_zyx);
+BENCHMARK(rotkit_euler_zyx_to_matrix);
+
+void rotkit_axis_angle_apply(benchmark::State& state) {  // the counterpart of eigen_angleaxisd_apply
+  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
+  output<vec3<double>> out;
+  const auto a = rotation_cast<rotkit::axis_angle<double>>(Q0);
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a * in[i];
+  });
+}
+BENCHMARK(rotkit_axis_angle_apply);
+
+// ---------------------------------------------------------------------------------------------
+// Eigen 3.4
+// ---------------------------------------------------------------------------------------------
+#ifdef ROTKIT_HAVE_EIGEN
+Eigen::Matrix3d to_eigen(const mat3<double>& m) {
+  Eigen::Matrix3d e;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) e(r, c) = m(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+  return e;
+}
+Eigen::Quaterniond to_eigen(const quaternion<double>& q) { return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()); }
+std::vector<Eigen::Vector3d> eigen_vectors() {
+  std::vector<Eigen::Vector3d> v(count);
+  for (std::size_t i = 0; i < count; ++i) v[i] = Eigen::Vector3d(data().v[i][0], data().v[i][1], data().v[i][2]);
+  return v;
+}
+
+void eigen_matrix3d_apply_rot_z(benchmark::State& state) {  // the same matrix as rotkit_axis_rotation_apply
+  const auto in = eigen_vectors();
+  output<Eigen::Vector3d> out;
+  const Eigen::Matrix3d m = to_eigen(rz.matrix());
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = m * in[i];
+  });
+}
+void eigen_matrix3d_apply(benchmark::State& state) {
+  const auto in = eigen_vectors();
+  output<Eigen::Vector3d> out;
+  const Eigen::Matrix3d m = to_eigen(R0.matrix());
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = m * in[i];
+  });
+}
+void eigen_quaterniond_apply(benchmark::State& state) {
+  const auto in = eigen_vectors();
+  output<Eigen::Vector3d> out;
+  const Eigen::Quaterniond q = to_eigen(Q0);
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = q * in[i];
+  });
+}
+void eigen_angleaxisd_apply(benchmark::State& state) {  // for information: converts to a matrix per call
+  const auto in = eigen_vectors();
+  output<Eigen::Vector3d> out;
+  const Eigen::AngleAxisd a(to_eigen(Q0));
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a * in[i];
+  });
+}
+void eigen_matrix3d_compose(benchmark::State& state) {
+  std::vector<Eigen::Matrix3d> a(count), b(count);
+  output<Eigen::Matrix3d> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    a[i] = to_eigen(data().q1[i]).toRotationMatrix();
+    b[i] = to_eigen(data().q2[i]).toRotationMatrix();
+  }
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i].noalias() = a[i] * b[i];
+  });
+}
+void eigen_quaterniond_compose(benchmark::State& state) {
+  std::vector<Eigen::Quaterniond> a(count), b(count);
+  output<Eigen::Quaterniond> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    a[i] = to_eigen(data().q1[i]);
+    b[i] = to_eigen(data().q2[i]);
+  }
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+  });
+}
+void eigen_matrix_to_quaternion(benchmark::State& state) {
+  std::vector<Eigen::Matrix3d> m(count);
+  for (std::size_t i = 0; i < count; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
+  output<Eigen::Quaterniond> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = Eigen::Quaterniond(m[i]);
+  });
+}
+void eigen_quaternion_to_matrix(benchmark::State& state) {
+  std::vector<Eigen::Quaterniond> q(count);
+  for (std::size_t i = 0; i < count; ++i) q[i] = to_eigen(data().q1[i]);
+  output<Eigen::Matrix3d> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = q[i].toRotationMatrix();
+  });
+}
+void eigen_angleaxis_to_matrix(benchmark::State& state) {
+  std::vector<Eigen::AngleAxisd> a(count);
+  for (std::size_t i = 0; i < count; ++i) a[i] = Eigen::AngleAxisd(to_eigen(data().q1[i]));
+  output<Eigen::Matrix3d> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a[i].toRotationMatrix();
+  });
+}
+void eigen_quaternion_to_angleaxis(benchmark::State& state) {
+  std::vector<Eigen::Quaterniond> q(count);
+  for (std::size_t i = 0; i < count; ++i) q[i] = to_eigen(data().q1[i]);
+  output<Eigen::AngleAxisd> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = Eigen::AngleAxisd(q[i]);
+  });
+}
+void eigen_matrix_to_euler_zyx(benchmark::State& state) {
+  std::vector<Eigen::Matrix3d> m(count);
+  for (std::size_t i = 0; i < count; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
+  output<Eigen::Vector3d> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = m[i].eulerAngles(2, 1, 0);
+  });
+}
+void eigen_euler_zyx_to_matrix(benchmark::State& state) {  // AngleAxis products, Eigen's documented way
+  std::vector<Eigen::Vector3d> e(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto y = rotation_cast<rotkit::yaw_pitch_roll<double>>(data().q1[i]);
+    e[i] = Eigen::Vector3d(y.first().value(), y.second().value(), y.third().value());
+  }
+  output<Eigen::Matrix3d> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i)
+      out[i] = Eigen::Matrix3d(Eigen::AngleAxisd(e[i][0], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(e[i][1], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(e[i][2], Eigen::Vector3d::UnitX()));
+  });
+}
+BENCHMARK(eigen_matrix3d_apply_rot_z);
+BENCHMARK(eigen_matrix3d_apply);
+BENCHMARK(eigen_quaterniond_apply);
+BENCHMARK(eigen_angleaxisd_apply);
+BENCHMARK(eigen_matrix3d_compose);
+BENCHMARK(eigen_quaterniond_compose);
+BENCHMARK(eigen_matrix_to_quaternion);
+BENCHMARK(eigen_quaternion_to_matrix);
+BENCHMARK(eigen_angleaxis_to_matrix);
+BENCHMARK(eigen_quaternion_to_angleaxis);
+BENCHMARK(eigen_matrix_to_euler_zyx);
+BENCHMARK(eigen_euler_zyx_to_matrix);
+
+#endif
+
+// ---------------------------------------------------------------------------------------------
+// GLM (column-major dmat3: m[column][row]; dquat(w, x, y, z), stored x, y, z, w)
+// ---------------------------------------------------------------------------------------------
+#ifdef ROTKIT_HAVE_GLM
+glm::dmat3 to_glm(const mat3<double>& m) {
+  glm::dmat3 g;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) g[c][r] = m(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+  return g;
+}
+glm::dquat to_glm(const quaternion<double>& q) { return glm::dquat(q.w(), q.x(), q.y(), q.z()); }
+std::vector<glm::dvec3> glm_vectors() {
+  std::vector<glm::dvec3> v(count);
+  for (std::size_t i = 0; i < count; ++i) v[i] = glm::dvec3(data().v[i][0], data().v[i][1], data().v[i][2]);
+  return v;
+}
+void glm_dmat3_apply(benchmark::State& state) {
+  const auto in = glm_vectors();
+  output<glm::dvec3> out;
+  const glm::dmat3 m = to_glm(R0.matrix());
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = m * in[i];
+  });
+}
+void glm_dquat_apply(benchmark::State& state) {
+  const auto in = glm_vectors();
+  output<glm::dvec3> out;
+  const glm::dquat q = to_glm(Q0);
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = q * in[i];
+  });
+}
+void glm_dmat3_compose(benchmark::State& state) {
+  std::vector<glm::dmat3> a(count), b(count);
+  output<glm::dmat3> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    a[i] = glm::mat3_cast(to_glm(data().q1[i]));
+    b[i] = glm::mat3_cast(to_glm(data().q2[i]));
+  }
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+  });
+}
+void glm_dquat_compose(benchmark::State& state) {
+  std::vector<glm::dquat> a(count), b(count);
+  output<glm::dquat> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    a[i] = to_glm(data().q1[i]);
+    b[i] = to_glm(data().q2[i]);
+  }
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+  });
+}
+void glm_matrix_to_quaternion(benchmark::State& state) {
+  std::vector<glm::dmat3> m(count);
+  for (std::size_t i = 0; i < count; ++i) m[i] = glm::mat3_cast(to_glm(data().q1[i]));
+  output<glm::dquat> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = glm::quat_cast(m[i]);
+  });
+}
+void glm_quaternion_to_matrix(benchmark::State& state) {
+  std::vector<glm::dquat> q(count);
+  for (std::size_t i = 0; i < count; ++i) q[i] = to_glm(data().q1[i]);
+  output<glm::dmat3> out;
+  run(state, out, [&] {
+    for (std::size_t i = 0; i < count; ++i) out[i] = glm::mat3_cast(q[i]);
+  });
+}
+BENCHMARK(glm_dmat3_apply);
+BENCHMARK(glm_dquat_apply);
+BENCHMARK(glm_dmat3_compose);
+BENCHMARK(glm_dquat_compose);
+BENCHMARK(glm_matrix_to_quaternion);
+BENCHMARK(glm_quaternion_to_matrix);
+#endif
+
+}  // namespace
+
+BENCHMARK_MAIN();

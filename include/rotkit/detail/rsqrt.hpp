@@ -1,0 +1,109 @@
+// rotkit/detail/rsqrt.hpp — a correctly rounded reciprocal square root and the normalisation
+// kernel of the rotation representations (quaternion, axis_angle, nearest_rotation).
+// Internal: rotkit::detail.
+//
+// Why not 1 / math::sqrt(x): that rounds twice, and RN(1 / RN(sqrt 2)) is one ulp below
+// RN(sqrt(1/2)); normalising (1, 1, 0, 0) or the axis (1, 1, 0) should give the value sin(45 deg)
+// has in rotkit. rsqrt(x) is computed with multiplications only:
+//
+//   y0 = the classical bit-pattern estimate (relative error < 3.5 %),
+//   three (double) / two (float) Newton steps y <- y (3/2 - x y^2 / 2)  (error < 2^-35 / 2^-17),
+//   yh = y truncated to 26 (double) / 12 (float) significand bits, so that yh^2 is exact,
+//   e  = 1 - x yh^2 computed exactly (Dekker's product; 1 - p is exact by Sterbenz),
+//   y  = yh + yh (e/2 + 3 e^2/8)   (the Taylor series of (1 - e)^(-1/2); |e| < 2^-24 (double),
+//        2^-10 (float), so the omitted 5 e^3/16 is below 2^-73 / 2^-31: far below half an ULP).
+//
+// Accuracy (tests/representations_test.cpp measures it against MPFR): double results were
+// correctly rounded for every one of 2e6 random inputs in [1/4, 16] (max error 0.5000 ULP);
+// float results stay below 0.503 ULP. Exact where the result is representable: rsqrt(1) = 1,
+// rsqrt(4) = 1/2, and rsqrt(2) is RN(sqrt(1/2)), the value sin(45 deg) has in rotkit.
+// Pure C++, no contraction (see config.hpp): the same bits at compile time and run time.
+//
+// Precondition: x is a positive normal number (callers scale their input by a power of two).
+#ifndef ROTKIT_DETAIL_RSQRT_HPP
+#define ROTKIT_DETAIL_RSQRT_HPP
+
+#include <cstddef>
+#include <cstdint>
+
+#include "double_word.hpp"
+#include "float_bits.hpp"
+
+namespace rotkit::detail {
+
+template <class T>
+struct rsqrt_params;
+template <>
+struct rsqrt_params<double> {
+  static constexpr std::uint64_t magic = 0x5FE6EB50C7B537A9ull;
+  static constexpr int newton_steps = 3;
+  static constexpr int dropped_bits = 27;  // keep 26 significand bits: yh^2 fits in 52
+};
+template <>
+struct rsqrt_params<float> {
+  static constexpr std::uint32_t magic = 0x5F375A86u;
+  static constexpr int newton_steps = 2;
+  static constexpr int dropped_bits = 12;  // keep 12 significand bits: yh^2 fits in 24
+};
+
+/// 1/sqrt(x) for a positive normal x; correctly rounded in all measured double cases (see above).
+template <class T>
+constexpr T rsqrt(T x) noexcept {
+  using B = bits_t<T>;
+  using P = rsqrt_params<T>;
+  T y = from_bits<T>(static_cast<B>(P::magic - (to_bits(x) >> 1)));
+  const T half_x = T(0.5) * x;
+  for (int i = 0; i < P::newton_steps; ++i) y = y * (T(1.5) - half_x * y * y);
+  const T yh = from_bits<T>(static_cast<B>(to_bits(y) & ~((B{1} << P::dropped_bits) - 1u)));
+  const dword<T> p = two_prod(x, yh * yh);  // yh * yh is exact
+  const T e = (T(1) - p.hi) - p.lo;          // 1 - x yh^2, exact to within ulp(e)
+  return yh + yh * (e * (T(0.5) + T(0.375) * e));
+}
+
+// The components of a vector scaled by a power of two (exactly) so that the largest magnitude
+// is in [1, 2), or a flag for "all zero" / "some component not finite".
+enum class scaled_status { ok, zero, non_finite };
+
+template <class T, std::size_t N>
+struct scaled_components {
+  T c[N];
+  scaled_status status;
+};
+
+template <class T, std::size_t N>
+constexpr scaled_components<T, N> scale_to_unit_range(const T (&in)[N]) noexcept {
+  scaled_components<T, N> out{{}, scaled_status::ok};
+  T big = T(0);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!is_finite(in[i])) {
+      out.status = scaled_status::non_finite;
+      return out;
+    }
+    if (abs(in[i]) > big) big = abs(in[i]);
+  }
+  if (big == T(0)) {
+    out.status = scaled_status::zero;
+    return out;
+  }
+  // big = m * 2^e with m of `digits` bits: the leading bit has weight 2^(e + digits - 1).
+  const int lead = decompose(big).e + float_format<T>::digits - 1;
+  for (std::size_t i = 0; i < N; ++i) out.c[i] = lead == 0 ? in[i] : scale2(in[i], -lead);
+  return out;
+}
+
+// in / |in| for a finite, non-zero vector: scaled first, so no overflow or underflow, and unit
+// vectors with a single non-zero component come back unchanged. Returns the status.
+template <class T, std::size_t N>
+constexpr scaled_status normalize_into(const T (&in)[N], T (&out)[N]) noexcept {
+  const scaled_components<T, N> s = scale_to_unit_range(in);
+  if (s.status != scaled_status::ok) return s.status;
+  T sum = s.c[0] * s.c[0];
+  for (std::size_t i = 1; i < N; ++i) sum += s.c[i] * s.c[i];  // in [1, 4N): normal
+  const T r = rsqrt(sum);
+  for (std::size_t i = 0; i < N; ++i) out[i] = s.c[i] * r;
+  return scaled_status::ok;
+}
+
+}  // namespace rotkit::detail
+
+#endif  // ROTKIT_DETAIL_RSQRT_HPP

@@ -1,0 +1,147 @@
+// rotkit/nearest_rotation.hpp — the rotation nearest to any 3x3 matrix, constexpr.
+//
+//   constexpr rotkit::mat3<double> drifted{1, 1e-9, 0, -1e-9, 1, 0, 0, 0, 1.000000001};
+//   constexpr rotkit::rotation3<double> R = rotkit::nearest_rotation(drifted);
+//   static_assert(rotkit::is_rotation(R.matrix(), 4 * std::numeric_limits<double>::epsilon()));
+//   static_assert(rotkit::nearest_rotation(rotkit::rot_z(90_deg).matrix()).matrix() == rotkit::rot_z(90_deg).matrix());
+//
+// nearest_rotation(M) is the proper rotation R minimising the Frobenius norm |R - M|, i.e.
+// maximising trace(R^T M): for det M > 0 the orthogonal polar factor U V^T of M = U S V^T; for
+// det M < 0 the nearest proper rotation U diag(1, 1, -1) V^T (never a reflection).
+//
+// Method (I. Y. Bar-Itzhack, "New method for extracting the quaternion from a rotation matrix",
+// J. Guidance, Control and Dynamics 23(6), 2000; the same form as Horn's absolute orientation):
+// trace(R(q)^T M) = q^T K q for the symmetric 4x4 matrix K below, so the best unit quaternion is
+// the eigenvector of K's largest eigenvalue. It is found by the cyclic Jacobi method (plane
+// rotations, quadratically convergent, at most 32 sweeps, no recursion), then R = R(q). M is first
+// scaled by a power of two (exact; the answer does not depend on the scale).
+//
+// Accuracy: the result is orthonormal to the accuracy of the quaternion-to-matrix map (entries of
+// R R^T - I within a few epsilon; tests/representations_test.cpp measures <= 4 eps), and for
+// matrices within 1e-3 of a rotation (the re-orthonormalisation use) it agrees with the SVD polar
+// factor (Eigen's JacobiSVD, in tests/eigen_oracle_test.cpp) to within 16 epsilon per entry. As
+// for any method, the answer is ill-conditioned where the two smallest singular values of M
+// nearly cancel (s2 + s3 * sign(det M) ~ 0); it is not unique for rank-deficient M (e.g. the zero
+// matrix, for which every rotation is equally near: the identity is returned).
+//
+// Bad input: a non-finite entry is a compile error in a constant expression
+// (nearest_rotation_error_matrix_has_non_finite_entries); at run time nearest_rotation returns the
+// poisoned all-NaN rotation3 and try_nearest_rotation an empty optional.
+#ifndef ROTKIT_NEAREST_ROTATION_HPP
+#define ROTKIT_NEAREST_ROTATION_HPP
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+
+#include "detail/float_bits.hpp"
+#include "detail/rsqrt.hpp"
+#include "mat.hpp"
+#include "math/sqrt.hpp"
+#include "quaternion.hpp"
+#include "rotation3.hpp"
+#include "vec.hpp"
+
+namespace rotkit {
+namespace detail {
+
+inline void nearest_rotation_error_matrix_has_non_finite_entries() noexcept {}
+
+// The unit eigenvector of the largest eigenvalue of the symmetric 4x4 matrix a (destroyed).
+template <class T>
+constexpr vec<T, 4> top_eigenvector(T (&a)[4][4]) noexcept {
+  T v[4][4] = {{T(1), T(0), T(0), T(0)}, {T(0), T(1), T(0), T(0)}, {T(0), T(0), T(1), T(0)}, {T(0), T(0), T(0), T(1)}};
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  constexpr T huge_theta = pow2<T>(float_format<T>::digits);  // theta^2 + 1 = theta^2 beyond it
+  for (int sweep = 0; sweep < 32; ++sweep) {
+    T off = T(0), diag = T(0);
+    for (std::size_t p = 0; p < 4; ++p) {
+      diag += a[p][p] * a[p][p];
+      for (std::size_t q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
+    }
+    if (!(off > eps * eps * diag * T(1e-4))) break;  // off-diagonal below rounding level (or all zero)
+    for (std::size_t p = 0; p < 4; ++p)
+      for (std::size_t q = p + 1; q < 4; ++q) {
+        const T apq = a[p][q];
+        if (apq == T(0)) continue;
+        const T theta = (a[q][q] - a[p][p]) / (T(2) * apq);
+        const T at = abs(theta);
+        T t = T(0);
+        if (at > huge_theta) {
+          t = T(0.5) / theta;
+        } else {
+          const T mag = T(1) / (at + math::sqrt(at * at + T(1)));
+          t = sign_bit(theta) ? -mag : mag;
+        }
+        const T c = rsqrt(t * t + T(1));
+        const T s = t * c;
+        a[p][p] -= t * apq;
+        a[q][q] += t * apq;
+        a[p][q] = a[q][p] = T(0);
+        for (std::size_t r = 0; r < 4; ++r) {
+          if (r != p && r != q) {
+            const T arp = a[r][p], arq = a[r][q];
+            a[r][p] = a[p][r] = c * arp - s * arq;
+            a[r][q] = a[q][r] = s * arp + c * arq;
+          }
+          const T vrp = v[r][p], vrq = v[r][q];
+          v[r][p] = c * vrp - s * vrq;
+          v[r][q] = s * vrp + c * vrq;
+        }
+      }
+  }
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < 4; ++i)
+    if (a[i][i] > a[k][k]) k = i;
+  return {v[0][k], v[1][k], v[2][k], v[3][k]};
+}
+
+template <class T>
+constexpr bool all_finite(const mat3<T>& m) noexcept {
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      if (!is_finite(m(i, j))) return false;
+  return true;
+}
+
+// Precondition: every entry of m is finite.
+template <class T>
+constexpr quaternion<T> nearest_rotation_quaternion(const mat3<T>& m_in) noexcept {
+  const T in[9] = {m_in(0, 0), m_in(0, 1), m_in(0, 2), m_in(1, 0), m_in(1, 1), m_in(1, 2), m_in(2, 0), m_in(2, 1), m_in(2, 2)};
+  const scaled_components<T, 9> sc = scale_to_unit_range(in);
+  if (sc.status == scaled_status::zero) return quaternion<T>{};
+  const auto& m = sc.c;  // row-major, max |entry| in [1, 2)
+  const T m00 = m[0], m01 = m[1], m02 = m[2], m10 = m[3], m11 = m[4], m12 = m[5], m20 = m[6], m21 = m[7], m22 = m[8];
+  // trace(R(q)^T M) = q^T K q, q = (w, x, y, z)
+  T k[4][4] = {{(m00 + m11) + m22, m21 - m12, m02 - m20, m10 - m01},
+               {m21 - m12, (m00 - m11) - m22, m01 + m10, m02 + m20},
+               {m02 - m20, m01 + m10, (m11 - m00) - m22, m12 + m21},
+               {m10 - m01, m02 + m20, m12 + m21, (m22 - m00) - m11}};
+  const vec<T, 4> q = top_eigenvector(k);
+  return quaternion<T>::from_unnormalized(q[0], q[1], q[2], q[3]).canonical();
+}
+
+}  // namespace detail
+
+/// The proper rotation nearest to m in the Frobenius norm (see the header comment). A non-finite
+/// entry: compile error in a constant expression, the poisoned (all-NaN) rotation3 at run time.
+template <class T>
+constexpr rotation3<T> nearest_rotation(const mat3<T>& m) noexcept {
+  if (!detail::all_finite(m)) {
+    detail::nearest_rotation_error_matrix_has_non_finite_entries();
+    const T n = detail::quiet_nan<T>();
+    return detail::rotation_access::unchecked(mat3<T>{n, n, n, n, n, n, n, n, n});
+  }
+  return detail::rotation_access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
+}
+
+/// nearest_rotation, or empty if an entry of m is not finite.
+template <class T>
+constexpr std::optional<rotation3<T>> try_nearest_rotation(const mat3<T>& m) noexcept {
+  if (!detail::all_finite(m)) return std::nullopt;
+  return detail::rotation_access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
+}
+
+}  // namespace rotkit
+
+#endif  // ROTKIT_NEAREST_ROTATION_HPP

@@ -1,0 +1,358 @@
+// rotkit/quaternion.hpp — unit quaternions (Hamilton convention), quaternion<T>.
+//
+//   using namespace rotkit::literals;
+//   constexpr rotkit::quaternion<double> q{0.5, 0.5, 0.5, 0.5};     // w first: 120 deg about (1,1,1)
+//   static_assert(q * rotkit::vec3<double>{1, 0, 0} == rotkit::vec3<double>{0, 1, 0});
+//   static_assert(q.matrix() == rotkit::mat3<double>{0, 0, 1, 1, 0, 0, 0, 1, 0});
+//   static_assert(rotkit::same_rotation(q, -q) && q != -q);       // the double cover
+//   // rotkit::quaternion<double>{1, 1, 0, 0} in a constant expression does not compile:
+//   // "quaternion_error_components_are_not_unit_norm_use_from_unnormalized"
+//
+// Conventions (docs/conventions.md, "Rotation representations"):
+//   * q = w + x i + y j + z k with i^2 = j^2 = k^2 = ijk = -1 (Hamilton; not JPL's ijk = +1).
+//   * Components are given, stored and returned w first: quaternion<T>{w, x, y, z}, wxyz().
+//     (Eigen's Quaterniond(w, x, y, z) is w first too, but it STORES x, y, z, w: coeffs() and
+//     Map<Quaterniond> are x first. GLM's dquat(w, x, y, z) likewise stores x, y, z, w.)
+//   * Active rotation of column vectors, p' = q p q*, and q.matrix() is the rotation3 matrix of
+//     the same rotation, so products agree: (q1 * q2).matrix() == q1.matrix() * q2.matrix()
+//     (to rounding), and (q1 * q2) * p == q1 * (q2 * p). q and -q are the same rotation.
+//
+// Invariant: a quaternion is unit, |q|^2 = 1 within default_tolerance<T> (64 epsilon), at the
+// moment it is made: checked constructor, normalising factories, conversions and slerp all
+// guarantee it; a product adds a few roundings (renormalise long chains with normalized()).
+// The one exception is the documented poisoned state: a checked constructor or factory that
+// receives bad components at RUN TIME returns a quaternion whose four components are NaN. Every
+// check rejects it, try_rotation_cast refuses it, and it cannot arise in a constant expression
+// (there bad input is a compile error naming the problem). Use try_make / try_from_unnormalized
+// to get an empty std::optional instead.
+#ifndef ROTKIT_QUATERNION_HPP
+#define ROTKIT_QUATERNION_HPP
+
+#include <optional>
+
+#include "checks.hpp"
+#include "detail/float_bits.hpp"
+#include "detail/rsqrt.hpp"
+#include "mat.hpp"
+#include "math/atan.hpp"
+#include "math/sincos.hpp"
+#include "math/sqrt.hpp"
+#include "rotation3.hpp"
+#include "vec.hpp"
+
+namespace rotkit {
+namespace detail {
+
+// Reaching one of these in a constant expression is the compile error; the name is the message.
+inline void quaternion_error_components_are_not_finite() noexcept {}
+inline void quaternion_error_components_are_all_zero() noexcept {}
+inline void quaternion_error_components_are_not_unit_norm_use_from_unnormalized() noexcept {}
+inline void slerp_error_parameter_t_is_not_finite() noexcept {}
+
+enum class quaternion_defect { none, non_finite, zero, not_unit };
+
+template <class T>
+constexpr quaternion_defect classify_quaternion(T w, T x, T y, T z, T tol) noexcept {
+  if (!is_finite(w) || !is_finite(x) || !is_finite(y) || !is_finite(z)) return quaternion_defect::non_finite;
+  if (w == T(0) && x == T(0) && y == T(0) && z == T(0)) return quaternion_defect::zero;
+  // Each square carries one rounding and the sum three: |computed - exact| <= 4u |q|^2.
+  const T n2 = (w * w + x * x) + (y * y + z * z);
+  if (!(abs(n2 - T(1)) <= tol)) return quaternion_defect::not_unit;
+  return quaternion_defect::none;
+}
+
+template <class T>
+constexpr void report_quaternion_defect(quaternion_defect d) noexcept {
+  switch (d) {
+    case quaternion_defect::none: break;
+    case quaternion_defect::non_finite: quaternion_error_components_are_not_finite(); break;
+    case quaternion_defect::zero: quaternion_error_components_are_all_zero(); break;
+    case quaternion_defect::not_unit: quaternion_error_components_are_not_unit_norm_use_from_unnormalized(); break;
+  }
+}
+
+struct quaternion_access;
+
+}  // namespace detail
+
+/// quaternion<T>: a unit quaternion w + xi + yj + zk (Hamilton), the rotation p' = q p q*.
+///
+/// Construction: `quaternion<T>{w, x, y, z}` checks that the components are finite and of unit
+/// norm within default_tolerance<T>; it stores them unchanged (no hidden renormalisation, so
+/// exact inputs stay exact). Bad components are a compile error in a constant expression (the
+/// error names non-finite / all-zero / not-unit-norm) and give the poisoned all-NaN quaternion at
+/// run time (see the header comment). For components that are not unit, use from_unnormalized.
+template <class T>
+class quaternion {
+  static_assert(detail::is_supported_float_v<T>, "rotkit: quaternion<T> needs float or double");
+
+ public:
+  using value_type = T;
+
+  /// The identity, {1, 0, 0, 0}.
+  constexpr quaternion() noexcept = default;
+
+  /// {w, x, y, z}, w first; checked (see the class comment).
+  constexpr quaternion(T w, T x, T y, T z) noexcept : w_(w), x_(x), y_(y), z_(z) {
+    const detail::quaternion_defect d = detail::classify_quaternion(w, x, y, z, default_tolerance<T>);
+    if (d == detail::quaternion_defect::none) return;
+    detail::report_quaternion_defect<T>(d);
+    poison();
+  }
+
+  /// The run-time form of the checked constructor: empty unless finite and unit within tol.
+  [[nodiscard]] static constexpr std::optional<quaternion> try_make(T w, T x, T y, T z,
+                                                                   T tol = default_tolerance<T>) noexcept {
+    if (detail::classify_quaternion(w, x, y, z, tol) != detail::quaternion_defect::none) return std::nullopt;
+    return quaternion{w, x, y, z, unchecked_tag{}};
+  }
+
+  /// (w, x, y, z) / |(w, x, y, z)|: any finite, non-zero components (scaled by a power of two
+  /// first, so huge and tiny inputs neither overflow nor underflow). Zero or non-finite input:
+  /// a compile error in a constant expression, the poisoned quaternion at run time.
+  [[nodiscard]] static constexpr quaternion from_unnormalized(T w, T x, T y, T z) noexcept {
+    const T in[4] = {w, x, y, z};
+    T out[4] = {};
+    switch (detail::normalize_into(in, out)) {
+      case detail::scaled_status::ok: return quaternion{out[0], out[1], out[2], out[3], unchecked_tag{}};
+      case detail::scaled_status::zero: detail::quaternion_error_components_are_all_zero(); break;
+      case detail::scaled_status::non_finite: detail::quaternion_error_components_are_not_finite(); break;
+    }
+    return poisoned();
+  }
+
+  /// from_unnormalized, or empty for zero or non-finite components.
+  [[nodiscard]] static constexpr std::optional<quaternion> try_from_unnormalized(T w, T x, T y, T z) noexcept {
+    const T in[4] = {w, x, y, z};
+    T out[4] = {};
+    if (detail::normalize_into(in, out) != detail::scaled_status::ok) return std::nullopt;
+    return quaternion{out[0], out[1], out[2], out[3], unchecked_tag{}};
+  }
+
+  [[nodiscard]] constexpr T w() const noexcept { return w_; }
+  [[nodiscard]] constexpr T x() const noexcept { return x_; }
+  [[nodiscard]] constexpr T y() const noexcept { return y_; }
+  [[nodiscard]] constexpr T z() const noexcept { return z_; }
+  /// The four components, w first (the storage order).
+  [[nodiscard]] constexpr vec<T, 4> wxyz() const noexcept { return {w_, x_, y_, z_}; }
+  /// The vector part (x, y, z) = sin(angle/2) * axis.
+  [[nodiscard]] constexpr vec3<T> vector_part() const noexcept { return {x_, y_, z_}; }
+
+  /// The rotation matrix (rotation3's convention: p' = M p, rows = rotated frame axes).
+  /// Computed with s = 2/|q|^2 (one division) instead of 2, so a quaternion a few roundings off
+  /// unit still gives an orthonormal matrix (to first order in |q|^2 - 1), and the quarter-turn
+  /// quaternions, e.g. {RN(sqrt(1/2)), 0, 0, RN(sqrt(1/2))} or the same one ulp off, give the
+  /// exact 0/+-1 matrices in float and double (static_tests/representations.cpp proves it for
+  /// all 24).
+  [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
+    const T n2 = (w_ * w_ + x_ * x_) + (y_ * y_ + z_ * z_);
+    const T s = T(2) / n2;
+    const T xx = x_ * x_, yy = y_ * y_, zz = z_ * z_;
+    const T xy = x_ * y_, xz = x_ * z_, yz = y_ * z_;
+    const T wx = w_ * x_, wy = w_ * y_, wz = w_ * z_;
+    return {T(1) - s * (yy + zz), s * (xy - wz),         s * (xz + wy),
+            s * (xy + wz),         T(1) - s * (xx + zz), s * (yz - wx),
+            s * (xz - wy),         s * (yz + wx),         T(1) - s * (xx + yy)};
+  }
+  /// Row i of matrix(): axis i of the rotated frame (frame-row reading, see rotation3.hpp).
+  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
+  /// Column i of matrix(): the image of the i-th basis vector.
+  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+
+  /// The conjugate (w, -x, -y, -z): the inverse rotation (exact, no arithmetic).
+  [[nodiscard]] constexpr quaternion conjugate() const noexcept { return quaternion{w_, -x_, -y_, -z_, unchecked_tag{}}; }
+  [[nodiscard]] constexpr quaternion inverse() const noexcept { return conjugate(); }
+
+  /// -q: the same rotation, the other sheet of the double cover (exact).
+  constexpr quaternion operator-() const noexcept { return quaternion{-w_, -x_, -y_, -z_, unchecked_tag{}}; }
+
+  /// q / |q|: restores |q| = 1 to rounding after long chains of products. NaN stays NaN.
+  [[nodiscard]] constexpr quaternion normalized() const noexcept {
+    const T in[4] = {w_, x_, y_, z_};
+    T out[4] = {};
+    if (detail::normalize_into(in, out) != detail::scaled_status::ok) return poisoned();
+    return quaternion{out[0], out[1], out[2], out[3], unchecked_tag{}};
+  }
+
+  /// The representative with w > 0, or, for w = 0 (half turns), whose first non-zero component
+  /// is positive; zeros are +0. rotation_cast to quaternion returns this form.
+  [[nodiscard]] constexpr quaternion canonical() const noexcept {
+    bool flip = w_ < T(0);
+    if (w_ == T(0)) flip = x_ < T(0) || (x_ == T(0) && (y_ < T(0) || (y_ == T(0) && z_ < T(0))));
+    const T s = flip ? T(-1) : T(1);
+    return quaternion{s * w_ + T(0), s * x_ + T(0), s * y_ + T(0), s * z_ + T(0), unchecked_tag{}};
+  }
+
+  /// p' = q p q*, as p + 2 (w c + u x c) with u = (x, y, z) and c = u x p (18 multiplications;
+  /// assumes |q| = 1, like Eigen's and GLM's).
+  constexpr vec3<T> operator*(const vec3<T>& p) const noexcept {
+    const T w = w_, x = x_, y = y_, z = z_;
+    const T cx = y * p[2] - z * p[1], cy = z * p[0] - x * p[2], cz = x * p[1] - y * p[0];
+    const T vx = y * cz - z * cy, vy = z * cx - x * cz, vz = x * cy - y * cx;
+    return {p[0] + T(2) * (w * cx + vx), p[1] + T(2) * (w * cy + vy), p[2] + T(2) * (w * cz + vz)};
+  }
+
+  /// Composition, the Hamilton product: (a * b) p = a (b p), and (a * b).matrix() equals
+  /// a.matrix() * b.matrix() to rounding.
+  constexpr quaternion operator*(const quaternion& b) const noexcept {
+    const T aw = w_, ax = x_, ay = y_, az = z_, bw = b.w_, bx = b.x_, by = b.y_, bz = b.z_;
+    return quaternion{aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+                      aw * by + ay * bw + az * bx - ax * bz, aw * bz + az * bw + ax * by - ay * bx, unchecked_tag{}};
+  }
+
+  /// Exact equality of the four components (-0 == +0; NaN is unequal to everything). q and -q
+  /// are different quaternions but the same rotation: compare rotations with same_rotation.
+  friend constexpr bool operator==(const quaternion& a, const quaternion& b) noexcept {
+    return a.wxyz() == b.wxyz();
+  }
+  friend constexpr bool operator!=(const quaternion& a, const quaternion& b) noexcept { return !(a == b); }
+
+ private:
+  friend struct detail::quaternion_access;
+  struct unchecked_tag {};
+  constexpr quaternion(T w, T x, T y, T z, unchecked_tag) noexcept : w_(w), x_(x), y_(y), z_(z) {}
+  static constexpr quaternion poisoned() noexcept {
+    const T n = detail::quiet_nan<T>();
+    return quaternion{n, n, n, n, unchecked_tag{}};
+  }
+  constexpr void poison() noexcept { w_ = x_ = y_ = z_ = detail::quiet_nan<T>(); }
+
+  T w_{1};
+  T x_{0};
+  T y_{0};
+  T z_{0};
+};
+
+namespace detail {
+
+struct quaternion_access {
+  // For rotkit's own constructions whose result is unit by the mathematics.
+  template <class T>
+  static constexpr quaternion<T> unchecked(T w, T x, T y, T z) noexcept {
+    return quaternion<T>{w, x, y, z, typename quaternion<T>::unchecked_tag{}};
+  }
+  template <class T>
+  static constexpr quaternion<T> poisoned() noexcept {
+    return quaternion<T>::poisoned();
+  }
+};
+
+template <class T>
+constexpr bool is_poisoned(const quaternion<T>& q) noexcept {
+  return !is_finite(q.w()) || !is_finite(q.x()) || !is_finite(q.y()) || !is_finite(q.z());
+}
+
+// Shepperd's method (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and Control
+// 1(3), 1978): of t_w = 4w^2 = 1 + tr, t_x = 4x^2 = 1 + 2 m00 - tr, t_y, t_z, take the largest
+// (>= 1, since they sum to 4), get that component from a square root and the other three from
+// sums or differences of symmetric off-diagonal pairs divided by it. Every quantity is then well
+// conditioned: no cancellation near the identity or near half turns. Row k of the table below is
+// 4 q_k (w, x, y, z); the quaternion is row_k * h with h = 1 / (2 sqrt(t_k)) (math::sqrt: the
+// instruction at run time, the same correctly rounded value at compile time; one division).
+// The row is chosen by an integer index and the sign (w >= 0, canonical) is folded into h, so
+// there are no data-dependent branches but the rare w = 0 one: on random input, branches would be
+// mispredicted and serialise the square roots of successive calls. Ties go to the lower index
+// (w, x, y, z). For the quarter turns every t and entry is in {0, +-1, +-2, 4}, the components come
+// out as 0, 1/2, 1 or 2 RN(1/(2 RN(sqrt 2))) (one ulp below RN(sqrt(1/2))) in equal pairs, and
+// matrix() maps them back to the exact matrix. Precondition: m is a rotation.
+template <class T>
+constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexcept {
+  const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
+  const T tr = (m00 + m11) + m22;
+  const T s1 = m(2, 1) - m(1, 2), s2 = m(0, 2) - m(2, 0), s3 = m(1, 0) - m(0, 1);
+  const T p1 = m(0, 1) + m(1, 0), p2 = m(0, 2) + m(2, 0), p3 = m(1, 2) + m(2, 1);
+  const T t0 = T(1) + tr;
+  const T t1 = (T(1) + m00) - (m11 + m22);
+  const T t2 = (T(1) + m11) - (m00 + m22);
+  const T t3 = (T(1) + m22) - (m00 + m11);
+  const T rows[4][4] = {{t0, s1, s2, s3}, {s1, t1, p1, p2}, {s2, p1, t2, p3}, {s3, p2, p3, t3}};
+  const int d01 = static_cast<int>(t1 > t0);
+  const int d23 = static_cast<int>(t3 > t2);
+  const T v01 = t1 > t0 ? t1 : t0;
+  const T v23 = t3 > t2 ? t3 : t2;
+  const int c = static_cast<int>(v23 > v01);
+  const auto& row = rows[c * (2 + d23) + (1 - c) * d01];
+  const T t = c != 0 ? v23 : v01;
+  // w = row[0] * h: give h the sign of row[0], so that w >= 0
+  const T half = from_bits<T>(static_cast<bits_t<T>>(to_bits(T(0.5)) | (to_bits(row[0]) & sign_mask<T>)));
+  const T h = half / math::sqrt(t);
+  const quaternion<T> q = quaternion_access::unchecked(row[0] * h, row[1] * h, row[2] * h, row[3] * h);
+  return row[0] == T(0) ? q.canonical() : q;  // a half turn: the first non-zero component positive
+}
+
+}  // namespace detail
+
+/// Same rotation, exactly: a == b or a == -b (the double cover).
+template <class T>
+constexpr bool same_rotation(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  return a == b || a == -b;
+}
+
+/// Same rotation within tol: every component of a - b, or every component of a + b, is at most
+/// tol in magnitude. (For unit quaternions this bounds the rotation angle between them by about
+/// 4 tol.) NaN compares false.
+template <class T>
+constexpr bool same_rotation(const quaternion<T>& a, const quaternion<T>& b, T tol) noexcept {
+  const vec<T, 4> p = a.wxyz(), q = b.wxyz();
+  bool minus = true, plus = true;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!(detail::abs(p[i] - q[i]) <= tol)) minus = false;
+    if (!(detail::abs(p[i] + q[i]) <= tol)) plus = false;
+  }
+  return minus || plus;
+}
+
+/// The 4D dot product w1 w2 + x1 x2 + y1 y2 + z1 z2 = cos(half the angle between the rotations)
+/// up to the sign of the double cover.
+template <class T>
+constexpr T dot(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  return dot(a.wxyz(), b.wxyz());
+}
+
+/// Spherical linear interpolation along the shorter arc: slerp(a, b, 0) == a exactly and
+/// slerp(a, b, 1) is b or -b (the same rotation); for t in [0, 1] the rotation angle from a
+/// grows linearly with t (t outside [0, 1] extrapolates along the same great circle).
+/// The arc angle is 2 atan2(|a - b|, |a + b|), accurate for tiny and for large arcs (no acos),
+/// and the weights are sin((1 - t) w) / sin w and sin(t w) / sin w. t must be finite: a
+/// non-finite t is a compile error in a constant expression, the poisoned quaternion at run time.
+/// Example: `slerp(quaternion<double>{}, q, 0.5)` is the rotation halfway from the identity to q.
+template <class T>
+constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b_in, T t) noexcept {
+  if (!detail::is_finite(t)) {
+    detail::slerp_error_parameter_t_is_not_finite();
+    return detail::quaternion_access::poisoned<T>();
+  }
+  const vec<T, 4> p = a.wxyz();
+  vec<T, 4> q = b_in.wxyz();
+  if (dot(p, q) < T(0)) q = -q;
+  const vec<T, 4> d = p - q, s = p + q;
+  const T nd = math::sqrt(dot(d, d));
+  const T ns = math::sqrt(dot(s, s));
+  const T omega = T(2) * math::atan2(nd, ns);  // in [0, pi/2]: the shorter arc
+  const T so = math::sin(omega);
+  if (!(so > T(0))) return a;  // the same quaternion (or a NaN input: returned as is)
+  const T ca = math::sin((T(1) - t) * omega) / so;
+  const T cb = math::sin(t * omega) / so;
+  const vec<T, 4> r = p * ca + q * cb;
+  return detail::quaternion_access::unchecked(r[0], r[1], r[2], r[3]);
+}
+
+/// Normalised linear interpolation along the shorter arc: (1 - t) a + t b' renormalised, with
+/// b' = +-b on a's side. Cheaper than slerp; the same path, but the angle is not linear in t
+/// (the error is largest at t = 1/2: about w^3/32 radians for an arc of w radians).
+template <class T>
+constexpr quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b_in, T t) noexcept {
+  if (!detail::is_finite(t)) {
+    detail::slerp_error_parameter_t_is_not_finite();
+    return detail::quaternion_access::poisoned<T>();
+  }
+  const vec<T, 4> p = a.wxyz();
+  vec<T, 4> q = b_in.wxyz();
+  if (dot(p, q) < T(0)) q = -q;
+  const vec<T, 4> r = p * (T(1) - t) + q * t;
+  return quaternion<T>::from_unnormalized(r[0], r[1], r[2], r[3]);
+}
+
+}  // namespace rotkit
+
+#endif  // ROTKIT_QUATERNION_HPP
