@@ -1,23 +1,25 @@
 // Throughput of rotkit's rotation representations against Eigen 3.4 (Matrix3d, Quaterniond,
 // AngleAxisd) and GLM (dmat3, dquat), on the same inputs, double precision:
 //
-//   apply:   one rotation applied to 10^6 vec3<double> (out[i] = R * in[i])
-//   compose: 10^6 pairs (out[i] = a[i] * b[i])
-//   convert: 10^6 matrices -> quaternions and 10^6 quaternions -> matrices
+//   apply:   one rotation applied to n vec3<double> (out[i] = R * in[i])
+//   compose: n pairs (out[i] = a[i] * b[i])
+//   convert: n matrices -> quaternions and n quaternions -> matrices
 //   (also, for information: axis-angle and Euler conversions, which evaluate trigonometry)
+// with n = 10^6 (the specified workload, "/1000000": 24 to 216 MB per pass, so bound by memory
+// bandwidth as much as by arithmetic) and n = 1024 ("/1024": in cache, the arithmetic; the same
+// 1024 inputs repeat, so branch predictors learn them, which favours branchy code).
 //
 //   cmake --workflow --preset bench
 //   build/bench/benchmarks/rotkit_bench_representations --benchmark_repetitions=3
-//       (add --benchmark_report_aggregates_only=true for the medians only)
+//       --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+//   (one command line)
 //
-// Every benchmark processes the same 10^6 random rotations (a normalised 4D Gaussian, fixed seed)
-// and vectors, copied element by element into freshly allocated arrays of each library's types
-// before timing starts (rotkit's too, so that every library sees the same kind of memory); the
-// time per item is what docs/performance.md ("Representations") compares. The loops are bound by
-// memory as much as by arithmetic (24 to 216 MB per pass): on a shared machine, interleave the
-// repetitions (--benchmark_enable_random_interleaving=true) and compare medians. All code in this file,
-// Eigen's and GLM's included, is compiled with the same flags (rotkit's target adds
-// -ffp-contract=off; Release: -O3, no -march).
+// Every benchmark processes the same random rotations (a normalised 4D Gaussian, fixed seed) and
+// vectors, copied element by element into freshly allocated arrays of each library's types before
+// timing starts (rotkit's too); docs/performance.md ("Representations") compares the medians. All
+// code in this file, Eigen's and GLM's included, is compiled with the same flags (rotkit's target
+// adds -ffp-contract=off; Release: -O3, no -march). On a shared machine, interleave the
+// repetitions and repeat whole runs: the memory-bound n = 10^6 loops vary by +-15 % between runs.
 #include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>
@@ -69,10 +71,10 @@ struct inputs {
   std::vector<vec3<double>> v;
   inputs() {
     std::mt19937_64 gen(20261214);
-    std::normal_distribution<double> n(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
     const auto rot = [&] {
       for (;;) {
-        const double w = n(gen), x = n(gen), y = n(gen), z = n(gen);
+        const double w = normal(gen), x = normal(gen), y = normal(gen), z = normal(gen);
         if (w * w + x * x + y * y + z * z > 1e-6) return quaternion<double>::from_unnormalized(w, x, y, z);
       }
     };
@@ -82,7 +84,7 @@ struct inputs {
     for (std::size_t i = 0; i < count; ++i) {
       q1.push_back(rot());
       q2.push_back(rot());
-      v.push_back(vec3<double>{n(gen), n(gen), n(gen)});
+      v.push_back(vec3<double>{normal(gen), normal(gen), normal(gen)});
     }
   }
 };
@@ -106,7 +108,8 @@ const quaternion<double> Q0 = rotation_cast<quaternion<double>>(R0);
 // between harnesses.
 template <class T>
 struct output {
-  std::vector<T> storage = std::vector<T>(count + 128);
+  std::vector<T> storage;
+  explicit output(std::size_t n) : storage(n + 128) {}
   T* data() { return storage.data() + 64; }
   T& operator[](std::size_t i) { return data()[i]; }
 };
@@ -118,121 +121,138 @@ void run(benchmark::State& state, output<Out>& out, F body) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(count));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
 }
+
+// The number of items of a run: 10^6 (the specified workload; bound by memory bandwidth as much as
+// by arithmetic) or 1024 (in cache: the arithmetic), the first n of the shared inputs.
+std::size_t items(const benchmark::State& state) { return static_cast<std::size_t>(state.range(0)); }
 
 // ---------------------------------------------------------------------------------------------
 // rotkit
 // ---------------------------------------------------------------------------------------------
 void rotkit_axis_rotation_apply(benchmark::State& state) {
-  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
-  output<vec3<double>> out;
+  const std::size_t n = items(state);
+  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  output<vec3<double>> out(n);
   const auto r = rz;
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = r * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = r * in[i];
   });
 }
 void rotkit_rotation3_apply(benchmark::State& state) {
-  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
-  output<vec3<double>> out;
+  const std::size_t n = items(state);
+  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  output<vec3<double>> out(n);
   const rotation3<double> r = R0;
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = r * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = r * in[i];
   });
 }
 void rotkit_quaternion_apply(benchmark::State& state) {
-  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
-  output<vec3<double>> out;
+  const std::size_t n = items(state);
+  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  output<vec3<double>> out(n);
   const quaternion<double> q = Q0;
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = q * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
   });
 }
 void rotkit_rotation3_compose(benchmark::State& state) {
-  std::vector<rotation3<double>> a(count), b(count);
-  output<rotation3<double>> out;
-  for (std::size_t i = 0; i < count; ++i) {
+  const std::size_t n = items(state);
+  std::vector<rotation3<double>> a(n), b(n);
+  output<rotation3<double>> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
     a[i] = rotation_cast<rotation3<double>>(data().q1[i]);
     b[i] = rotation_cast<rotation3<double>>(data().q2[i]);
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
   });
 }
 void rotkit_quaternion_compose(benchmark::State& state) {
-  const std::vector<quaternion<double>> a = data().q1, b = data().q2;
-  output<quaternion<double>> out;
+  const std::size_t n = items(state);
+  const std::vector<quaternion<double>> a(data().q1.begin(), data().q1.begin() + static_cast<std::ptrdiff_t>(n)),
+      b(data().q2.begin(), data().q2.begin() + static_cast<std::ptrdiff_t>(n));
+  output<quaternion<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
   });
 }
 void rotkit_matrix_to_quaternion(benchmark::State& state) {
-  std::vector<rotation3<double>> m(count);
-  for (std::size_t i = 0; i < count; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
-  output<quaternion<double>> out;
+  const std::size_t n = items(state);
+  std::vector<rotation3<double>> m(n);
+  for (std::size_t i = 0; i < n; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
+  output<quaternion<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<quaternion<double>>(m[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<quaternion<double>>(m[i]);
   });
 }
 void rotkit_quaternion_to_matrix(benchmark::State& state) {
-  const std::vector<quaternion<double>> q = data().q1;
-  output<rotation3<double>> out;
+  const std::size_t n = items(state);
+  const std::vector<quaternion<double>> q(data().q1.begin(), data().q1.begin() + static_cast<std::ptrdiff_t>(n));
+  output<rotation3<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotation3<double>>(q[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotation3<double>>(q[i]);
   });
 }
 void rotkit_axis_angle_to_matrix(benchmark::State& state) {
-  std::vector<rotkit::axis_angle<double>> a(count);
-  for (std::size_t i = 0; i < count; ++i) a[i] = rotation_cast<rotkit::axis_angle<double>>(data().q1[i]);
-  output<rotation3<double>> out;
+  const std::size_t n = items(state);
+  std::vector<rotkit::axis_angle<double>> a(n);
+  for (std::size_t i = 0; i < n; ++i) a[i] = rotation_cast<rotkit::axis_angle<double>>(data().q1[i]);
+  output<rotation3<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotation3<double>>(a[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotation3<double>>(a[i]);
   });
 }
 void rotkit_quaternion_to_axis_angle(benchmark::State& state) {
-  const std::vector<quaternion<double>> q = data().q1;
-  output<rotkit::axis_angle<double>> out;
+  const std::size_t n = items(state);
+  const std::vector<quaternion<double>> q(data().q1.begin(), data().q1.begin() + static_cast<std::ptrdiff_t>(n));
+  output<rotkit::axis_angle<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotkit::axis_angle<double>>(q[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotkit::axis_angle<double>>(q[i]);
   });
 }
 void rotkit_matrix_to_euler_zyx(benchmark::State& state) {
-  std::vector<rotation3<double>> m(count);
-  for (std::size_t i = 0; i < count; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
-  output<rotkit::yaw_pitch_roll<double>> out;
+  const std::size_t n = items(state);
+  std::vector<rotation3<double>> m(n);
+  for (std::size_t i = 0; i < n; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
+  output<rotkit::yaw_pitch_roll<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(m[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(m[i]);
   });
 }
 void rotkit_euler_zyx_to_matrix(benchmark::State& state) {
-  std::vector<rotkit::yaw_pitch_roll<double>> e(count);
-  for (std::size_t i = 0; i < count; ++i) e[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(data().q1[i]);
-  output<rotation3<double>> out;
+  const std::size_t n = items(state);
+  std::vector<rotkit::yaw_pitch_roll<double>> e(n);
+  for (std::size_t i = 0; i < n; ++i) e[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(data().q1[i]);
+  output<rotation3<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = rotation_cast<rotation3<double>>(e[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotation3<double>>(e[i]);
   });
 }
-BENCHMARK(rotkit_axis_rotation_apply);
-BENCHMARK(rotkit_rotation3_apply);
-BENCHMARK(rotkit_quaternion_apply);
-BENCHMARK(rotkit_rotation3_compose);
-BENCHMARK(rotkit_quaternion_compose);
-BENCHMARK(rotkit_matrix_to_quaternion);
-BENCHMARK(rotkit_quaternion_to_matrix);
-BENCHMARK(rotkit_axis_angle_to_matrix);
-BENCHMARK(rotkit_quaternion_to_axis_angle);
-BENCHMARK(rotkit_matrix_to_euler_zyx);
-BENCHMARK(rotkit_euler_zyx_to_matrix);
+BENCHMARK(rotkit_axis_rotation_apply)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_rotation3_apply)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_quaternion_apply)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_rotation3_compose)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_quaternion_compose)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_matrix_to_quaternion)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_quaternion_to_matrix)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_axis_angle_to_matrix)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_quaternion_to_axis_angle)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_matrix_to_euler_zyx)->Arg(1024)->Arg(count);
+BENCHMARK(rotkit_euler_zyx_to_matrix)->Arg(1024)->Arg(count);
 
 void rotkit_axis_angle_apply(benchmark::State& state) {  // the counterpart of eigen_angleaxisd_apply
-  const std::vector<vec3<double>> in = data().v;  // a fresh copy, like every peer's inputs
-  output<vec3<double>> out;
+  const std::size_t n = items(state);
+  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  output<vec3<double>> out(n);
   const auto a = rotation_cast<rotkit::axis_angle<double>>(Q0);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = a * in[i];
   });
 }
-BENCHMARK(rotkit_axis_angle_apply);
+BENCHMARK(rotkit_axis_angle_apply)->Arg(1024)->Arg(count);
 
 // ---------------------------------------------------------------------------------------------
 // Eigen 3.4
@@ -245,132 +265,144 @@ Eigen::Matrix3d to_eigen(const mat3<double>& m) {
   return e;
 }
 Eigen::Quaterniond to_eigen(const quaternion<double>& q) { return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()); }
-std::vector<Eigen::Vector3d> eigen_vectors() {
-  std::vector<Eigen::Vector3d> v(count);
-  for (std::size_t i = 0; i < count; ++i) v[i] = Eigen::Vector3d(data().v[i][0], data().v[i][1], data().v[i][2]);
+std::vector<Eigen::Vector3d> eigen_vectors(std::size_t n) {
+  std::vector<Eigen::Vector3d> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = Eigen::Vector3d(data().v[i][0], data().v[i][1], data().v[i][2]);
   return v;
 }
 
 void eigen_matrix3d_apply_rot_z(benchmark::State& state) {  // the same matrix as rotkit_axis_rotation_apply
-  const auto in = eigen_vectors();
-  output<Eigen::Vector3d> out;
+  const std::size_t n = items(state);
+  const auto in = eigen_vectors(n);
+  output<Eigen::Vector3d> out(n);
   const Eigen::Matrix3d m = to_eigen(rz.matrix());
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = m * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = m * in[i];
   });
 }
 void eigen_matrix3d_apply(benchmark::State& state) {
-  const auto in = eigen_vectors();
-  output<Eigen::Vector3d> out;
+  const std::size_t n = items(state);
+  const auto in = eigen_vectors(n);
+  output<Eigen::Vector3d> out(n);
   const Eigen::Matrix3d m = to_eigen(R0.matrix());
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = m * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = m * in[i];
   });
 }
 void eigen_quaterniond_apply(benchmark::State& state) {
-  const auto in = eigen_vectors();
-  output<Eigen::Vector3d> out;
+  const std::size_t n = items(state);
+  const auto in = eigen_vectors(n);
+  output<Eigen::Vector3d> out(n);
   const Eigen::Quaterniond q = to_eigen(Q0);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = q * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
   });
 }
 void eigen_angleaxisd_apply(benchmark::State& state) {  // for information: converts to a matrix per call
-  const auto in = eigen_vectors();
-  output<Eigen::Vector3d> out;
+  const std::size_t n = items(state);
+  const auto in = eigen_vectors(n);
+  output<Eigen::Vector3d> out(n);
   const Eigen::AngleAxisd a(to_eigen(Q0));
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = a * in[i];
   });
 }
 void eigen_matrix3d_compose(benchmark::State& state) {
-  std::vector<Eigen::Matrix3d> a(count), b(count);
-  output<Eigen::Matrix3d> out;
-  for (std::size_t i = 0; i < count; ++i) {
+  const std::size_t n = items(state);
+  std::vector<Eigen::Matrix3d> a(n), b(n);
+  output<Eigen::Matrix3d> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
     a[i] = to_eigen(data().q1[i]).toRotationMatrix();
     b[i] = to_eigen(data().q2[i]).toRotationMatrix();
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i].noalias() = a[i] * b[i];
+    for (std::size_t i = 0; i < n; ++i) out[i].noalias() = a[i] * b[i];
   });
 }
 void eigen_quaterniond_compose(benchmark::State& state) {
-  std::vector<Eigen::Quaterniond> a(count), b(count);
-  output<Eigen::Quaterniond> out;
-  for (std::size_t i = 0; i < count; ++i) {
+  const std::size_t n = items(state);
+  std::vector<Eigen::Quaterniond> a(n), b(n);
+  output<Eigen::Quaterniond> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
     a[i] = to_eigen(data().q1[i]);
     b[i] = to_eigen(data().q2[i]);
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
   });
 }
 void eigen_matrix_to_quaternion(benchmark::State& state) {
-  std::vector<Eigen::Matrix3d> m(count);
-  for (std::size_t i = 0; i < count; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
-  output<Eigen::Quaterniond> out;
+  const std::size_t n = items(state);
+  std::vector<Eigen::Matrix3d> m(n);
+  for (std::size_t i = 0; i < n; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
+  output<Eigen::Quaterniond> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = Eigen::Quaterniond(m[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = Eigen::Quaterniond(m[i]);
   });
 }
 void eigen_quaternion_to_matrix(benchmark::State& state) {
-  std::vector<Eigen::Quaterniond> q(count);
-  for (std::size_t i = 0; i < count; ++i) q[i] = to_eigen(data().q1[i]);
-  output<Eigen::Matrix3d> out;
+  const std::size_t n = items(state);
+  std::vector<Eigen::Quaterniond> q(n);
+  for (std::size_t i = 0; i < n; ++i) q[i] = to_eigen(data().q1[i]);
+  output<Eigen::Matrix3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = q[i].toRotationMatrix();
+    for (std::size_t i = 0; i < n; ++i) out[i] = q[i].toRotationMatrix();
   });
 }
 void eigen_angleaxis_to_matrix(benchmark::State& state) {
-  std::vector<Eigen::AngleAxisd> a(count);
-  for (std::size_t i = 0; i < count; ++i) a[i] = Eigen::AngleAxisd(to_eigen(data().q1[i]));
-  output<Eigen::Matrix3d> out;
+  const std::size_t n = items(state);
+  std::vector<Eigen::AngleAxisd> a(n);
+  for (std::size_t i = 0; i < n; ++i) a[i] = Eigen::AngleAxisd(to_eigen(data().q1[i]));
+  output<Eigen::Matrix3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a[i].toRotationMatrix();
+    for (std::size_t i = 0; i < n; ++i) out[i] = a[i].toRotationMatrix();
   });
 }
 void eigen_quaternion_to_angleaxis(benchmark::State& state) {
-  std::vector<Eigen::Quaterniond> q(count);
-  for (std::size_t i = 0; i < count; ++i) q[i] = to_eigen(data().q1[i]);
-  output<Eigen::AngleAxisd> out;
+  const std::size_t n = items(state);
+  std::vector<Eigen::Quaterniond> q(n);
+  for (std::size_t i = 0; i < n; ++i) q[i] = to_eigen(data().q1[i]);
+  output<Eigen::AngleAxisd> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = Eigen::AngleAxisd(q[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = Eigen::AngleAxisd(q[i]);
   });
 }
 void eigen_matrix_to_euler_zyx(benchmark::State& state) {
-  std::vector<Eigen::Matrix3d> m(count);
-  for (std::size_t i = 0; i < count; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
-  output<Eigen::Vector3d> out;
+  const std::size_t n = items(state);
+  std::vector<Eigen::Matrix3d> m(n);
+  for (std::size_t i = 0; i < n; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
+  output<Eigen::Vector3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = m[i].eulerAngles(2, 1, 0);
+    for (std::size_t i = 0; i < n; ++i) out[i] = m[i].eulerAngles(2, 1, 0);
   });
 }
 void eigen_euler_zyx_to_matrix(benchmark::State& state) {  // AngleAxis products, Eigen's documented way
-  std::vector<Eigen::Vector3d> e(count);
-  for (std::size_t i = 0; i < count; ++i) {
+  const std::size_t n = items(state);
+  std::vector<Eigen::Vector3d> e(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const auto y = rotation_cast<rotkit::yaw_pitch_roll<double>>(data().q1[i]);
     e[i] = Eigen::Vector3d(y.first().value(), y.second().value(), y.third().value());
   }
-  output<Eigen::Matrix3d> out;
+  output<Eigen::Matrix3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t i = 0; i < n; ++i)
       out[i] = Eigen::Matrix3d(Eigen::AngleAxisd(e[i][0], Eigen::Vector3d::UnitZ()) *
                                Eigen::AngleAxisd(e[i][1], Eigen::Vector3d::UnitY()) *
                                Eigen::AngleAxisd(e[i][2], Eigen::Vector3d::UnitX()));
   });
 }
-BENCHMARK(eigen_matrix3d_apply_rot_z);
-BENCHMARK(eigen_matrix3d_apply);
-BENCHMARK(eigen_quaterniond_apply);
-BENCHMARK(eigen_angleaxisd_apply);
-BENCHMARK(eigen_matrix3d_compose);
-BENCHMARK(eigen_quaterniond_compose);
-BENCHMARK(eigen_matrix_to_quaternion);
-BENCHMARK(eigen_quaternion_to_matrix);
-BENCHMARK(eigen_angleaxis_to_matrix);
-BENCHMARK(eigen_quaternion_to_angleaxis);
-BENCHMARK(eigen_matrix_to_euler_zyx);
-BENCHMARK(eigen_euler_zyx_to_matrix);
+BENCHMARK(eigen_matrix3d_apply_rot_z)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_matrix3d_apply)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_quaterniond_apply)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_angleaxisd_apply)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_matrix3d_compose)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_quaterniond_compose)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_matrix_to_quaternion)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_quaternion_to_matrix)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_angleaxis_to_matrix)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_quaternion_to_angleaxis)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_matrix_to_euler_zyx)->Arg(1024)->Arg(count);
+BENCHMARK(eigen_euler_zyx_to_matrix)->Arg(1024)->Arg(count);
 
 #endif
 
@@ -385,71 +417,77 @@ glm::dmat3 to_glm(const mat3<double>& m) {
   return g;
 }
 glm::dquat to_glm(const quaternion<double>& q) { return glm::dquat(q.w(), q.x(), q.y(), q.z()); }
-std::vector<glm::dvec3> glm_vectors() {
-  std::vector<glm::dvec3> v(count);
-  for (std::size_t i = 0; i < count; ++i) v[i] = glm::dvec3(data().v[i][0], data().v[i][1], data().v[i][2]);
+std::vector<glm::dvec3> glm_vectors(std::size_t n) {
+  std::vector<glm::dvec3> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = glm::dvec3(data().v[i][0], data().v[i][1], data().v[i][2]);
   return v;
 }
 void glm_dmat3_apply(benchmark::State& state) {
-  const auto in = glm_vectors();
-  output<glm::dvec3> out;
+  const std::size_t n = items(state);
+  const auto in = glm_vectors(n);
+  output<glm::dvec3> out(n);
   const glm::dmat3 m = to_glm(R0.matrix());
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = m * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = m * in[i];
   });
 }
 void glm_dquat_apply(benchmark::State& state) {
-  const auto in = glm_vectors();
-  output<glm::dvec3> out;
+  const std::size_t n = items(state);
+  const auto in = glm_vectors(n);
+  output<glm::dvec3> out(n);
   const glm::dquat q = to_glm(Q0);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = q * in[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
   });
 }
 void glm_dmat3_compose(benchmark::State& state) {
-  std::vector<glm::dmat3> a(count), b(count);
-  output<glm::dmat3> out;
-  for (std::size_t i = 0; i < count; ++i) {
+  const std::size_t n = items(state);
+  std::vector<glm::dmat3> a(n), b(n);
+  output<glm::dmat3> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
     a[i] = glm::mat3_cast(to_glm(data().q1[i]));
     b[i] = glm::mat3_cast(to_glm(data().q2[i]));
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
   });
 }
 void glm_dquat_compose(benchmark::State& state) {
-  std::vector<glm::dquat> a(count), b(count);
-  output<glm::dquat> out;
-  for (std::size_t i = 0; i < count; ++i) {
+  const std::size_t n = items(state);
+  std::vector<glm::dquat> a(n), b(n);
+  output<glm::dquat> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
     a[i] = to_glm(data().q1[i]);
     b[i] = to_glm(data().q2[i]);
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = a[i] * b[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
   });
 }
 void glm_matrix_to_quaternion(benchmark::State& state) {
-  std::vector<glm::dmat3> m(count);
-  for (std::size_t i = 0; i < count; ++i) m[i] = glm::mat3_cast(to_glm(data().q1[i]));
-  output<glm::dquat> out;
+  const std::size_t n = items(state);
+  std::vector<glm::dmat3> m(n);
+  for (std::size_t i = 0; i < n; ++i) m[i] = glm::mat3_cast(to_glm(data().q1[i]));
+  output<glm::dquat> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = glm::quat_cast(m[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = glm::quat_cast(m[i]);
   });
 }
 void glm_quaternion_to_matrix(benchmark::State& state) {
-  std::vector<glm::dquat> q(count);
-  for (std::size_t i = 0; i < count; ++i) q[i] = to_glm(data().q1[i]);
-  output<glm::dmat3> out;
+  const std::size_t n = items(state);
+  std::vector<glm::dquat> q(n);
+  for (std::size_t i = 0; i < n; ++i) q[i] = to_glm(data().q1[i]);
+  output<glm::dmat3> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < count; ++i) out[i] = glm::mat3_cast(q[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = glm::mat3_cast(q[i]);
   });
 }
-BENCHMARK(glm_dmat3_apply);
-BENCHMARK(glm_dquat_apply);
-BENCHMARK(glm_dmat3_compose);
-BENCHMARK(glm_dquat_compose);
-BENCHMARK(glm_matrix_to_quaternion);
-BENCHMARK(glm_quaternion_to_matrix);
+BENCHMARK(glm_dmat3_apply)->Arg(1024)->Arg(count);
+BENCHMARK(glm_dquat_apply)->Arg(1024)->Arg(count);
+BENCHMARK(glm_dmat3_compose)->Arg(1024)->Arg(count);
+BENCHMARK(glm_dquat_compose)->Arg(1024)->Arg(count);
+BENCHMARK(glm_matrix_to_quaternion)->Arg(1024)->Arg(count);
+BENCHMARK(glm_quaternion_to_matrix)->Arg(1024)->Arg(count);
 #endif
 
 }  // namespace
