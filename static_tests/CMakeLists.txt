@@ -22,29 +22,9 @@ file(GLOB ROTKIT_FAIL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fai
 # The flags a firmware build of rotkit user code would see: the build type's
 # flags (so NDEBUG matches), the standard, the project warnings, rotkit's
 # include dir and usage requirements.
-string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
-separate_arguments(_base_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_config}}")
-set(_flags
-  ${_base_flags}
-  ${CMAKE_CXX${CMAKE_CXX_STANDARD}_STANDARD_COMPILE_OPTION}
-  ${ROTKIT_WARNING_FLAGS}
-  ${ROTKIT_FIRMWARE_COMPILE_FLAGS}
-  "-I${PROJECT_SOURCE_DIR}/include")
-if(ROTKIT_NO_FP_CONTRACT)
-  list(APPEND _flags -ffp-contract=off)
-endif()
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set(_family gcc)
-else()
-  set(_family clang)
-endif()
-
+include("${PROJECT_SOURCE_DIR}/cmake/compiler_flags_file.cmake")
 set(ROTKIT_COMPILE_CHECK_FLAGS "${CMAKE_CURRENT_BINARY_DIR}/compile_check_flags.cmake")
-file(CONFIGURE OUTPUT "${ROTKIT_COMPILE_CHECK_FLAGS}" CONTENT [==[
-set(ROTKIT_CXX [=[@CMAKE_CXX_COMPILER@]=])
-set(ROTKIT_CXX_FAMILY @_family@)
-set(ROTKIT_CXX_FLAGS [=[@_flags@]=])
-]==] @ONLY)
+rotkit_write_flags_file("${ROTKIT_COMPILE_CHECK_FLAGS}" BUILD_TYPE_FLAGS)
 
 set(_check "${PROJECT_SOURCE_DIR}/cmake/compile_check.cmake")
 function(rotkit_compile_check name source mode)

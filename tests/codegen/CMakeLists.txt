@@ -20,29 +20,9 @@ endif()
 
 # The user-facing flags without the build type's optimisation level (each test
 # sets its own), so that the comparison is the same in every configuration.
-separate_arguments(_codegen_base_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
-set(_codegen_flags
-  ${_codegen_base_flags}
-  ${CMAKE_CXX${CMAKE_CXX_STANDARD}_STANDARD_COMPILE_OPTION}
-  ${ROTKIT_WARNING_FLAGS}
-  ${ROTKIT_FIRMWARE_COMPILE_FLAGS}
-  -DNDEBUG
-  "-I${PROJECT_SOURCE_DIR}/include")
-if(ROTKIT_NO_FP_CONTRACT)
-  list(APPEND _codegen_flags -ffp-contract=off)
-endif()
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set(_codegen_family gcc)
-else()
-  set(_codegen_family clang)
-endif()
-
+include("${PROJECT_SOURCE_DIR}/cmake/compiler_flags_file.cmake")
 set(_codegen_flags_file "${CMAKE_CURRENT_BINARY_DIR}/codegen_flags.cmake")
-file(CONFIGURE OUTPUT "${_codegen_flags_file}" CONTENT [==[
-set(ROTKIT_CXX [=[@CMAKE_CXX_COMPILER@]=])
-set(ROTKIT_CXX_FAMILY @_codegen_family@)
-set(ROTKIT_CXX_FLAGS [=[@_codegen_flags@]=])
-]==] @ONLY)
+rotkit_write_flags_file("${_codegen_flags_file}" EXTRA -DNDEBUG)
 
 set(_codegen_script "${PROJECT_SOURCE_DIR}/cmake/codegen_check.cmake")
 function(rotkit_codegen_check name source opt compare expect)
