@@ -18,6 +18,9 @@ option(ROTKIT_BUILD_EXAMPLES "Build rotkit's examples" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_INSTALL "Generate rotkit's install rules" ${PROJECT_IS_TOP_LEVEL})
 # Benchmarks are built (never run as tests) when asked for; see benchmarks/README.md.
 option(ROTKIT_BUILD_BENCHMARKS "Build rotkit's benchmarks (Google Benchmark)" OFF)
+# The Cortex-M4F suite run under QEMU and its object checks (firmware/; needs the
+# arm-none-eabi toolchain file, see the cortex-m4 preset).
+option(ROTKIT_BUILD_FIRMWARE "Build rotkit's Cortex-M4F target suite (cross build)" OFF)
 # Firmware users build without exceptions and RTTI; this builds the static
 # tests and examples that way too (Catch2 itself needs exceptions).
 option(ROTKIT_FIRMWARE_FLAGS "Build static tests and examples with -fno-exceptions -fno-rtti" OFF)
@@ -35,7 +38,7 @@ if(ROTKIT_NO_FP_CONTRACT)
     $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
 endif()
 
-if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS)
+if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS OR ROTKIT_BUILD_FIRMWARE)
   # The project's own targets follow the standard chosen by the preset
   # (17, 20 or 23), strictly: no GNU extensions.
   if(NOT DEFINED CMAKE_CXX_STANDARD)
@@ -71,6 +74,10 @@ endif()
 
 if(ROTKIT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+if(ROTKIT_BUILD_FIRMWARE)
+  add_subdirectory(firmware)
 endif()
 
 if(ROTKIT_INSTALL)

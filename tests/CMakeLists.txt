@@ -73,6 +73,9 @@ endif()
 # Zero-overhead evidence: framed and plain code compile to the same instructions.
 add_subdirectory(codegen)
 
+# Object checks: constexpr tables land in .rodata with no run-time initialiser (GCC and Clang).
+add_subdirectory(objects)
+
 # Packaging: rotkit must be usable by a consumer both ways.
 set(_consumer_args
   --build-generator "${CMAKE_GENERATOR}"

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 tools/install-deps.sh
 
-presets=(gcc clang gcc-cxx20 clang-cxx20 sanitize gcc-cxx23 clang-cxx23 demo)
+presets=(gcc clang gcc-cxx20 clang-cxx20 sanitize gcc-cxx23 clang-cxx23 cortex-m4 demo)
 logdir=build/test-all
 mkdir -p "${logdir}"
 passed=0
