@@ -16,6 +16,8 @@ option(ROTKIT_NO_FP_CONTRACT "Add -ffp-contract=off to rotkit's usage requiremen
 option(ROTKIT_BUILD_TESTS "Build rotkit's tests" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_BUILD_EXAMPLES "Build rotkit's examples" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_INSTALL "Generate rotkit's install rules" ${PROJECT_IS_TOP_LEVEL})
+# rotkit-gen, the table generator (tools/rotkit-gen): a host program, built by the demo preset.
+option(ROTKIT_BUILD_TOOLS "Build rotkit's command-line tools (rotkit-gen)" ${PROJECT_IS_TOP_LEVEL})
 # Benchmarks are built (never run as tests) when asked for; see benchmarks/README.md.
 option(ROTKIT_BUILD_BENCHMARKS "Build rotkit's benchmarks (Google Benchmark)" OFF)
 # The Cortex-M4F suite run under QEMU and its object checks (firmware/; needs the
@@ -38,7 +40,8 @@ if(ROTKIT_NO_FP_CONTRACT)
     $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
 endif()
 
-if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS OR ROTKIT_BUILD_FIRMWARE)
+if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS OR ROTKIT_BUILD_TOOLS
+   OR ROTKIT_BUILD_FIRMWARE)
   # The project's own targets follow the standard chosen by the preset
   # (17, 20 or 23), strictly: no GNU extensions.
   if(NOT DEFINED CMAKE_CXX_STANDARD)
@@ -78,6 +81,10 @@ endif()
 
 if(ROTKIT_BUILD_FIRMWARE)
   add_subdirectory(firmware)
+endif()
+
+if(ROTKIT_BUILD_TOOLS)
+  add_subdirectory(tools/rotkit-gen)
 endif()
 
 if(ROTKIT_INSTALL)

@@ -34,6 +34,9 @@
 // tests/lut_test.cpp checks every entry against MPFR (mpfr_sinu, 200 bits, one rounding) for
 // many N, four types and three ranges.
 //
+// Run-time N: sin_entry / cos_entry give entry k of an n-entry table for n known only at run time
+// (tools/rotkit-gen), computed by the same code as the templates, so bit for bit the same values.
+//
 // Cost in constant evaluation: a full-turn table with N divisible by 4 evaluates only the
 // N/4 + 1 sines of a quarter wave and fills the rest by exact symmetry (negation is exact and
 // commutes with round-to-nearest-even; saturation is applied last). A 4096-entry q15 sincos
@@ -48,6 +51,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <type_traits>
 
 #include "angle.hpp"
@@ -64,8 +68,9 @@ namespace rotkit {
 namespace lut {
 
 /// The range [first/den, last/den) turns of a table. Preconditions (checked in constant
-/// evaluation: error lut_error_invalid_range): den > 0, first < last, |first|, |last| < 2^20 den,
-/// den * N < 2^48.
+/// evaluation: error lut_error_invalid_range; at run time: is_valid_range): den > 0,
+/// first < last, |first|, |last| < 2^20 den, den * N < 2^48, |first| N, |last| N < 2^60 (so
+/// that every intermediate of the exact angle arithmetic fits int64).
 struct turn_range {
   std::int64_t first;
   std::int64_t last;
@@ -237,22 +242,71 @@ constexpr bool decide(const bounded& b, typename grid<V>::rep& out) noexcept {
   return true;
 }
 
-// RN(sin(m / D turns)) on V's grid, before saturation.
+// RN(sin(m / D turns)) on V's grid, before saturation; false if not even the precise path can
+// decide the rounding (no case known).
 template <class V>
-constexpr typename grid<V>::rep rounded_sin(std::int64_t m, std::int64_t d) noexcept {
-  typename grid<V>::rep out{};
+constexpr bool try_rounded_sin(std::int64_t m, std::int64_t d, typename grid<V>::rep& out) noexcept {
   if constexpr (!std::is_same_v<V, double>) {
-    if (decide<V>(sin_turns(m, d, false), out)) return out;
+    if (decide<V>(sin_turns(m, d, false), out)) return true;
   }
-  if (!decide<V>(sin_turns(m, d, true), out)) lut_error_rounding_undecided();
-  return out;
+  return decide<V>(sin_turns(m, d, true), out);
 }
 
+// The preconditions of turn_range, evaluated without overflow for any input (run-time callers
+// pass unchecked user input): every product below is bounded before it is formed.
 constexpr bool valid_range(lut::turn_range rg, std::size_t n) noexcept {
   constexpr std::int64_t lim = std::int64_t{1} << 48;
-  if (rg.den <= 0 || rg.first >= rg.last || rg.den >= lim || static_cast<std::int64_t>(n) >= lim / rg.den) return false;
-  const std::int64_t b = rg.den * (std::int64_t{1} << 20);
-  return rg.first > -b && rg.first < b && rg.last > -b && rg.last < b;
+  if (n == 0 || rg.den <= 0 || rg.first >= rg.last || rg.den >= lim) return false;
+  // In 64 bits: a 32-bit size_t (Cortex-M) would truncate lim / den (up to 2^48).
+  if (static_cast<std::uint64_t>(n) >= static_cast<std::uint64_t>(lim / rg.den)) return false;  // den n < 2^48
+  constexpr std::int64_t int64_min = -0x7fffffffffffffff - 1;
+  if (rg.first == int64_min) return false;  // |first| below; last > first, so last > int64_min
+  const std::int64_t a = rg.first < 0 ? -rg.first : rg.first;
+  const std::int64_t b = rg.last < 0 ? -rg.last : rg.last;
+  const std::int64_t mx = a > b ? a : b;
+  if (mx / rg.den >= (std::int64_t{1} << 20)) return false;  // |x| < 2^20 den <=> floor(|x| / den) < 2^20
+  return mx < (std::int64_t{1} << 60) / static_cast<std::int64_t>(n);  // |x| n < 2^60
+}
+
+// The exact angle of entry k of an n-entry table over rg, m / d turns (for the cosine, the
+// sine's angle plus a quarter turn: cos x = sin(x + 1/4)). With valid_range(rg, n) and k < n:
+// |m| <= max(|first|, |last|) n < 2^60 and d < 2^50, so 4 m + d and 8 (m mod d) fit int64.
+struct entry_angle {
+  std::int64_t m;
+  std::int64_t d;
+};
+constexpr entry_angle table_angle(lut::turn_range rg, std::int64_t n, std::int64_t k, bool cosine) noexcept {
+  const std::int64_t m = rg.first * n + k * (rg.last - rg.first);
+  const std::int64_t d = rg.den * n;
+  if (cosine) return {4 * m + d, 4 * d};
+  return {m, d};
+}
+
+// The one definition of an entry, before saturation: RN of sin (or cos) of entry k. The
+// templates' general path and sin_entry/cos_entry call it; the full-turn path evaluates the same
+// try_rounded_sin at the quarter-wave angles j / N (full_turn_sin) and obtains the others by
+// exact symmetry, which gives the same values (sin is odd and 1/2-periodic up to sign, and
+// negation commutes with round-to-nearest-even).
+template <class V>
+constexpr bool try_entry(lut::turn_range rg, std::int64_t n, std::int64_t k, bool cosine,
+                         typename grid<V>::rep& out) noexcept {
+  const entry_angle a = table_angle(rg, n, k, cosine);
+  return try_rounded_sin<V>(a.m, a.d, out);
+}
+template <class V>
+constexpr typename grid<V>::rep entry(lut::turn_range rg, std::int64_t n, std::int64_t k, bool cosine) noexcept {
+  typename grid<V>::rep out{};
+  if (!try_entry<V>(rg, n, k, cosine, out)) lut_error_rounding_undecided();
+  return out;
+}
+// Entry j of a full-turn sin table: table_angle(full_turn, n, j, false) is j / n, passed directly
+// (the full-turn path runs N/4 + 1 of these; the saved steps keep it inside Clang's default
+// -fconstexpr-steps for 8192-entry q15 tables).
+template <class V>
+constexpr typename grid<V>::rep full_turn_sin(std::int64_t n, std::int64_t j) noexcept {
+  typename grid<V>::rep out{};
+  if (!try_rounded_sin<V>(j, n, out)) lut_error_rounding_undecided();
+  return out;
 }
 
 enum class which { sin, cos, both };
@@ -278,7 +332,7 @@ constexpr raw_tables<V, N> make_raw(lut::turn_range rg, which w) noexcept {
     // full turn: a quarter wave q[j] = sin(j / N), j = 0 .. N/4, and exact symmetry
     constexpr std::size_t Q = N / 4;
     std::array<typename G::rep, N / 4 + 1> q{};
-    for (std::size_t j = 0; j <= Q; ++j) q[j] = rounded_sin<V>(static_cast<std::int64_t>(j), static_cast<std::int64_t>(N));
+    for (std::size_t j = 0; j <= Q; ++j) q[j] = full_turn_sin<V>(static_cast<std::int64_t>(N), static_cast<std::int64_t>(j));
     const auto sin_at = [&q](std::size_t k) {
       k %= N;
       if (k <= Q) return q[k];
@@ -293,11 +347,10 @@ constexpr raw_tables<V, N> make_raw(lut::turn_range rg, which w) noexcept {
     return t;
   }
   const std::int64_t n = static_cast<std::int64_t>(N);
-  const std::int64_t d = rg.den * n;
   for (std::size_t k = 0; k < N; ++k) {
-    const std::int64_t m = rg.first * n + static_cast<std::int64_t>(k) * (rg.last - rg.first);
-    if (want_s) t.s[k] = rounded_sin<V>(m, d);
-    if (want_c) t.c[k] = rounded_sin<V>(4 * m + d, 4 * d);  // cos x = sin(x + 1/4)
+    const std::int64_t i = static_cast<std::int64_t>(k);
+    if (want_s) t.s[k] = entry<V>(rg, n, i, false);
+    if (want_c) t.c[k] = entry<V>(rg, n, i, true);
   }
   return t;
 }
@@ -403,6 +456,38 @@ constexpr std::array<Rot, N> rotation_table(turn_range rg = full_turn) noexcept 
   std::array<Rot, N> out{};
   for (std::size_t k = 0; k < N; ++k) out[k] = traits::make(detail::grid<V>::finish(raw.c[k]), detail::grid<V>::finish(raw.s[k]));
   return out;
+}
+
+/// True if an n-entry table over rg meets turn_range's preconditions: what sin_table<V, n>(rg)
+/// checks at compile time, for callers that know n only at run time (e.g. tools/rotkit-gen).
+/// Never overflows, for any arguments.
+/// Example: `static_assert(is_valid_range(quarter_wave, 256) && !is_valid_range({1, 1, 4}, 8));`
+constexpr bool is_valid_range(turn_range rg, std::size_t n) noexcept { return detail::valid_range(rg, n); }
+
+/// Entry k of the n-entry sin table over rg, for n known only at run time: bit for bit the value
+/// sin_table<V, n>(rg)[k] (the same code computes both). Empty if !is_valid_range(rg, n), if
+/// k >= n, or if the rounding could not be decided (no case is known; the table templates stop
+/// with lut_error_rounding_undecided there).
+/// Example: `static_assert(sin_entry<q15>(full_turn, 1024, 256)->raw() == 32767);`
+template <class V>
+constexpr std::optional<V> sin_entry(turn_range rg, std::size_t n, std::size_t k) noexcept {
+  static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
+  typename detail::grid<V>::rep out{};
+  if (!detail::valid_range(rg, n) || k >= n ||
+      !detail::try_entry<V>(rg, static_cast<std::int64_t>(n), static_cast<std::int64_t>(k), false, out))
+    return std::nullopt;
+  return detail::grid<V>::finish(out);
+}
+
+/// Entry k of the n-entry cos table over rg (see sin_entry): cos_table<V, n>(rg)[k].
+template <class V>
+constexpr std::optional<V> cos_entry(turn_range rg, std::size_t n, std::size_t k) noexcept {
+  static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
+  typename detail::grid<V>::rep out{};
+  if (!detail::valid_range(rg, n) || k >= n ||
+      !detail::try_entry<V>(rg, static_cast<std::int64_t>(n), static_cast<std::int64_t>(k), true, out))
+    return std::nullopt;
+  return detail::grid<V>::finish(out);
 }
 
 /// The entry nearest to the phase (a full-turn table of N entries; ties to the next entry).
