@@ -10,13 +10,17 @@
 // 1024 inputs repeat, so branch predictors learn them, which favours branchy code).
 //
 //   cmake --workflow --preset bench
-//   build/bench/benchmarks/rotkit_bench_representations --benchmark_repetitions=3
-//       --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
-//   (one command line)
+//   build/bench/benchmarks/rotkit_bench_representations --benchmark_repetitions=5
+//       --benchmark_min_time=0.1 --benchmark_enable_random_interleaving=true
+//       --benchmark_report_aggregates_only=true
+//   (one command line; compare medians), and the load-independent instruction counts:
+//   benchmarks/instructions.sh build/bench/benchmarks/rotkit_bench_representations
 //
 // Every benchmark processes the same random rotations (a normalised 4D Gaussian, fixed seed) and
 // vectors, copied element by element into freshly allocated arrays of each library's types before
-// timing starts (rotkit's too); docs/performance.md ("Representations") compares the medians. All
+// timing starts (rotkit's too), and every timed loop is the same out-of-line map1 / map2 (see
+// there) after one untimed warm-up pass (see run); docs/performance.md ("Representations")
+// compares the medians. All
 // code in this file, Eigen's and GLM's included, is compiled with the same flags (rotkit's target
 // adds -ffp-contract=off; Release: -O3, no -march). On a shared machine, interleave the
 // repetitions and repeat whole runs: the memory-bound n = 10^6 loops vary by +-15 % between runs.
@@ -114,8 +118,32 @@ struct output {
   T& operator[](std::size_t i) { return data()[i]; }
 };
 
+// The timed loop of every benchmark of every library: an out-of-line function per operation,
+// called with plain pointers and with the operation as a lambda that holds the applied rotation
+// BY VALUE. So every library's loop is compiled the same way: the same (absent) knowledge about
+// aliasing between input and output arrays, and the rotation in the lambda's own copy, which no
+// store to out[i] can alias (a captured reference would force reloads after every store, more or
+// fewer depending on the library's types). Out of line also makes each loop one function in
+// `objdump -d` and in callgrind's per-function instruction counts (benchmarks/instructions.sh).
+template <class Out, class X, class Op>
+[[gnu::noinline]] void map1(Out* out, const X* x, std::size_t n, Op op) {
+  for (std::size_t i = 0; i < n; ++i) op(out[i], x[i]);
+}
+template <class Out, class X, class Y, class Op>
+[[gnu::noinline]] void map2(Out* out, const X* x, const Y* y, std::size_t n, Op op) {
+  for (std::size_t i = 0; i < n; ++i) op(out[i], x[i], y[i]);
+}
+
+// One untimed pass first: it touches every page of the output array. Eigen's and GLM's types are
+// not initialised by their default constructors, so their output arrays are fresh, never-written
+// pages, and without this pass the first timed iteration pays one page fault per 4 KiB of output
+// (measured: Eigen Matrix3d compose at 10^6 took 250 ns per item instead of 7 when Google
+// Benchmark settled on one iteration); rotkit's outputs are zeroed on construction, so the
+// unfairness went one way.
 template <class Out, class F>
 void run(benchmark::State& state, output<Out>& out, F body) {
+  body();
+  benchmark::ClobberMemory();
   for (auto _ : state) {
     body();
     benchmark::DoNotOptimize(out.data());
@@ -137,7 +165,7 @@ void rotkit_axis_rotation_apply(benchmark::State& state) {
   output<vec3<double>> out(n);
   const auto r = rz;
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = r * in[i];
+    map1(out.data(), in.data(), n, [r](auto& o, const auto& x) { o = r * x; });
   });
 }
 void rotkit_rotation3_apply(benchmark::State& state) {
@@ -146,7 +174,7 @@ void rotkit_rotation3_apply(benchmark::State& state) {
   output<vec3<double>> out(n);
   const rotation3<double> r = R0;
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = r * in[i];
+    map1(out.data(), in.data(), n, [r](auto& o, const auto& x) { o = r * x; });
   });
 }
 void rotkit_quaternion_apply(benchmark::State& state) {
@@ -155,7 +183,7 @@ void rotkit_quaternion_apply(benchmark::State& state) {
   output<vec3<double>> out(n);
   const quaternion<double> q = Q0;
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
+    map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; });
   });
 }
 void rotkit_rotation3_compose(benchmark::State& state) {
@@ -167,7 +195,7 @@ void rotkit_rotation3_compose(benchmark::State& state) {
     b[i] = rotation_cast<rotation3<double>>(data().q2[i]);
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
   });
 }
 void rotkit_quaternion_compose(benchmark::State& state) {
@@ -176,7 +204,7 @@ void rotkit_quaternion_compose(benchmark::State& state) {
       b(data().q2.begin(), data().q2.begin() + static_cast<std::ptrdiff_t>(n));
   output<quaternion<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
   });
 }
 void rotkit_matrix_to_quaternion(benchmark::State& state) {
@@ -185,7 +213,7 @@ void rotkit_matrix_to_quaternion(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
   output<quaternion<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<quaternion<double>>(m[i]);
+    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = rotation_cast<quaternion<double>>(x); });
   });
 }
 void rotkit_quaternion_to_matrix(benchmark::State& state) {
@@ -193,7 +221,7 @@ void rotkit_quaternion_to_matrix(benchmark::State& state) {
   const std::vector<quaternion<double>> q(data().q1.begin(), data().q1.begin() + static_cast<std::ptrdiff_t>(n));
   output<rotation3<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotation3<double>>(q[i]);
+    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); });
   });
 }
 void rotkit_axis_angle_to_matrix(benchmark::State& state) {
@@ -202,7 +230,7 @@ void rotkit_axis_angle_to_matrix(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) a[i] = rotation_cast<rotkit::axis_angle<double>>(data().q1[i]);
   output<rotation3<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotation3<double>>(a[i]);
+    map1(out.data(), a.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); });
   });
 }
 void rotkit_quaternion_to_axis_angle(benchmark::State& state) {
@@ -210,7 +238,7 @@ void rotkit_quaternion_to_axis_angle(benchmark::State& state) {
   const std::vector<quaternion<double>> q(data().q1.begin(), data().q1.begin() + static_cast<std::ptrdiff_t>(n));
   output<rotkit::axis_angle<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotkit::axis_angle<double>>(q[i]);
+    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotkit::axis_angle<double>>(x); });
   });
 }
 void rotkit_matrix_to_euler_zyx(benchmark::State& state) {
@@ -219,7 +247,7 @@ void rotkit_matrix_to_euler_zyx(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
   output<rotkit::yaw_pitch_roll<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(m[i]);
+    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotkit::yaw_pitch_roll<double>>(x); });
   });
 }
 void rotkit_euler_zyx_to_matrix(benchmark::State& state) {
@@ -228,7 +256,7 @@ void rotkit_euler_zyx_to_matrix(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) e[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(data().q1[i]);
   output<rotation3<double>> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotation_cast<rotation3<double>>(e[i]);
+    map1(out.data(), e.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); });
   });
 }
 BENCHMARK(rotkit_axis_rotation_apply)->Arg(1024)->Arg(count);
@@ -249,10 +277,25 @@ void rotkit_axis_angle_apply(benchmark::State& state) {  // the counterpart of e
   output<vec3<double>> out(n);
   const auto a = rotation_cast<rotkit::axis_angle<double>>(Q0);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a * in[i];
+    map1(out.data(), in.data(), n, [a](auto& o, const auto& x) { o = a * x; });
   });
 }
 BENCHMARK(rotkit_axis_angle_apply)->Arg(1024)->Arg(count);
+
+// The floor of every apply row: out[i] = -in[i], the same loads and stores as applying a rotation
+// and one sign flip per coordinate (a plain copy would be compiled to a call of memcpy, whose
+// non-temporal stores for large sizes no element-wise loop uses). At n = 10^6 an apply loop
+// cannot be much faster than this, whatever its multiplication count; docs/performance.md
+// compares the apply rows with it.
+void floor_vec3_copy(benchmark::State& state) {
+  const std::size_t n = items(state);
+  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  output<vec3<double>> out(n);
+  run(state, out, [&] {
+    map1(out.data(), in.data(), n, [](auto& o, const auto& x) { o = -x; });
+  });
+}
+BENCHMARK(floor_vec3_copy)->Arg(1024)->Arg(count);
 
 // ---------------------------------------------------------------------------------------------
 // Eigen 3.4
@@ -277,7 +320,7 @@ void eigen_matrix3d_apply_rot_z(benchmark::State& state) {  // the same matrix a
   output<Eigen::Vector3d> out(n);
   const Eigen::Matrix3d m = to_eigen(rz.matrix());
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = m * in[i];
+    map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; });
   });
 }
 void eigen_matrix3d_apply(benchmark::State& state) {
@@ -286,7 +329,7 @@ void eigen_matrix3d_apply(benchmark::State& state) {
   output<Eigen::Vector3d> out(n);
   const Eigen::Matrix3d m = to_eigen(R0.matrix());
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = m * in[i];
+    map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; });
   });
 }
 void eigen_quaterniond_apply(benchmark::State& state) {
@@ -295,7 +338,7 @@ void eigen_quaterniond_apply(benchmark::State& state) {
   output<Eigen::Vector3d> out(n);
   const Eigen::Quaterniond q = to_eigen(Q0);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
+    map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; });
   });
 }
 void eigen_angleaxisd_apply(benchmark::State& state) {  // for information: converts to a matrix per call
@@ -304,7 +347,7 @@ void eigen_angleaxisd_apply(benchmark::State& state) {  // for information: conv
   output<Eigen::Vector3d> out(n);
   const Eigen::AngleAxisd a(to_eigen(Q0));
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a * in[i];
+    map1(out.data(), in.data(), n, [a](auto& o, const auto& x) { o = a * x; });
   });
 }
 void eigen_matrix3d_compose(benchmark::State& state) {
@@ -316,7 +359,7 @@ void eigen_matrix3d_compose(benchmark::State& state) {
     b[i] = to_eigen(data().q2[i]).toRotationMatrix();
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i].noalias() = a[i] * b[i];
+    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o.noalias() = x * y; });
   });
 }
 void eigen_quaterniond_compose(benchmark::State& state) {
@@ -328,7 +371,7 @@ void eigen_quaterniond_compose(benchmark::State& state) {
     b[i] = to_eigen(data().q2[i]);
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
   });
 }
 void eigen_matrix_to_quaternion(benchmark::State& state) {
@@ -337,7 +380,7 @@ void eigen_matrix_to_quaternion(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
   output<Eigen::Quaterniond> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = Eigen::Quaterniond(m[i]);
+    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = Eigen::Quaterniond(x); });
   });
 }
 void eigen_quaternion_to_matrix(benchmark::State& state) {
@@ -346,7 +389,7 @@ void eigen_quaternion_to_matrix(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) q[i] = to_eigen(data().q1[i]);
   output<Eigen::Matrix3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = q[i].toRotationMatrix();
+    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = x.toRotationMatrix(); });
   });
 }
 void eigen_angleaxis_to_matrix(benchmark::State& state) {
@@ -355,7 +398,7 @@ void eigen_angleaxis_to_matrix(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) a[i] = Eigen::AngleAxisd(to_eigen(data().q1[i]));
   output<Eigen::Matrix3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a[i].toRotationMatrix();
+    map1(out.data(), a.data(), n, [](auto& o, const auto& x) { o = x.toRotationMatrix(); });
   });
 }
 void eigen_quaternion_to_angleaxis(benchmark::State& state) {
@@ -364,7 +407,7 @@ void eigen_quaternion_to_angleaxis(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) q[i] = to_eigen(data().q1[i]);
   output<Eigen::AngleAxisd> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = Eigen::AngleAxisd(q[i]);
+    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = Eigen::AngleAxisd(x); });
   });
 }
 void eigen_matrix_to_euler_zyx(benchmark::State& state) {
@@ -373,7 +416,7 @@ void eigen_matrix_to_euler_zyx(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
   output<Eigen::Vector3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = m[i].eulerAngles(2, 1, 0);
+    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = x.eulerAngles(2, 1, 0); });
   });
 }
 void eigen_euler_zyx_to_matrix(benchmark::State& state) {  // AngleAxis products, Eigen's documented way
@@ -385,10 +428,11 @@ void eigen_euler_zyx_to_matrix(benchmark::State& state) {  // AngleAxis products
   }
   output<Eigen::Matrix3d> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i)
-      out[i] = Eigen::Matrix3d(Eigen::AngleAxisd(e[i][0], Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(e[i][1], Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(e[i][2], Eigen::Vector3d::UnitX()));
+    map1(out.data(), e.data(), n, [](auto& o, const auto& x) {
+      o = Eigen::Matrix3d(Eigen::AngleAxisd(x[0], Eigen::Vector3d::UnitZ()) *
+                          Eigen::AngleAxisd(x[1], Eigen::Vector3d::UnitY()) *
+                          Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitX()));
+    });
   });
 }
 BENCHMARK(eigen_matrix3d_apply_rot_z)->Arg(1024)->Arg(count);
@@ -428,7 +472,7 @@ void glm_dmat3_apply(benchmark::State& state) {
   output<glm::dvec3> out(n);
   const glm::dmat3 m = to_glm(R0.matrix());
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = m * in[i];
+    map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; });
   });
 }
 void glm_dquat_apply(benchmark::State& state) {
@@ -437,7 +481,7 @@ void glm_dquat_apply(benchmark::State& state) {
   output<glm::dvec3> out(n);
   const glm::dquat q = to_glm(Q0);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
+    map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; });
   });
 }
 void glm_dmat3_compose(benchmark::State& state) {
@@ -449,7 +493,7 @@ void glm_dmat3_compose(benchmark::State& state) {
     b[i] = glm::mat3_cast(to_glm(data().q2[i]));
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
   });
 }
 void glm_dquat_compose(benchmark::State& state) {
@@ -461,7 +505,7 @@ void glm_dquat_compose(benchmark::State& state) {
     b[i] = to_glm(data().q2[i]);
   }
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
   });
 }
 void glm_matrix_to_quaternion(benchmark::State& state) {
@@ -470,7 +514,7 @@ void glm_matrix_to_quaternion(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) m[i] = glm::mat3_cast(to_glm(data().q1[i]));
   output<glm::dquat> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = glm::quat_cast(m[i]);
+    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = glm::quat_cast(x); });
   });
 }
 void glm_quaternion_to_matrix(benchmark::State& state) {
@@ -479,7 +523,7 @@ void glm_quaternion_to_matrix(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) q[i] = to_glm(data().q1[i]);
   output<glm::dmat3> out(n);
   run(state, out, [&] {
-    for (std::size_t i = 0; i < n; ++i) out[i] = glm::mat3_cast(q[i]);
+    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = glm::mat3_cast(x); });
   });
 }
 BENCHMARK(glm_dmat3_apply)->Arg(1024)->Arg(count);

@@ -2,6 +2,7 @@
 // (checked against rotations about moving / fixed axes built independently with axis_angle),
 // round trips at general angles for all 24 conventions, output ranges, gimbal lock for every
 // sequence, the named aliases, inverse, types and unit conversion.
+// covers: REQ-REP-5, REQ-REP-6
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>
 #include <rotkit/rotation_cast.hpp>
@@ -54,6 +55,16 @@ static_assert(std::is_same_v<decltype(ypr{}.first()), rotkit::degrees<double>>);
 static_assert(sizeof(ypr) == 3 * sizeof(double) && std::is_trivially_copyable_v<ypr>);
 static_assert(ypr{}.matrix() == rotkit::identity<double, 3>());
 static_assert(!std::is_constructible_v<ypr, double, double, double>);  // angles, not numbers
+// Another convention or value type never converts implicitly, and detection idioms see it (the
+// converting constructor is deleted, not a static_assert in a body): convert with rotation_cast.
+static_assert(!std::is_convertible_v<ypr, euler<ax::x, ax::y, ax::z, intrinsic, double, deg>>);   // sequence
+static_assert(!std::is_convertible_v<ypr, euler<ax::z, ax::y, ax::x, extrinsic, double, deg>>);   // order
+static_assert(!std::is_convertible_v<euler<ax::z, ax::y, ax::x, intrinsic, double>,
+                                     euler<ax::x, ax::y, ax::z, extrinsic, double>>);  // same rotation, other type
+static_assert(!std::is_convertible_v<ypr, rotkit::yaw_pitch_roll<float, deg>>);        // value type
+static_assert(!std::is_constructible_v<rotkit::yaw_pitch_roll<float, deg>, ypr>);     // not even explicitly
+static_assert(!std::is_constructible_v<euler<ax::z, ax::x, ax::z, intrinsic, double, deg>, ypr>);
+static_assert(std::is_convertible_v<ypr, rotkit::yaw_pitch_roll<double, rotkit::turn>>);  // same convention
 // the same convention in another unit converts implicitly (rounded once), like angle
 constexpr rotkit::yaw_pitch_roll<double, rotkit::turn> in_turns = ypr{90_deg, -45_deg, 180_deg};
 static_assert(in_turns == rotkit::yaw_pitch_roll<double, rotkit::turn>{0.25_turn, -0.125_turn, 0.5_turn});

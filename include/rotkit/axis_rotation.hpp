@@ -64,12 +64,18 @@ class axis_rotation {
   [[nodiscard]] constexpr axis_rotation inverse() const noexcept { return axis_rotation{c_, -s_}; }
   [[nodiscard]] constexpr axis_rotation transpose() const noexcept { return inverse(); }
 
-  /// p' = R p, touching only the two coordinates of the rotation's plane.
+  /// p' = R p, touching only the two coordinates of the rotation's plane (i, j as in the header
+  /// comment): p'_i = c p_i - s p_j, p'_j = s p_i + c p_j (each product and sum rounded once),
+  /// p'_Axis = p_Axis exactly.
   constexpr vec3<T> operator*(const vec3<T>& p) const noexcept {
-    vec3<T> r = p;
-    r[plane::first] = c_ * p[plane::first] - s_ * p[plane::second];
-    r[plane::second] = s_ * p[plane::first] + c_ * p[plane::second];
-    return r;
+    const T u = p[plane::first], v = p[plane::second];
+    const T ru = c_ * u - s_ * v;
+    const T rv = s_ * u + c_ * v;
+    // One initialiser for all three coordinates, not a copy of p with two coordinates
+    // overwritten: GCC 12 -O3 distributed a loop of the copy-then-overwrite form into two passes
+    // over the arrays (the untouched coordinate copied in a second loop), doubling the memory
+    // traffic of applying one rotation to 10^6 vectors.
+    return {pick(0, p[plane::fixed], ru, rv), pick(1, p[plane::fixed], ru, rv), pick(2, p[plane::fixed], ru, rv)};
   }
 
   /// Same-axis composition stays an axis rotation; the angles add.
@@ -93,6 +99,11 @@ class axis_rotation {
   friend struct detail::rotation_access;
   constexpr explicit axis_rotation(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
   constexpr axis_rotation(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
+  // Coordinate k of a vector whose Axis coordinate is `fixed` and whose plane coordinates are
+  // (first, second).
+  static constexpr T pick(std::size_t k, T fixed, T first, T second) noexcept {
+    return k == plane::fixed ? fixed : (k == plane::first ? first : second);
+  }
 
   T c_{1};
   T s_{0};

@@ -64,6 +64,10 @@ namespace detail {
 
 inline void euler_error_angle_is_not_finite() noexcept {}
 
+// The second parameter of euler's deleted cross-convention constructor: never constructed by
+// anyone, it exists so that its name is the message of "use of deleted function".
+struct no_implicit_conversion_between_euler_conventions_write_rotation_cast_to_convert {};
+
 struct euler_access {
   // Angles known to be finite (rotkit's own conversions); E is an euler<...>.
   template <class E>
@@ -182,17 +186,25 @@ class euler {
       : a_{angle_type{o.first()}, angle_type{o.second()}, angle_type{o.third()}} {}
 
   /// Another convention (axis sequence or intrinsic/extrinsic) or value type: not a conversion
-  /// that may happen silently. Say so.
+  /// that may happen silently, so this constructor is deleted. Deleted rather than a static_assert
+  /// in a body: overload resolution then fails in the immediate context, so detection idioms see
+  /// the truth (std::is_convertible_v and std::is_constructible_v are false, SFINAE drops the
+  /// overload), while direct use is still an error whose text names the remedy through the second
+  /// parameter's type (never passed; it only appears in "use of deleted function ..."):
+  ///   rotkit::euler<axis::x, axis::y, axis::z, intrinsic, double> f = ypr_value;  // error:
+  ///     ... euler(const euler<...>&, detail::no_implicit_conversion_between_euler_conventions_
+  ///         write_rotation_cast_to_convert) ... deleted
+  ///   auto g = rotkit::rotation_cast<euler<axis::x, axis::y, axis::z, intrinsic, double>>(ypr_value);  // ok
+  /// (Intrinsic <A1, A2, A3> (a1, a2, a3) is the same rotation as extrinsic <A3, A2, A1> (a3, a2, a1).)
   template <class B1, class B2, class B3, class O2, class T2, class U2,
             class = std::enable_if_t<!(std::is_same_v<B1, A1> && std::is_same_v<B2, A2> &&
                                        std::is_same_v<B3, A3> && std::is_same_v<O2, Order> &&
                                        std::is_same_v<T2, T>)>>
-  constexpr euler(const euler<B1, B2, B3, O2, T2, U2>&) noexcept {  // NOLINT(google-explicit-constructor)
-    static_assert(detail::dependent_false<B1>::value,
-                  "rotkit: no implicit conversion between Euler conventions (axis sequence, intrinsic/extrinsic "
-                  "or value type differ); write rotation_cast<To>(e). Intrinsic <A1, A2, A3> (a1, a2, a3) is "
-                  "the same rotation as extrinsic <A3, A2, A1> (a3, a2, a1)");
-  }
+  // Clang quotes this line in its "marked deleted here" note and GCC in "declared here": the
+  // comment on it is part of the diagnostic.
+  // NOLINTNEXTLINE(google-explicit-constructor)
+  euler(const euler<B1, B2, B3, O2, T2, U2>&,  // rotkit: no implicit conversion; rotation_cast<To>(e)
+        detail::no_implicit_conversion_between_euler_conventions_write_rotation_cast_to_convert = {}) = delete;
 
   /// The run-time form: empty if an angle is not finite.
   [[nodiscard]] static constexpr std::optional<euler> try_make(angle_type a1, angle_type a2, angle_type a3) noexcept {

@@ -89,29 +89,50 @@ constexpr mat<T, C, R> transpose(const mat<T, R, C>& m) noexcept {
   return t;
 }
 
-/// (A B)(i, j) = sum over k of A(i, k) B(k, j), summed in k order.
-template <class T, std::size_t R, std::size_t K, std::size_t C>
-constexpr mat<T, R, C> operator*(const mat<T, R, K>& a, const mat<T, K, C>& b) noexcept {
-  mat<T, R, C> p;
-  for (std::size_t i = 0; i < R; ++i)
-    for (std::size_t j = 0; j < C; ++j) {
-      T s = a(i, 0) * b(0, j);
-      for (std::size_t k = 1; k < K; ++k) s += a(i, k) * b(k, j);
-      p(i, j) = s;
-    }
-  return p;
+namespace detail {
+
+// The products below are written as pack expansions instead of index loops: for the 3 x 3 case
+// every compiler then sees 9 (or 27) independent multiply-add chains of straight-line code with
+// constant offsets, builds the result in registers and writes it once, instead of a zeroed
+// temporary filled through loops that GCC 12 and Clang 19 only partly flatten (measured:
+// docs/performance.md, "Representations"). The arithmetic and its order are unchanged: a unary
+// left fold (... + x_k) is ((x_0 + x_1) + x_2) + ..., the same sum in k order as
+// `s = x_0; s += x_1; ...`, so results are bit for bit those of the loops.
+
+// sum over k of a(i, k) b(k, j), in k order
+template <class T, std::size_t R, std::size_t K, std::size_t C, std::size_t... k>
+constexpr T mat_product_entry(const mat<T, R, K>& a, const mat<T, K, C>& b, std::size_t i, std::size_t j,
+                              std::index_sequence<k...>) noexcept {
+  return (... + (a(i, k) * b(k, j)));
+}
+template <class T, std::size_t R, std::size_t K, std::size_t C, std::size_t... e>
+constexpr mat<T, R, C> mat_product(const mat<T, R, K>& a, const mat<T, K, C>& b, std::index_sequence<e...>) noexcept {
+  return {mat_product_entry(a, b, e / C, e % C, std::make_index_sequence<K>{})...};  // e = i C + j, row-major
+}
+// sum over k of m(i, k) v[k], in k order
+template <class T, std::size_t R, std::size_t C, std::size_t... k>
+constexpr T mat_vec_entry(const mat<T, R, C>& m, const vec<T, C>& v, std::size_t i, std::index_sequence<k...>) noexcept {
+  return (... + (m(i, k) * v[k]));
+}
+template <class T, std::size_t R, std::size_t C, std::size_t... i>
+constexpr vec<T, R> mat_vec_product(const mat<T, R, C>& m, const vec<T, C>& v, std::index_sequence<i...>) noexcept {
+  return {mat_vec_entry(m, v, i, std::make_index_sequence<C>{})...};
 }
 
-/// M v: component i is row i . v (the derivation's p' = (p . x', p . y', p . z')).
+}  // namespace detail
+
+/// (A B)(i, j) = sum over k of A(i, k) B(k, j), summed in k order:
+/// ((A(i,0) B(0,j) + A(i,1) B(1,j)) + A(i,2) B(2,j)) for 3 x 3, each product and sum rounded once.
+template <class T, std::size_t R, std::size_t K, std::size_t C>
+constexpr mat<T, R, C> operator*(const mat<T, R, K>& a, const mat<T, K, C>& b) noexcept {
+  return detail::mat_product(a, b, std::make_index_sequence<R * C>{});
+}
+
+/// M v: component i is row i . v (the derivation's p' = (p . x', p . y', p . z')), summed in
+/// k order like dot: ((M(i,0) v0 + M(i,1) v1) + M(i,2) v2) for 3 x 3.
 template <class T, std::size_t R, std::size_t C>
 constexpr vec<T, R> operator*(const mat<T, R, C>& m, const vec<T, C>& v) noexcept {
-  vec<T, R> p;
-  for (std::size_t i = 0; i < R; ++i) {
-    T s = m(i, 0) * v[0];
-    for (std::size_t k = 1; k < C; ++k) s += m(i, k) * v[k];
-    p[i] = s;
-  }
-  return p;
+  return detail::mat_vec_product(m, v, std::make_index_sequence<R>{});
 }
 
 template <class T, std::size_t R, std::size_t C>

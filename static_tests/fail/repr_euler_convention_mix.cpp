@@ -1,7 +1,11 @@
 // Intrinsic and extrinsic (or two axis sequences) are different types: no silent conversion
-// between them. The error names rotation_cast and the intrinsic/extrinsic correspondence.
-// expect: rotkit: no implicit conversion between Euler conventions
-// expect: rotation_cast
+// between them. The converting constructor is deleted (so std::is_convertible_v is false, see
+// static_tests/euler.cpp); both compilers quote its declaration line, which names the remedy.
+// covers: REQ-REP-5
+// expect: deleted
+// expect: rotkit: no implicit conversion. rotation_cast<To>
+// expect-gcc: deleted function .*no_implicit_conversion_between_euler_conventions_write_rotation_cast
+// expect-gcc: rotkit: no implicit conversion. rotation_cast<To>
 #include <rotkit/rotkit.hpp>
 #include <rotkit/euler.hpp>
 #include <rotkit/rotation_cast.hpp>
