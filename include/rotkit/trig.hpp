@@ -1,4 +1,4 @@
-// rotkit/trig.hpp — sin, cos, sincos of typed angles, and atan2 returning radians.
+// rotkit/trig.hpp — sin, cos, sincos, tan of typed angles; atan2, asin, acos returning radians.
 //
 //   using namespace rotkit::literals;
 //   static_assert(rotkit::sin(30_deg) == 0.5);
@@ -16,15 +16,18 @@
 #define ROTKIT_TRIG_HPP
 
 #include "angle.hpp"
+#include "math/asin.hpp"
 #include "math/atan.hpp"
 #include "math/sincos.hpp"
 #include "math/sqrt.hpp"
+#include "math/tan.hpp"
 
 namespace rotkit {
 namespace detail {
 
-// sin and cos of an angle in a periodic unit, reduced exactly.
-template <class T, class U>
+// sin and cos of an angle in a periodic unit, reduced exactly. NeedSin = false (cos alone) skips
+// the sine of a tiny remainder, which cos does not use: see the tiny path below.
+template <class T, class U, bool NeedSin = true>
 constexpr sincos_result<T> sincos_periodic(T x) noexcept {
   if (!is_finite(x)) {
     const T n = is_nan(x) ? x : quiet_nan<T>();
@@ -52,8 +55,15 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
     c = constants<T>::sqrt3_2;
   } else if (abs(rem) < pow2<T>(float_format<T>::min_exponent + 2 * float_format<T>::digits)) {
     // So small that sin(r) rounds to r: round r = rem * (radians per unit) once, even where
-    // it is subnormal (the double-word product would lose its low part there).
-    s = mul_rounded(rem, unit_traits<U>::template to_radians<T>);
+    // it is subnormal (the double-word product would lose its low part there). A tiny rem != 0
+    // only arises with k = 0 (for k != 0, rem is a multiple of ulp(p/8)), so cos is c = 1 and
+    // never s; cos alone skips the product, whose subnormal result would raise FE_UNDERFLOW
+    // (tests/special_values_test.cpp). For rem = +-0, s = rem is what the product gives.
+    if constexpr (NeedSin) {
+      s = mul_rounded(rem, unit_traits<U>::template to_radians<T>);
+    } else {
+      s = rem;
+    }
     c = T(1);
   } else {
     const dword<T> r = mul(rem, unit_traits<U>::template to_radians<T>);
@@ -90,9 +100,21 @@ constexpr T sin(angle<T, U> a) noexcept {
 template <class T, class U>
 constexpr T cos(angle<T, U> a) noexcept {
   if constexpr (detail::unit_traits<U>::periodic) {
-    return detail::sincos_periodic<T, U>(a.value()).cos;
+    return detail::sincos_periodic<T, U, false>(a.value()).cos;
   } else {
     return math::cos(a.value());
+  }
+}
+
+/// tan of an angle of any unit, below 1 ULP. Degrees, turns, gradians are reduced exactly:
+/// tan(45_deg) == 1, tan(180_deg) == -0, and at the poles C23 tanpi's choice, tan(90_deg) == +Inf,
+/// tan(-90_deg) == tan(270_deg) == -Inf (see math/tan.hpp). Radians: math::tan, always finite.
+template <class T, class U>
+constexpr T tan(angle<T, U> a) noexcept {
+  if constexpr (detail::unit_traits<U>::periodic) {
+    return detail::tan_periodic(a.value(), U::period, detail::unit_traits<U>::template to_radians<T>);
+  } else {
+    return math::tan(a.value());
   }
 }
 
@@ -100,6 +122,19 @@ constexpr T cos(angle<T, U> a) noexcept {
 template <class T>
 constexpr radians<T> atan2(T y, T x) noexcept {
   return radians<T>{math::atan2(y, x)};
+}
+
+/// The angle in [-pi/2, pi/2] whose sine is x, as radians<T>; NaN outside [-1, 1] (math/asin.hpp).
+/// Example: `rotkit::asin(0.5).value() == 0x1.0c152382d7366p-1` (RN(pi/6)).
+template <class T>
+constexpr radians<T> asin(T x) noexcept {
+  return radians<T>{math::asin(x)};
+}
+
+/// The angle in [0, pi] whose cosine is x, as radians<T>; NaN outside [-1, 1]; acos(1) = +0.
+template <class T>
+constexpr radians<T> acos(T x) noexcept {
+  return radians<T>{math::acos(x)};
 }
 
 // A plain number is not an angle: say so instead of "no matching function".
@@ -117,6 +152,11 @@ template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
 constexpr void sincos(N) noexcept {
   static_assert(detail::dependent_false<N>::value,
                 "rotkit: sincos takes an angle, not a plain number; write sincos(30_deg) or math::sincos(x) for radians");
+}
+template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
+constexpr void tan(N) noexcept {
+  static_assert(detail::dependent_false<N>::value,
+                "rotkit: tan takes an angle, not a plain number; write tan(30_deg), tan(radians<double>{x}) or math::tan(x) for radians");
 }
 
 }  // namespace rotkit

@@ -6,7 +6,7 @@
 //       -Wshadow -Wdouble-promotion -Wold-style-cast -Werror -Iinclude -Itests -pthread
 //       tools/accuracy/accuracy.cpp -o build/accuracy/accuracy -lmpfr -lgmp       (one line)
 //   build/accuracy/accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE]
-//                  [--exhaustive-float] [--exhaustive-strict] [--exhaustive-slice K]
+//                  [--only GROUPS] [--exhaustive-float] [--exhaustive-strict] [--exhaustive-slice K]
 //   or simply: tools/accuracy/run.sh [same options]
 //
 // Options:
@@ -16,6 +16,10 @@
 //   --seed S             base seed of the counter-based generator (default 20240601)
 //   --histogram FILE     CSV of the double math::sin errors (all its rows), bins of 0.01 ULP,
 //                        rotkit and glibc counts side by side
+//   --only GROUPS        only these random-row groups, comma-separated, from: trig (sin/cos/
+//                        sincos), degrees, turns, gradians, atan, atan2, sqrt, hypot, tan (radians),
+//                        tan-units (degrees/turns/gradians), asin-acos; or "inverse" for the last
+//                        three (default: all)
 //   --exhaustive-float   add rows for math::sin and math::cos over all 2^32 float bit patterns
 //   --exhaustive-strict  with --exhaustive-float: MPFR for every input (hours, see below)
 //   --exhaustive-slice K with --exhaustive-float: only K of the 256 chunks of 2^24 inputs,
@@ -31,12 +35,20 @@
 // magnitude (from 2^-40, double, or 2^-20, float, up to the bound), random sign; "all finite"
 // rows draw random bit patterns and keep the finite ones; "tiny" rows are log-uniform over the
 // subnormals and just above them (|x| from 2^-1074 to 2^-1000, float 2^-149 to 2^-120).
-// math::sin/cos/sincos also get a row "x ≈ kπ/2": within 3 ULPs of k·π/2, k log-uniform up to
-// 2^30 (float 2^14), where the remainder of the argument reduction is small. Two-argument
+// math::sin/cos/sincos and math::tan also get a row "x ≈ kπ/2": within 3 ULPs of k·π/2, k
+// log-uniform up to 2^30 (float 2^14), where the remainder of the argument reduction is small
+// (for tan: next to its zeros and poles). math::tan also gets "π/2 − d": d log-uniform from
+// 2^-40 (float 2^-20) to 1/2, towards the first pole. asin and acos take their own ranges:
+// [-1, 1] uniform; |x| <= 1/2 log-uniform from 2^-40 (float 2^-20) ("near 0"); 1 - |x| = k·2^-p
+// with k log-uniform in [1, 2^(p-1)] ("near ±1", down to the last ULP below 1); "tiny". Two-argument
 // functions draw both arguments that way, independently. The glibc columns evaluate std::sin,
 // std::cos, ::sincos, std::atan, std::atan2, std::sqrt, std::hypot (float overloads: sinf, ...)
-// on the same samples; for degrees/turns/gradians glibc has no such function, so the column shows
-// what plain code does without rotkit: std::sin(x * k), k = RN(2 pi / period) in the same type.
+// on the same samples (and std::tan, std::asin, std::acos); for degrees/turns/gradians glibc has no
+// such function, so the column shows what plain code does without rotkit: std::sin(x * k) (and
+// std::tan(x * k)), k = RN(2 pi / period) in the same type. Exact poles of tan in those units
+// (x = quarter turn + n half turns, exact value infinite) count as correct, error 0, when the
+// result is the infinity of C23 tanpi's sign (mpfr_tanu's); any other result there counts as an
+// error of +Inf. std::tan(x * k) is never infinite, so glibc's column shows inf for such rows.
 //
 // Exhaustive float mode. 2^32 inputs through MPFR would take about 4 core-hours, so by default
 // the reference is glibc's double-precision sincos() (error below 1 double ULP = 2^-29 float
@@ -130,7 +142,8 @@ std::uint64_t to_bits(T x) noexcept {
 // ---------------------------------------------------------------------------------------------
 // Ranges.
 
-enum class range_id { eighth, half, e5, e22, all_finite, tiny, near_half_pi };
+enum class range_id { eighth, half, e5, e22, all_finite, tiny, near_half_pi, to_pole, unit_interval, near_zero,
+                      near_one };
 constexpr range_id all_ranges[] = {range_id::eighth, range_id::half, range_id::e5, range_id::e22,
                                    range_id::all_finite, range_id::tiny};
 
@@ -166,6 +179,24 @@ T draw(sample_rng& g, range_id r, double period) {
     const int steps = static_cast<int>(g.next() % 7) - 3;
     for (int j = 0; j < steps; ++j) x = std::nextafter(x, std::numeric_limits<T>::infinity());
     for (int j = 0; j > steps; --j) x = std::nextafter(x, T(0));
+    return (g.next() & 1u) != 0 ? -x : x;
+  }
+  if (r == range_id::to_pole) {  // pi/2 - d, d log-uniform in [2^-40 (float 2^-20), 1/2]
+    const double lo = std::is_same_v<T, float> ? -20.0 : -40.0;
+    const double d = std::exp2(lo + (-1.0 - lo) * g.unit());
+    const T x = static_cast<T>(0x1.921fb54442d18p+0 - d);
+    return (g.next() & 1u) != 0 ? -x : x;
+  }
+  if (r == range_id::unit_interval) return static_cast<T>(2.0 * g.unit() - 1.0);
+  if (r == range_id::near_zero) {  // |x| <= 1/2, log-uniform
+    const double lo = std::is_same_v<T, float> ? -20.0 : -40.0;
+    const T x = static_cast<T>(std::exp2(lo + (-1.0 - lo) * g.unit()));
+    return (g.next() & 1u) != 0 ? -x : x;
+  }
+  if (r == range_id::near_one) {  // 1 - k 2^-p, k log-uniform in [1, 2^(p-1)]: each one a T
+    constexpr int p = std::numeric_limits<T>::digits;
+    const double k = std::floor(std::exp2(static_cast<double>(p - 1) * g.unit()));
+    const T x = static_cast<T>(1.0 - std::ldexp(k, -p));
     return (g.next() & 1u) != 0 ? -x : x;
   }
   if (r == range_id::tiny) {
@@ -287,8 +318,13 @@ void record(err_stat& s, T got, const ref<T>& exact, double x, double y = 0) {
 // args (MPFR variables are per thread) and a private copy of the accumulators, merged in thread
 // order at the end so that the result does not depend on timing.
 // CPU seconds (all threads) per function group, for the summary on stderr.
-constexpr const char* group_names[8] = {"sin/cos/sincos", "degrees", "turns", "gradians", "atan", "atan2", "sqrt", "hypot"};
-double g_group_cpu[8] = {};
+constexpr int group_count = 11;
+constexpr const char* group_names[group_count] = {"sin/cos/sincos", "degrees", "turns", "gradians", "atan", "atan2",
+                                                  "sqrt", "hypot", "tan", "tan-units", "asin-acos"};
+// --only's names for the same groups
+constexpr const char* group_keys[group_count] = {"trig", "degrees", "turns", "gradians", "atan", "atan2",
+                                                 "sqrt", "hypot", "tan", "tan-units", "asin-acos"};
+double g_group_cpu[group_count] = {};
 
 template <class F>
 auto timed(int group, F&& f) {
@@ -472,6 +508,84 @@ struct hypot_body {
   void finish() {}
 };
 
+// math::tan (row 0).
+template <class T>
+struct tan_body {
+  job_params p;
+  mp e;
+  mp xm{64};
+  explicit tan_body(const job_params& jp) : p(jp) {}
+  void operator()(std::uint64_t i, std::vector<acc>& a) {
+    sample_rng g(p.seed, p.stream, i);
+    const T x = draw<T>(g, p.range, k_two_pi);
+    rotkit_test::set_exact(xm.get(), x);
+    mpfr_tan(e, xm, MPFR_RNDN);
+    const ref<T> r(e);
+    record(a[0].rk, rotkit::math::tan(x), r, static_cast<double>(x));
+    record(a[0].gl, static_cast<T>(std::tan(x)), r, static_cast<double>(x));
+  }
+  void finish() {}
+};
+
+// rotkit::tan of an angle in unit U (row 0). The reference is tan(2 pi x / period) from the exact
+// periodic sin and cos (the reduction is exact, as for sin/cos); at an exact pole (cos = 0) the
+// expected result is C23 tanpi's infinity, +Inf where sin = +1.
+template <class T, class U>
+struct periodic_tan_body {
+  job_params p;
+  T k;  // RN(2 pi / period), for the glibc column
+  mp s, c, t;
+  periodic_tan_body(const job_params& jp, T kk) : p(jp), k(kk) {}
+  void operator()(std::uint64_t i, std::vector<acc>& a) {
+    sample_rng g(p.seed, p.stream, i);
+    const T x = draw<T>(g, p.range, static_cast<double>(U::period));
+    rotkit_test::exact_sin_cos_periodic(s, c, x, U::period);
+    const T rt = rotkit::tan(rotkit::angle<T, U>{x});
+    const T gt = std::tan(x * k);
+    const double xd = static_cast<double>(x);
+    if (mpfr_zero_p(c)) {
+      const T want = mpfr_cmp_ui(s, 1) == 0 ? std::numeric_limits<T>::infinity() : -std::numeric_limits<T>::infinity();
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      a[0].rk.add(rt == want ? 0.0 : inf, rt == want, xd, 0, static_cast<double>(rt), static_cast<double>(want));
+      a[0].gl.add(gt == want ? 0.0 : inf, gt == want, xd, 0, static_cast<double>(gt), static_cast<double>(want));
+      return;
+    }
+    mpfr_div(t, s, c, MPFR_RNDN);
+    const ref<T> r(t);
+    record(a[0].rk, rt, r, xd);
+    record(a[0].gl, gt, r, xd);
+  }
+  void finish() {}
+};
+
+// math::asin and math::acos (rows 0, 1).
+template <class T>
+struct asin_acos_body {
+  job_params p;
+  mp e;
+  mp xm{64};
+  explicit asin_acos_body(const job_params& jp) : p(jp) {}
+  void operator()(std::uint64_t i, std::vector<acc>& a) {
+    sample_rng g(p.seed, p.stream, i);
+    const T x = draw<T>(g, p.range, k_two_pi);
+    const double xd = static_cast<double>(x);
+    rotkit_test::set_exact(xm.get(), x);
+    mpfr_asin(e, xm, MPFR_RNDN);
+    {
+      const ref<T> r(e);
+      record(a[0].rk, rotkit::math::asin(x), r, xd);
+      record(a[0].gl, static_cast<T>(std::asin(x)), r, xd);
+    }
+    mpfr_acos(e, xm, MPFR_RNDN);
+    {
+      const ref<T> r(e);
+      record(a[1].rk, rotkit::math::acos(x), r, xd);
+      record(a[1].gl, static_cast<T>(std::acos(x)), r, xd);
+    }
+  }
+  void finish() {}
+};
+
 // ---- range labels ---------------------------------------------------------------------------
 
 enum class label_kind { radians, degrees, turns, gradians, plain, pair, nonneg };
@@ -480,6 +594,10 @@ std::string range_label(range_id r, label_kind k, bool is_float) {
   std::string b;
   if (r == range_id::near_half_pi)
     return is_float ? "x ≈ kπ/2, k ≤ 2^14 (±3 ULP)" : "x ≈ kπ/2, k ≤ 2^30 (±3 ULP)";
+  if (r == range_id::to_pole) return is_float ? "x = ±(π/2 − d), d in 2^-20 … 1/2" : "x = ±(π/2 − d), d in 2^-40 … 1/2";
+  if (r == range_id::unit_interval) return "\\|x\\| ≤ 1 (uniform)";
+  if (r == range_id::near_zero) return is_float ? "near 0: \\|x\\| in 2^-20 … 1/2" : "near 0: \\|x\\| in 2^-40 … 1/2";
+  if (r == range_id::near_one) return is_float ? "near ±1: 1 − \\|x\\| in 2^-24 … 1/2" : "near ±1: 1 − \\|x\\| in 2^-53 … 1/2";
   if (r == range_id::tiny) {
     const std::string t = is_float ? "2^-149 … 2^-120" : "2^-1074 … 2^-1000";
     if (k == label_kind::pair) return "tiny: \\|x\\|, \\|y\\| in " + t;
@@ -517,6 +635,7 @@ struct options {
   unsigned threads = 2;
   std::uint64_t seed = 20240601;
   std::string histogram_file;
+  bool groups[group_count] = {true, true, true, true, true, true, true, true, true, true, true};
   bool exhaustive = false;
   bool strict = false;
   std::uint64_t slice = 256;  // chunks of the exhaustive run actually done
@@ -539,53 +658,82 @@ template <class T>
 void run_random_rows(const options& o, std::chrono::steady_clock::time_point t0) {
   const char* tn = type_name<T>();
   const std::uint64_t tstream = std::is_same_v<T, float> ? 0 : 1000;
+  const bool* on = o.groups;
   for (range_id r : all_ranges) {
     const std::uint64_t rs = static_cast<std::uint64_t>(range_index(r));
     auto params = [&](std::uint64_t func) { return job_params{o.seed, tstream + 10 * func + rs, r}; };
-    {
+    if (on[0]) {
       const bool hist = !o.histogram_file.empty();
       auto res = timed(0, [&] { return run_parallel<radian_trig_body<T>>(o.samples, o.threads, 3, params(0), hist); });
       add_rows(res, {"math::sin", "math::cos", "math::sincos"}, 0, tn, r, label_kind::radians, false, true);
     }
-    {
+    if (on[1]) {
       auto res = timed(1, [&] { return run_parallel<periodic_trig_body<T, rotkit::degree>>(o.samples, o.threads, 2, params(1),
                                                                     rn_two_pi_over<T>(360)); });
       add_rows(res, {"sin(degrees)", "cos(degrees)"}, 10, tn, r, label_kind::degrees, false, true);
     }
-    {
+    if (on[2]) {
       auto res = timed(2, [&] { return run_parallel<periodic_trig_body<T, rotkit::turn>>(o.samples, o.threads, 2, params(2),
                                                                   rn_two_pi_over<T>(1)); });
       add_rows(res, {"sin(turns)", "cos(turns)"}, 12, tn, r, label_kind::turns, false, true);
     }
-    {
+    if (on[3]) {
       auto res = timed(3, [&] { return run_parallel<periodic_trig_body<T, rotkit::gradian>>(o.samples, o.threads, 2, params(3),
                                                                      rn_two_pi_over<T>(400)); });
       add_rows(res, {"sin(gradians)", "cos(gradians)"}, 14, tn, r, label_kind::gradians, false, true);
     }
-    {
+    if (on[4]) {
       auto res = timed(4, [&] { return run_parallel<atan_body<T>>(o.samples, o.threads, 1, params(4)); });
       add_rows(res, {"math::atan"}, 20, tn, r, label_kind::plain, false, false);
     }
-    {
+    if (on[5]) {
       auto res = timed(5, [&] { return run_parallel<atan2_body<T>>(o.samples, o.threads, 1, params(5)); });
       add_rows(res, {"math::atan2"}, 21, tn, r, label_kind::pair, true, false);
     }
-    {
+    if (on[6]) {
       auto res = timed(6, [&] { return run_parallel<sqrt_body<T>>(o.samples, o.threads, 1, params(6)); });
       add_rows(res, {"math::sqrt"}, 22, tn, r, label_kind::nonneg, false, false);
     }
-    {
+    if (on[7]) {
       auto res = timed(7, [&] { return run_parallel<hypot_body<T>>(o.samples, o.threads, 1, params(7)); });
       add_rows(res, {"math::hypot"}, 23, tn, r, label_kind::pair, true, false);
     }
+    if (on[8]) {
+      auto res = timed(8, [&] { return run_parallel<tan_body<T>>(o.samples, o.threads, 1, params(8)); });
+      add_rows(res, {"math::tan"}, 30, tn, r, label_kind::radians, false, false);
+    }
+    if (on[9]) {
+      auto res = timed(9, [&] { return run_parallel<periodic_tan_body<T, rotkit::degree>>(o.samples, o.threads, 1, params(9),
+                                                                     rn_two_pi_over<T>(360)); });
+      add_rows(res, {"tan(degrees)"}, 31, tn, r, label_kind::degrees, false, false);
+      res = timed(9, [&] { return run_parallel<periodic_tan_body<T, rotkit::turn>>(o.samples, o.threads, 1, params(10),
+                                                                  rn_two_pi_over<T>(1)); });
+      add_rows(res, {"tan(turns)"}, 32, tn, r, label_kind::turns, false, false);
+      res = timed(9, [&] { return run_parallel<periodic_tan_body<T, rotkit::gradian>>(o.samples, o.threads, 1, params(11),
+                                                                     rn_two_pi_over<T>(400)); });
+      add_rows(res, {"tan(gradians)"}, 33, tn, r, label_kind::gradians, false, false);
+    }
     std::fprintf(stderr, "[%7.1f s] %s, range %d done\n", elapsed_s(t0), tn, range_index(r));
   }
-  {
-    const range_id r = range_id::near_half_pi;
+  for (range_id r : {range_id::near_half_pi, range_id::to_pole}) {
     const job_params p{o.seed, tstream + 90 + static_cast<std::uint64_t>(range_index(r)), r};
-    const bool hist = !o.histogram_file.empty();
-    auto res = timed(0, [&] { return run_parallel<radian_trig_body<T>>(o.samples, o.threads, 3, p, hist); });
-    add_rows(res, {"math::sin", "math::cos", "math::sincos"}, 0, tn, r, label_kind::radians, false, true);
+    if (on[0] && r == range_id::near_half_pi) {
+      const bool hist = !o.histogram_file.empty();
+      auto res = timed(0, [&] { return run_parallel<radian_trig_body<T>>(o.samples, o.threads, 3, p, hist); });
+      add_rows(res, {"math::sin", "math::cos", "math::sincos"}, 0, tn, r, label_kind::radians, false, true);
+    }
+    if (on[8]) {
+      const job_params pt{o.seed, tstream + 190 + static_cast<std::uint64_t>(range_index(r)), r};
+      auto res = timed(8, [&] { return run_parallel<tan_body<T>>(o.samples, o.threads, 1, pt); });
+      add_rows(res, {"math::tan"}, 30, tn, r, label_kind::radians, false, false);
+    }
+  }
+  if (on[10]) {
+    for (range_id r : {range_id::unit_interval, range_id::near_zero, range_id::near_one, range_id::tiny}) {
+      const job_params p{o.seed, tstream + 290 + static_cast<std::uint64_t>(range_index(r)), r};
+      auto res = timed(10, [&] { return run_parallel<asin_acos_body<T>>(o.samples, o.threads, 2, p); });
+      add_rows(res, {"math::asin", "math::acos"}, 40, tn, r, label_kind::plain, false, false);
+    }
   }
 }
 
@@ -847,8 +995,10 @@ void write_histogram(const std::string& file) {
 
 [[noreturn]] void usage() {
   std::fprintf(stderr,
-               "usage: accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE] "
-               "[--exhaustive-float] [--exhaustive-strict] [--exhaustive-slice K]\n");
+               "usage: accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE] [--only GROUPS] "
+               "[--exhaustive-float] [--exhaustive-strict] [--exhaustive-slice K]\n"
+               "  GROUPS: comma-separated, from trig degrees turns gradians atan atan2 sqrt hypot tan "
+               "tan-units asin-acos, or inverse (= tan,tan-units,asin-acos)\n");
   std::exit(1);
 }
 
@@ -869,6 +1019,26 @@ options parse(int argc, char** argv) {
       o.seed = std::stoull(value());
     } else if (a == "--histogram") {
       o.histogram_file = value();
+    } else if (a == "--only") {
+      std::fill(std::begin(o.groups), std::end(o.groups), false);
+      std::string list = value() + ",";
+      for (std::size_t pos = 0; pos < list.size();) {
+        const std::size_t comma = list.find(',', pos);
+        const std::string key = list.substr(pos, comma - pos);
+        pos = comma + 1;
+        if (key == "inverse") {
+          o.groups[8] = o.groups[9] = o.groups[10] = true;
+          continue;
+        }
+        bool known = false;
+        for (int k = 0; k < group_count; ++k) {
+          if (key == group_keys[k]) {
+            o.groups[static_cast<std::size_t>(k)] = true;
+            known = true;
+          }
+        }
+        if (!known) usage();
+      }
     } else if (a == "--exhaustive-float") {
       o.exhaustive = true;
     } else if (a == "--exhaustive-slice") {
@@ -895,7 +1065,8 @@ int main(int argc, char** argv) {
   }
   if (o.samples > 0) {
     std::fprintf(stderr, "CPU seconds per group:");
-    for (int g = 0; g < 8; ++g) std::fprintf(stderr, " %s %.1f;", group_names[g], g_group_cpu[g]);
+    for (int g = 0; g < group_count; ++g)
+      if (o.groups[static_cast<std::size_t>(g)]) std::fprintf(stderr, " %s %.1f;", group_names[g], g_group_cpu[g]);
     std::fprintf(stderr, "\n");
   }
   if (o.exhaustive) run_exhaustive(o, t0);
