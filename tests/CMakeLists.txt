@@ -40,6 +40,17 @@ if(ROTKIT_TEST_SOURCES)
     ${ROTKIT_MPFR_LIBRARY} ${ROTKIT_GMP_LIBRARY})
   target_include_directories(rotkit_tests SYSTEM PRIVATE "${ROTKIT_MPFR_INCLUDE_DIR}")
   target_compile_definitions(rotkit_tests PRIVATE ${ROTKIT_CATCH2_DEFINITIONS})
+  # The special-value suite reads the floating-point exception flags. Clang's default
+  # (-ffp-exception-behavior=ignore) may speculate floating-point operations out of branches and
+  # raise flags the source never raises (measured: FE_INVALID from float atan2); maytrap forbids
+  # that. It must hold for every translation unit of the executable, not only the one that reads
+  # the flags: an inline function or template instantiated in several units is linked once, from
+  # any of them (seen: the special-value file alone with maytrap still failed, because the linker
+  # kept atan2<float> from another test file). GCC needs nothing: its default -ftrapping-math
+  # already forbids such speculation (docs/static-analysis.md).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(rotkit_tests PRIVATE -ffp-exception-behavior=maytrap)
+  endif()
 
   if(ROTKIT_SANITIZE)
     set(_sanitize "${ROTKIT_SANITIZE}")

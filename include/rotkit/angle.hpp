@@ -260,8 +260,9 @@ constexpr T operator/(angle<T, U> a, angle<T, U> b) noexcept {
 
 template <class T, class U>
 constexpr bool operator==(angle<T, U> a, angle<T, U> b) noexcept {
-  return !(a.value() < b.value()) && !(b.value() < a.value()) && !detail::is_nan(a.value()) &&
-         !detail::is_nan(b.value());
+  // NaN first: == is a quiet comparison (IEEE 754 5.11), but < on a NaN raises FE_INVALID.
+  return !detail::is_nan(a.value()) && !detail::is_nan(b.value()) && !(a.value() < b.value()) &&
+         !(b.value() < a.value());
 }
 template <class T, class U>
 constexpr bool operator!=(angle<T, U> a, angle<T, U> b) noexcept {

@@ -168,7 +168,10 @@ class fixed {
   /// x rounded to nearest (ties to even) and saturated: from_double(1.0) == max(); NaN gives 0.
   [[nodiscard]] static constexpr fixed from_double(double x) noexcept {
     if (detail::is_nan(x)) return fixed{};
-    return narrow(detail::round_saturate(detail::scale2(x, FracBits), raw_min, raw_max));
+    // |x| >= 1 saturates either way; clamping first keeps scale2 from overflowing (FE_OVERFLOW)
+    // for huge x (tests/special_values_test.cpp). Same result for every x.
+    const double c = x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x);
+    return narrow(detail::round_saturate(detail::scale2(c, FracBits), raw_min, raw_max));
   }
   /// The same for a float (widened exactly to double first, then rounded once).
   [[nodiscard]] static constexpr fixed from_float(float x) noexcept { return from_double(static_cast<double>(x)); }
