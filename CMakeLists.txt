@@ -20,6 +20,8 @@ option(ROTKIT_INSTALL "Generate rotkit's install rules" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_BUILD_TOOLS "Build rotkit's command-line tools (rotkit-gen)" ${PROJECT_IS_TOP_LEVEL})
 # Benchmarks are built (never run as tests) when asked for; see benchmarks/README.md.
 option(ROTKIT_BUILD_BENCHMARKS "Build rotkit's benchmarks (Google Benchmark)" OFF)
+# libFuzzer targets (Clang only; fuzz/CMakeLists.txt, tools/fuzz.sh).
+option(ROTKIT_BUILD_FUZZERS "Build rotkit's libFuzzer targets (Clang)" OFF)
 # The Cortex-M4F suite run under QEMU and its object checks (firmware/; needs the
 # arm-none-eabi toolchain file, see the cortex-m4 preset).
 option(ROTKIT_BUILD_FIRMWARE "Build rotkit's Cortex-M4F target suite (cross build)" OFF)
@@ -41,7 +43,7 @@ if(ROTKIT_NO_FP_CONTRACT)
 endif()
 
 if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS OR ROTKIT_BUILD_TOOLS
-   OR ROTKIT_BUILD_FIRMWARE)
+   OR ROTKIT_BUILD_FIRMWARE OR ROTKIT_BUILD_FUZZERS)
   # The project's own targets follow the standard chosen by the preset
   # (17, 20 or 23), strictly: no GNU extensions.
   if(NOT DEFINED CMAKE_CXX_STANDARD)
@@ -77,6 +79,10 @@ endif()
 
 if(ROTKIT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+if(ROTKIT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(ROTKIT_BUILD_FIRMWARE)

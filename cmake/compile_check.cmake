@@ -15,6 +15,8 @@
 #         expect lines for that compiler family. The regexes are CMake regexes
 #         (no \d, no {n}); they are matched against the compiler's output
 #         produced in the C locale (plain ASCII quotes) without colour.
+# A "// flags: <flag> ..." line adds compiler flags for that file only (e.g. a
+# case that needs another floating-point unit); the twin gets them too.
 
 foreach(var FLAGS_FILE SOURCE MODE)
   if(NOT DEFINED ${var})
@@ -33,6 +35,12 @@ if(MODE STREQUAL "twin")
 elseif(NOT MODE MATCHES "^(pass|fail)$")
   message(FATAL_ERROR "compile_check.cmake: unknown MODE '${MODE}'")
 endif()
+file(STRINGS "${SOURCE}" flag_lines REGEX "^[ \t]*//[ \t]*flags:")
+foreach(line IN LISTS flag_lines)
+  string(REGEX REPLACE "^[ \t]*//[ \t]*flags:[ \t]*" "" extra "${line}")
+  separate_arguments(extra UNIX_COMMAND "${extra}")
+  list(APPEND cmd ${extra})
+endforeach()
 list(APPEND cmd "${SOURCE}")
 
 execute_process(COMMAND ${cmd}

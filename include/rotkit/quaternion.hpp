@@ -28,6 +28,7 @@
 #ifndef ROTKIT_QUATERNION_HPP
 #define ROTKIT_QUATERNION_HPP
 
+#include <limits>
 #include <optional>
 
 #include "checks.hpp"
@@ -276,7 +277,16 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   // w = row[0] * h: give h the sign of row[0], so that w >= 0
   const T half = from_bits<T>(static_cast<bits_t<T>>(to_bits(T(0.5)) | (to_bits(row[0]) & sign_mask<T>)));
   const T h = half / math::sqrt(t);
-  const quaternion<T> q = quaternion_access::unchecked(row[0] * h, row[1] * h, row[2] * h, row[3] * h);
+  quaternion<T> q = quaternion_access::unchecked(row[0] * h, row[1] * h, row[2] * h, row[3] * h);
+  // Shepperd's formula passes the matrix's own defect on to |q|: a matrix accepted at the edge of
+  // default_tolerance (orthonormality and det within 64 eps) gave |q|^2 - 1 = -67.5 eps (double),
+  // found by fuzz/try_construct.cpp (reproducers in fuzz/findings/). For a matrix within a few
+  // ulps of a rotation |q|^2 - 1 stays within a few eps (4 roundings in the norm, about 3 in each
+  // component), so q is kept bit for bit below 8 eps — exact quarter turns and the static tests
+  // are unchanged — and renormalised above it, which restores |q|^2 = 1 to about 3 eps.
+  // Either way the result satisfies the unit invariant with an eightfold margin.
+  const T n2 = (q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z());
+  if (!(abs(n2 - T(1)) <= T(8) * std::numeric_limits<T>::epsilon())) q = q.normalized();
   return row[0] == T(0) ? q.canonical() : q;  // a half turn: the first non-zero component positive
 }
 
