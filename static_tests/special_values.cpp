@@ -78,6 +78,34 @@ static_assert(sin(degrees<float>{0x1.680002p+6f}) == 1 && cos(degrees<float>{0x1
 static_assert(sin(degrees<float>{tinyf}) == 0 && is_nan(cos(turns<float>{inff})) && sin(turns<float>{bigf}) == 0);
 
 // =============================================================================================
+// tan (Annex F F.10.1.7; periodic units: C23 tanpi's zeros and infinities), asin, acos (F.10.1.1-2)
+// =============================================================================================
+static_assert(same(math::tan(0.0), 0.0) && same(math::tan(-0.0), -0.0));
+static_assert(same(math::tan(tiny), tiny) && same(math::tan(-mn), -mn));  // tan x rounds to x
+static_assert(is_nan(math::tan(inf)) && is_nan(math::tan(-inf)) && is_nan(math::tan(nan)));
+static_assert(math::tan(big) > -1 && math::tan(big) < 1 && math::tan(big) == -math::tan(-big));  // odd
+static_assert(math::tan(0x1.921fb54442d18p+0) > 1e16 && math::tan(0x1.921fb54442d19p+0) < -1e15);  // RN(pi/2) +- ulp
+static_assert(same(tan(degrees<double>{-0.0}), -0.0) && same(tan(degrees<double>{180}), -0.0));
+static_assert(tan(degrees<double>{90}) == inf && tan(degrees<double>{-90}) == -inf && tan(turns<double>{0.75}) == -inf);
+static_assert(tan(degrees<double>{0x1.6800000000001p+6}) < -1e15 && tan(degrees<double>{0x1.67fffffffffffp+6}) > 1e15);
+static_assert(tan(turns<double>{0x1.0000000000001p-2}) < -1e15 && tan(gradians<double>{0x1.8ffffffffffffp+7}) < 0);
+static_assert(same(tan(degrees<double>{tiny}), 0.0) && sign_bit(tan(degrees<double>{-tiny})) && tan(turns<double>{tiny}) == 6 * tiny);
+static_assert(is_nan(tan(degrees<double>{inf})) && is_nan(tan(gradians<double>{nan})) && is_nan(tan(turns<double>{-inf})));
+static_assert(tan(degrees<double>{big}) >= -inf && tan(degrees<double>{45}) == 1 && tan(degrees<double>{-big}) == -tan(degrees<double>{big}));
+static_assert(same(math::tan(tinyf), tinyf) && is_nan(math::tan(inff)) && tan(degrees<float>{90.0f}) == inff);
+static_assert(tan(degrees<float>{0x1.680002p+6f}) < -1e6f && same(tan(turns<float>{-0.0f}), -0.0f));
+static_assert(same(math::asin(0.0), 0.0) && same(math::asin(-0.0), -0.0) && same(math::asin(-tiny), -tiny));
+static_assert(same(math::asin(mn), mn) && math::asin(1.0) == pi_2 && math::asin(-1.0) == -pi_2);
+static_assert(is_nan(math::asin(0x1.0000000000001p+0)) && is_nan(math::asin(-big)) && is_nan(math::asin(inf)) &&
+              is_nan(math::asin(nan)));
+static_assert(same(math::acos(1.0), 0.0) && math::acos(-1.0) == pi && math::acos(tiny) == pi_2 && math::acos(-0.0) == pi_2);
+static_assert(is_nan(math::acos(-0x1.0000000000001p+0)) && is_nan(math::acos(big)) && is_nan(math::acos(-inf)) &&
+              is_nan(math::acos(nan)));
+static_assert(math::acos(0x1.fffffffffffffp-1) > 0 && math::asin(0x1.fffffffffffffp-1) < pi_2);
+static_assert(asin(0.5).value() == math::asin(0.5) && acos(-0.5).value() == math::acos(-0.5) && same(asin(-0.0).value(), -0.0));
+static_assert(same(math::asin(tinyf), tinyf) && math::acos(1.0f) == 0 && is_nan(math::acos(nanf)) && is_nan(math::asin(-bigf)));
+
+// =============================================================================================
 // atan2 (Annex F F.10.1.4), atan
 // =============================================================================================
 static_assert(same(math::atan2(0.0, 0.0), 0.0) && same(math::atan2(-0.0, 0.0), -0.0));
@@ -141,6 +169,16 @@ static_assert(!rotation3<double>::try_from_matrix(mat3<double>{inf, 0, 0, 0, 1, 
 static_assert(!rotation3<double>::try_from_matrix(mat3<double>{tiny, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
 static_assert(!rotation3<double>::try_from_matrix(mat3<double>{-1, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
 static_assert(rotation3<double>::try_from_matrix(mat3<double>{1, tiny, 0, -tiny, 1, 0, 0, 0, 1}).has_value());
+// Huge entries are decided before any product (|entry| > 2: not orthonormal for tol < 3), so
+// these are constant expressions now (the squares used to overflow, which constant evaluation
+// rejects); tiny products are dropped where they cannot change the answer.
+static_assert(!rotation3<double>::try_from_matrix(mat3<double>{big, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(!is_rotation(mat3<double>{1, 0, 0, 0, 1, -big, 0, big, 1}) && !is_orthonormal(mat3<float>{bigf, 0, 0, 0, 1, 0, 0, 0, 1}));
+static_assert(is_rotation(mat3<double>{1, 0x1p-600, 0, -0x1p-600, 1, 0, 0, 0, 1}) && is_rotation(mat2<float>{1, tinyf, -tinyf, 1}));
+// tol below sqrt_min: the plain formulas, exact at the underflow level (tiny . 1 counts)
+static_assert(!is_rotation(mat3<double>{0, -1, tiny, 1, 0, 0, 0, 0, 1}, 0.0) && is_rotation(mat3<double>{0, -1, tiny, 1, 0, 0, 0, 0, 1}, tiny));
+static_assert(is_rotation(mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1}, 0.0) && !is_rotation(mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1}, -1.0));
+static_assert(!is_rotation(mat3<double>{3, 0, 0, 0, 1, 0, 0, 0, 1}, 2.5) && is_orthonormal(mat3<double>{2, 0, 0, 0, 1, 0, 0, 0, 1}, 3.0));
 
 // =============================================================================================
 // quaternion, axis_angle, euler try_ constructors
@@ -148,6 +186,11 @@ static_assert(rotation3<double>::try_from_matrix(mat3<double>{1, tiny, 0, -tiny,
 static_assert(!quaternion<double>::try_make(nan, 0, 0, 0).has_value() && !quaternion<double>::try_make(0, 0, 0, 0).has_value());
 static_assert(!quaternion<double>::try_make(inf, 0, 0, 0).has_value() && !quaternion<double>::try_make(tiny, 0, 0, 0).has_value());
 static_assert(quaternion<double>::try_make(1, tiny, -0.0, 0).has_value());
+static_assert(!quaternion<double>::try_make(big, 0, 0, 0).has_value() && !quaternion<float>::try_make(0, -bigf, 0, 0).has_value());
+static_assert(!quaternion<double>::try_make(3, 0, 0, 0, 2.5).has_value() && quaternion<double>::try_make(2, 0, 0, 0, 3.0).has_value());
+static_assert(quaternion<float>::try_make(0, 0, tinyf, 1).has_value() && quaternion<double>{1, mn, 0, 0}.x() == mn);
+static_assert(quaternion<double>::try_from_unnormalized(1, big, 0, 0)->w() == 0x1p-1024);  // RN(1/max), exact here
+static_assert(quaternion<double>::try_from_unnormalized(1, tiny, 0, 0)->x() == tiny);
 static_assert(quaternion<double>::try_from_unnormalized(tiny, 0, 0, 0)->w() == 1);
 static_assert(quaternion<double>::try_from_unnormalized(-big, 0, 0, 0)->w() < 0);
 static_assert(!quaternion<double>::try_from_unnormalized(-0.0, 0, 0, 0).has_value());

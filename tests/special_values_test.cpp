@@ -288,7 +288,7 @@ void check_asin_acos() {
   }
 }
 
-TEST_CASE("special values: tan in every unit, asin, acos", "[special][REQ-BAD-7]") {
+TEST_CASE("special values: tan in every unit, asin, acos", "[special][REQ-BAD-7][REQ-BAD-10]") {
   check_tan<double, rotkit::radian>(0.0, "rad<double>");
   check_tan<float, rotkit::radian>(0.0f, "rad<float>");
   check_tan<double, rotkit::degree>(90.0, "deg<double>");
@@ -544,7 +544,6 @@ void check_matrix_checks() {
 TEST_CASE("special values: rotation2, axis_rotation, rotation3 construction and apply", "[special][REQ-BAD-7]") {
   check_rotations<double>();
   check_rotations<float>();
-  using L = std::numeric_limits<double>;
   // try_from_matrix refuses every special entry (only 1 in the (0,0) place is a rotation).
   for (double x : table<double>(0.0)) {
     INFO("m(0,0) = " << hex(x));
@@ -616,9 +615,12 @@ TEST_CASE("special values: quaternion, axis_angle and euler try_ constructors", 
       if (q) keep(q->x());
     });
     CHECK(q.has_value() == fin);
-    // (1, max, 0, 0) / |.|: w = 2^-1024-ish is itself tiny and inexact, so underflow is correct.
-    // (1, tiny, 0, 0): the result is exact, and the tiny square is not formed: no flag.
-    CHECK(f == (huge ? FE_UNDERFLOW : 0));
+    // (1, max, 0, 0) / |.|: w = 2^-1024 exactly (RN of 1/max in the subnormal range: 1 scaled
+    // to 2^-1023, times rsqrt(RN((2 - 2^-52)^2)) = 1/2), so no flag; the underflow this row used
+    // to raise came from the square of 2^-1023, which is no longer formed. (1, tiny, 0, 0): the
+    // result is exact, and the tiny square is not formed either: no flag.
+    CHECK(f == 0);
+    if (q && huge) CHECK(std::fabs(q->w()) == 0x1p-1024);
     if (q && small) CHECK(same_bits(q->x(), x));
     // axis_angle: axis (x, 0, 0) and (0, 0, 1) with angle x.
     std::optional<axis_angle<double, degree>> aa;
@@ -635,13 +637,14 @@ TEST_CASE("special values: quaternion, axis_angle and euler try_ constructors", 
     });
     CHECK(aa.has_value() == fin);
     CHECK(f == 0);
-    // Axis (1, x, 0): a tiny x is kept exactly, with no flag; x = +-max makes the first axis
-    // component tiny and inexact (underflow correct).
+    // Axis (1, x, 0): a tiny x is kept exactly; x = +-max gives the first axis component
+    // 2^-1024 exactly, as above. No flag either way.
     f = raised([&] {
       aa = axis_angle<double, degree>::try_make(vec3<double>{1, opaque(x), 0}, degrees<double>{30});
       if (aa) keep(aa->axis()[0]);
     });
-    CHECK(f == (huge ? FE_UNDERFLOW : 0));
+    CHECK(f == 0);
+    if (aa && huge) CHECK(aa->axis()[0] == 0x1p-1024);
     if (aa && small) CHECK(same_bits(aa->axis()[1], x));
     f = raised([&] {
       aa = axis_angle<double, degree>::try_make(vec3<double>{0, 0, 1}, degrees<double>{opaque(x)});

@@ -52,12 +52,32 @@ inline void slerp_error_parameter_t_is_not_finite() noexcept {}
 
 enum class quaternion_defect { none, non_finite, zero, not_unit };
 
+template <class B>
+constexpr B max_of(B a, B b) noexcept {
+  return a > b ? a : b;
+}
+
 template <class T>
 constexpr quaternion_defect classify_quaternion(T w, T x, T y, T z, T tol) noexcept {
-  if (!is_finite(w) || !is_finite(x) || !is_finite(y) || !is_finite(z)) return quaternion_defect::non_finite;
-  if (w == T(0) && x == T(0) && y == T(0) && z == T(0)) return quaternion_defect::zero;
+  // The largest magnitude, as bits (ordered like the magnitudes; NaN above Inf above finite):
+  // it is non-finite iff a component is, 0 iff all are (+-0).
+  const bits_t<T> big = max_of(max_of(magnitude_bits(w), magnitude_bits(x)), max_of(magnitude_bits(y), magnitude_bits(z)));
+  if (big >= exponent_mask<T>) return quaternion_defect::non_finite;
+  if (big == 0) return quaternion_defect::zero;
+  // No spurious overflow: a component above 2 in magnitude makes the computed |q|^2 >= 4 (its
+  // square rounds to >= 4, the other terms are >= 0), so |n2 - 1| >= 3 and the answer is
+  // "not unit" for every tol < 3 (and NaN): decided here, before any square is formed. For tol
+  // >= 3 the squares are formed as before (such a tolerance accepts |q|^2 up to 4; a component
+  // beyond 2^511 (double) / 2^63 (float) may then overflow, as the formula itself does).
+  if (big > to_bits(T(2)) && !(tol >= T(3))) return quaternion_defect::not_unit;
+  // No spurious underflow, same answer: squares of components below sqrt_min<T> are dropped
+  // (detail/rsqrt.hpp, (A)-(D)). The two pair sums are 2^(P+3) m-close and n2 is
+  // 2^(2P+6) m-close (B): 2^-910 (double), 2^-72 (float), both below 2^-(P+1). So either n2 is
+  // bit-identical to the sum of all four squares, or both are at most 2^-(P+1) and |n2 - 1| = 1
+  // in both (D): the comparison with tol agrees for every tol.
   // Each square carries one rounding and the sum three: |computed - exact| <= 4u |q|^2.
-  const T n2 = (w * w + x * x) + (y * y + z * z);
+  const T n2 = (square_unless_negligible(w) + square_unless_negligible(x)) +
+               (square_unless_negligible(y) + square_unless_negligible(z));
   if (!(abs(n2 - T(1)) <= tol)) return quaternion_defect::not_unit;
   return quaternion_defect::none;
 }

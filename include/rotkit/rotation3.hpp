@@ -38,11 +38,14 @@ enum class matrix_defect { none, non_finite, not_orthonormal, reflection };
 
 template <class T>
 constexpr matrix_defect classify_rotation_matrix(const mat3<T>& m, T tol) noexcept {
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!is_finite(m(i, j))) return matrix_defect::non_finite;
-  if (!is_orthonormal(m, tol)) return matrix_defect::not_orthonormal;
-  if (!(abs(determinant(m) - T(1)) <= tol)) return matrix_defect::reflection;
+  // The same verdict as the plain formulas (finite, orthonormality_error(m) <= tol,
+  // |determinant(m) - 1| <= tol), without spurious flags for tol in [sqrt_min, 3): checks.hpp.
+  switch (check_orthonormal(m, tol, true)) {
+    case orthonormal_verdict::non_finite: return matrix_defect::non_finite;
+    case orthonormal_verdict::not_orthonormal: return matrix_defect::not_orthonormal;
+    case orthonormal_verdict::wrong_determinant: return matrix_defect::reflection;
+    case orthonormal_verdict::ok: break;
+  }
   return matrix_defect::none;
 }
 

@@ -60,6 +60,52 @@ constexpr T rsqrt(T x) noexcept {
   return yh + yh * (e * (T(0.5) + T(0.375) * e));
 }
 
+// ---------------------------------------------------------------------------------------------
+// Sums of squares and products without spurious underflow (docs/static-analysis.md, "Special
+// values"). Notation: P = digits (53, 24), m = 2^emin the smallest normal (2^-1022, 2^-126),
+// r = sqrt_min = 2^(emin/2) (2^-511, 2^-63), RN = round to nearest even.
+//
+// (A) Absorption. If F is a power of two, |y| >= 2^(P+2) F and |x| <= F, then RN(y + x) = y: the
+//     floats next to y are at least 2^(P+2) F * 2^(1-P) / 2 = 2F away from it (the gap below a
+//     power of two is half the gap above), so y + x is strictly nearer to y than to any other.
+// (B) Propagation. Compare an "old" evaluation (every product formed) with a "new" one in which
+//     some terms are replaced by 0, and call a value "F-close" when it is either bit-identical in
+//     both or at most F in magnitude in both. An addition of two F-close inputs gives a
+//     2^(P+3) F-close output: if both inputs are identical, so is the sum; if one is identical and
+//     at least 2^(P+2) F in magnitude, (A) makes both sums equal to it; otherwise both sums are
+//     below 2^(P+2) F + F, which rounds to at most 2^(P+3) F. A multiplication of an F-close value
+//     by the same factor of magnitude <= 2 gives a 2F-close value.
+// (C) Squares. |c| < r gives c^2 < m, so RN(c^2) <= m: dropping it makes that term m-close. For
+//     |c| >= r, c^2 >= m is a normal number: forming it raises no underflow.
+// (D) Where a sum s is only used as RN(s - 1): if |s| <= 2^-(P+1), then 1 - s rounds to 1
+//     (1 - 2^-(P+1) is the midpoint below 1 and ties go to 1, the even neighbour), so
+//     |s - 1| = 1 in both evaluations and the comparison with any tolerance agrees.
+// Each place that drops terms states how (A)-(D) give it the same result bits or decision.
+
+/// sqrt(smallest normal), 2^-511 (double) / 2^-63 (float): the squares of magnitudes below it
+/// underflow, those at or above it do not.
+template <class T>
+inline constexpr T sqrt_min = pow2<T>(float_format<T>::min_exponent / 2);
+
+/// |x| as its bit pattern (sign cleared): for finite x, a < b as floats iff as integers.
+template <class T>
+constexpr bits_t<T> magnitude_bits(T x) noexcept {
+  return static_cast<bits_t<T>>(to_bits(x) & ~sign_mask<T>);
+}
+
+/// c * c, or +0 when |c| < sqrt_min<T> (then c^2 < smallest normal and the caller's proof shows
+/// the term cannot change its result; see (C)). The choice is made on the bits (c or +0 is
+/// selected before the one multiplication), so the compiler needs no branch around a
+/// floating-point operation. Example: square_unless_negligible(0x1p-600) == 0,
+/// square_unless_negligible(3.0) == 9.
+template <class T>
+constexpr T square_unless_negligible(T c) noexcept {
+  using B = bits_t<T>;
+  constexpr B r = to_bits(sqrt_min<T>);
+  const T k = from_bits<T>(magnitude_bits(c) >= r ? to_bits(c) : B{0});
+  return k * k;
+}
+
 // The components of a vector scaled by a power of two (exactly) so that the largest magnitude
 // is in [1, 2), or a flag for "all zero" / "some component not finite".
 enum class scaled_status { ok, zero, non_finite };
@@ -95,10 +141,17 @@ constexpr scaled_components<T, N> scale_to_unit_range(const T (&in)[N]) noexcept
 // vectors with a single non-zero component come back unchanged. Returns the status.
 template <class T, std::size_t N>
 constexpr scaled_status normalize_into(const T (&in)[N], T (&out)[N]) noexcept {
+  static_assert(N <= 4, "rotkit: the proof below (no spurious underflow, same bits) covers N <= 4");
   const scaled_components<T, N> s = scale_to_unit_range(in);
   if (s.status != scaled_status::ok) return s.status;
-  T sum = s.c[0] * s.c[0];
-  for (std::size_t i = 1; i < N; ++i) sum += s.c[i] * s.c[i];  // in [1, 4N): normal
+  // Squares below the smallest normal are dropped (no underflow), and the sum keeps its bits: the
+  // largest scaled component is in [1, 2), so its square y >= 1 is never dropped. Before it is
+  // added, the partial sum holds at most 3 terms (2 additions), so it is 2^(2P+6) m-close by (B),
+  // and y >= 1 >= 2^(P+2) 2^(2P+6) m (2^-46 for float, less for double) absorbs the difference
+  // by (A). After it, the partial sum is >= 1 >= 2^(P+2) m and every dropped square (<= m) is
+  // absorbed by (A) again. So sum, r and out are bit-identical to forming every square.
+  T sum = square_unless_negligible(s.c[0]);
+  for (std::size_t i = 1; i < N; ++i) sum += square_unless_negligible(s.c[i]);  // in [1, 4N): normal
   const T r = rsqrt(sum);
   for (std::size_t i = 0; i < N; ++i) out[i] = s.c[i] * r;
   return scaled_status::ok;
