@@ -5,6 +5,7 @@
 //   rotkit_demo            # 30 degrees
 //   rotkit_demo 45         # degrees
 //   rotkit_demo 1.2rad     # also: deg, turn, grad
+// covers: REQ-FW-1, REQ-FW-8, REQ-DET-3
 #include <rotkit/rotkit.hpp>
 
 #include <array>

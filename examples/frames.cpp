@@ -5,6 +5,7 @@
 // 0 only if all run-time results equal them.
 //
 //   rotkit_frames
+// covers: REQ-FW-8, REQ-FRM-1
 #include <rotkit/frames.hpp>
 #include <rotkit/rotkit.hpp>
 

@@ -10,6 +10,7 @@
 // action satisfies the header's post-condition: 1 <= entries <= max_entries, the range valid for
 // the entries (rotkit::lut::is_valid_range), the name (given or default_name) a C identifier of at
 // most 63 characters, not starting with a digit or '_' and without "__", and args == argv[1..].
+// covers: REQ-BAD-9
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>

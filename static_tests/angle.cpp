@@ -1,4 +1,5 @@
 // Compile-time suite: typed angles (units, conversions, literals, arithmetic, normalisation).
+// covers: REQ-API-1, REQ-API-2, REQ-API-3, REQ-API-4, REQ-API-5
 #include <rotkit/angle.hpp>
 
 #include <type_traits>

@@ -1,5 +1,6 @@
 // Compile-time tests of rotkit/boost_units.hpp: Boost.Units plane-angle quantities as rotkit
 // angles, keeping their unit. Namespace-scope static_asserts only: compiling is passing.
+// covers: REQ-API-14
 #include <rotkit/boost_units.hpp>
 
 #include <boost/units/systems/si/length.hpp>

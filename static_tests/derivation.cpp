@@ -2,6 +2,7 @@
 // K. E. Hoff III, 2000; docs/derivation.md maps each equation [Dn] to the block below).
 // Compile-only: every check is a namespace-scope static_assert, so if this file compiles, the
 // compiler has proven the statements for the angles used.
+// covers: REQ-DET-5
 #include <rotkit/rotkit.hpp>
 
 namespace {
@@ -38,6 +39,7 @@ constexpr double c3 = rotkit::cos(t3), s3 = rotkit::sin(t3);
 
 // ---------------------------------------------------------------------------------------------
 // [D1] 2D: p' = [cos t  -sin t; sin t  cos t] p, positive = counter-clockwise
+// covers: REQ-DER-1
 // ---------------------------------------------------------------------------------------------
 static_assert(rotkit::rotation2(t1).matrix() == mat2<double>{c1, -s1, s1, c1});
 static_assert(rotkit::rotation2(t2).matrix() == mat2<double>{c2, -s2, s2, c2});
@@ -53,6 +55,7 @@ static_assert((rotkit::rotation2(1_deg) * vec2<double>{1, 0})[1] > 0);
 
 // ---------------------------------------------------------------------------------------------
 // [D2] p' = (p . x', p . y') with x' = (cos t, -sin t), y' = (sin t, cos t): the rows
+// covers: REQ-DER-2
 // ---------------------------------------------------------------------------------------------
 constexpr vec2<double> p2{3, -2};
 static_assert(rotkit::rotation2(t1).row(0) == vec2<double>{c1, -s1});
@@ -68,6 +71,7 @@ static_assert(near(rotkit::rotation2(t1) * p2,
 
 // ---------------------------------------------------------------------------------------------
 // [D3] Z axis: [cos -sin 0; sin cos 0; 0 0 1]; right-hand rule: x toward y
+// covers: REQ-DER-3
 // ---------------------------------------------------------------------------------------------
 static_assert(rotkit::rot_z(t1).matrix() == mat3<double>{c1, -s1, 0, s1, c1, 0, 0, 0, 1});
 static_assert(rotkit::rot_z(t2).matrix() == mat3<double>{c2, -s2, 0, s2, c2, 0, 0, 0, 1});
@@ -80,6 +84,7 @@ static_assert((rotkit::rot_z(t2) * vec3<double>{1, 2, 3})[2] == 3);
 
 // ---------------------------------------------------------------------------------------------
 // [D4] X axis: [1 0 0; 0 cos -sin; 0 sin cos]; right-hand rule: y toward z
+// covers: REQ-DER-4
 // ---------------------------------------------------------------------------------------------
 static_assert(rotkit::rot_x(t1).matrix() == mat3<double>{1, 0, 0, 0, c1, -s1, 0, s1, c1});
 static_assert(rotkit::rot_x(t3).matrix() == mat3<double>{1, 0, 0, 0, c3, -s3, 0, s3, c3});
@@ -91,6 +96,7 @@ static_assert((rotkit::rot_x(t2) * vec3<double>{1, 2, 3})[0] == 1);
 
 // ---------------------------------------------------------------------------------------------
 // [D5] Y axis: [cos 0 sin; 0 1 0; -sin 0 cos]; right-hand rule: z toward x (the "swapped" one)
+// covers: REQ-DER-5
 // ---------------------------------------------------------------------------------------------
 static_assert(rotkit::rot_y(t1).matrix() == mat3<double>{c1, 0, s1, 0, 1, 0, -s1, 0, c1});
 static_assert(rotkit::rot_y(t2).matrix() == mat3<double>{c2, 0, s2, 0, 1, 0, -s2, 0, c2});
@@ -106,6 +112,7 @@ static_assert(rotkit::cross(vec3<double>{0, 0, 1}, vec3<double>{1, 0, 0}) == vec
 
 // ---------------------------------------------------------------------------------------------
 // [D6] p' = (p . x', p . y', p . z'): applying a rotation = dotting with its rows
+// covers: REQ-DER-6
 // ---------------------------------------------------------------------------------------------
 constexpr vec3<double> p3{0.5, -2, 3};
 constexpr auto G = rotkit::rot_z(t1) * rotkit::rot_x(t2) * rotkit::rot_y(t3);  // general rotation3
@@ -121,6 +128,7 @@ static_assert(rotkit::rot_z(t2) * p3 == rotkit::rot_z(t2).matrix() * p3);
 
 // ---------------------------------------------------------------------------------------------
 // [D7] Rows are the axes of the rotated frame; the matrix is orthonormal (unit, orthogonal rows)
+// covers: REQ-DER-7
 // ---------------------------------------------------------------------------------------------
 static_assert(rotkit::is_orthonormal(G.matrix()) && rotkit::is_rotation(G.matrix()));
 static_assert(near(rotkit::dot(G.row(0), G.row(0)), 1) && near(rotkit::dot(G.row(1), G.row(1)), 1) &&
@@ -143,6 +151,7 @@ static_assert(rotkit::is_rotation(rotkit::rot_y(t3).matrix()));
 
 // ---------------------------------------------------------------------------------------------
 // [D8] The inverse rotation is the transpose
+// covers: REQ-DER-8
 // ---------------------------------------------------------------------------------------------
 static_assert(G.inverse().matrix() == rotkit::transpose(G.matrix()));
 static_assert(G.transpose() == G.inverse());

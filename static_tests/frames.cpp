@@ -3,6 +3,7 @@
 // result types, zero overhead (size, trivial copyability, constant expressions) and the
 // operations that must not exist (detection idiom). The mismatches that are compile errors with a
 // message are in static_tests/fail/frames_*.cpp.
+// covers: REQ-FRM-1, REQ-FRM-3, REQ-FRM-5
 #include <rotkit/frames.hpp>
 #include <rotkit/rotkit.hpp>
 

@@ -1,4 +1,5 @@
 // Compile-time suite: vec and mat (construction, products, transpose, determinant, equality).
+// covers: REQ-API-7, REQ-API-8
 #include <rotkit/mat.hpp>
 #include <rotkit/vec.hpp>
 

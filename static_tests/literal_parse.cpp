@@ -3,6 +3,7 @@
 // Wherever possible the expected value is the compiler's own conversion of the same spelling
 // (correctly rounded on GCC and Clang) or an exact hex float. The brute-force counterpart is
 // tools/literal_check/gen.py.
+// covers: REQ-API-5, REQ-DET-5
 #include <rotkit/detail/parse_literal.hpp>
 
 #include <cstdint>

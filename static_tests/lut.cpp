@@ -1,5 +1,6 @@
 // Compile-time suite: look-up tables (rotkit/lut.hpp), exact entries, symmetry, rotations, and a
 // 4096-entry q15 sincos table inside the compilers' default constexpr limits.
+// covers: REQ-ACC-8, REQ-ACC-9, REQ-FW-1, REQ-FW-2
 #include <rotkit/checks.hpp>
 #include <rotkit/lut.hpp>
 

@@ -1,5 +1,6 @@
 // Compile-time suite: quaternion<T> — component order, Hamilton convention, products and
 // matrices, conjugate, the double cover, normalisation, checked and try_ construction, slerp/nlerp.
+// covers: REQ-REP-1, REQ-REP-2, REQ-REP-3, REQ-REP-10
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_cast.hpp>
 #include <rotkit/rotkit.hpp>

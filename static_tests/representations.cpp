@@ -2,6 +2,7 @@
 // quaternion, axis_angle, all 24 Euler conventions), exact round trips at the 24 quarter-turn
 // rotations, gimbal lock and near-half-turn cases, value-type casts, mixed composition,
 // try_rotation_cast and nearest_rotation. Every check is a namespace-scope static_assert.
+// covers: REQ-REP-4, REQ-REP-6, REQ-REP-8, REQ-REP-9, REQ-REP-11
 #include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>

@@ -1,4 +1,5 @@
 // Compile-time suite: rotation2, axis_rotation, rotation3 (types, composition, checks, from_matrix).
+// covers: REQ-API-9, REQ-API-10, REQ-API-12, REQ-DER-7
 #include <rotkit/rotkit.hpp>
 
 #include <type_traits>

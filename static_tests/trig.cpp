@@ -1,4 +1,5 @@
 // Compile-time suite: trigonometry of typed angles and the plain-number kernels.
+// covers: REQ-ACC-3, REQ-BAD-1, REQ-DET-5
 #include <rotkit/trig.hpp>
 
 #include <limits>

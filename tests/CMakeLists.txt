@@ -76,7 +76,10 @@ if(ROTKIT_TEST_SOURCES)
   endif()
 
   # Runs in declaration order (Catch2's default): results are reproducible.
-  catch_discover_tests(rotkit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
+  # A test case whose name CTest cannot pass back to Catch2 (e.g. one with a ';') would run no
+  # test at all and still exit 0: "No test cases matched" makes that a failure.
+  catch_discover_tests(rotkit_tests TEST_PREFIX "unit."
+    PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "No test cases matched")
 else()
   message(WARNING "tests/: no *.cpp yet, rotkit_tests not built")
 endif()
@@ -86,6 +89,9 @@ add_subdirectory(codegen)
 
 # Object checks: constexpr tables land in .rodata with no run-time initialiser (GCC and Clang).
 add_subdirectory(objects)
+
+# The requirements trace (tools/trace.sh): trace.check and its negative controls.
+add_subdirectory(trace)
 
 # Packaging: rotkit must be usable by a consumer both ways.
 set(_consumer_args

@@ -83,7 +83,7 @@ void check_quantity_round_trip(const std::vector<T>& values) {
 
 }  // namespace
 
-TEST_CASE("boost_units: from_boost keeps the unit, the value type and the number", "[boost_units]") {
+TEST_CASE("boost_units: from_boost keeps the unit, the value type and the number", "[boost_units][REQ-API-14]") {
   STATIC_REQUIRE(std::is_same_v<decltype(rotkit::from_boost(1.0 * bu::si::radians)), radians<double>>);
   STATIC_REQUIRE(std::is_same_v<decltype(rotkit::from_boost(1.0 * bu::degree::degrees)), degrees<double>>);
   STATIC_REQUIRE(std::is_same_v<decltype(rotkit::from_boost(1.0 * bu::gradian::gradians)), gradians<double>>);
@@ -103,7 +103,7 @@ TEST_CASE("boost_units: from_boost keeps the unit, the value type and the number
   }
 }
 
-TEST_CASE("boost_units: round trips through to_boost and from_boost, per unit", "[boost_units]") {
+TEST_CASE("boost_units: round trips through to_boost and from_boost, per unit", "[boost_units][REQ-API-14]") {
   const auto d = sample_values<double>();
   const auto f = sample_values<float>();
   check_angle_round_trip<radians<double>>(d);
@@ -124,7 +124,7 @@ TEST_CASE("boost_units: round trips through to_boost and from_boost, per unit", 
   check_quantity_round_trip<bu::revolution::plane_angle>(f);
 }
 
-TEST_CASE("boost_units: arcminutes and arcseconds become degrees, divided once", "[boost_units]") {
+TEST_CASE("boost_units: arcminutes and arcseconds become degrees, divided once", "[boost_units][REQ-API-14]") {
   for (const double x : sample_values<double>()) {
     if (!rotkit::detail::is_finite(x) || std::abs(x) > 1e300) continue;
     // Correctly rounded: the same as the IEEE division.
@@ -146,7 +146,7 @@ TEST_CASE("boost_units: arcminutes and arcseconds become degrees, divided once",
   REQUIRE(rotkit::is_boost_angle_v<bu::quantity<u_arcsec, float>>);
 }
 
-TEST_CASE("boost_units: sin, cos, sincos take the exact path of the quantity's unit", "[boost_units]") {
+TEST_CASE("boost_units: sin, cos, sincos take the exact path of the quantity's unit", "[boost_units][REQ-API-14]") {
   // Every multiple of a quarter turn is exact, in degrees, gradians and revolutions.
   for (int k = -4000; k <= 4000; ++k) {
     const double n = opaque(static_cast<double>(k));
@@ -184,7 +184,7 @@ TEST_CASE("boost_units: sin, cos, sincos take the exact path of the quantity's u
   }
 }
 
-TEST_CASE("boost_units: rotations from Boost angles equal rotations from rotkit angles", "[boost_units]") {
+TEST_CASE("boost_units: rotations from Boost angles equal rotations from rotkit angles", "[boost_units][REQ-API-14]") {
   std::mt19937_64 gen(7u);
   std::uniform_real_distribution<double> dist(-720.0, 720.0);
   for (int i = 0; i < 500; ++i) {
@@ -205,7 +205,7 @@ TEST_CASE("boost_units: rotations from Boost angles equal rotations from rotkit 
   REQUIRE(w == rotkit::vec3<double>{0, 1, 0});
 }
 
-TEST_CASE("boost_units: angle_cast and explicit mixed arithmetic", "[boost_units]") {
+TEST_CASE("boost_units: angle_cast and explicit mixed arithmetic", "[boost_units][REQ-API-14]") {
   for (const double x : sample_values<double>()) {
     if (!rotkit::detail::is_finite(x)) continue;
     const auto q = x * bu::degree::degrees;

@@ -193,16 +193,16 @@ void check_cody_waite() {
 
 }  // namespace
 
-TEST_CASE("constants: double pairs and values equal MPFR", "[constants][mpfr]") { check_all<double>(); }
+TEST_CASE("constants: double pairs and values equal MPFR", "[constants][mpfr][REQ-ACC-6]") { check_all<double>(); }
 
-TEST_CASE("constants: float pairs and values equal MPFR", "[constants][mpfr]") { check_all<float>(); }
+TEST_CASE("constants: float pairs and values equal MPFR", "[constants][mpfr][REQ-ACC-6]") { check_all<float>(); }
 
-TEST_CASE("constants: Cody-Waite pieces of pi/2 and their limit", "[constants][mpfr]") {
+TEST_CASE("constants: Cody-Waite pieces of pi/2 and their limit", "[constants][mpfr][REQ-ACC-6]") {
   check_cody_waite<double>();
   check_cody_waite<float>();
 }
 
-TEST_CASE("constants: 40 limbs of 2/pi equal MPFR", "[constants][mpfr]") {
+TEST_CASE("constants: 40 limbs of 2/pi equal MPFR", "[constants][mpfr][REQ-ACC-6]") {
   constexpr std::size_t limbs = sizeof(rotkit::detail::two_over_pi_bits) / sizeof(rotkit::detail::two_over_pi_bits[0]);
   STATIC_REQUIRE(limbs == 40);
   mp f(prec);  // 1280 bits are used; 768 more guard them

@@ -87,7 +87,7 @@ std::size_t mismatches(const std::array<rotkit::sincos_result<T>, table_size>& t
 
 }  // namespace
 
-TEST_CASE("determinism: constexpr sincos tables equal run-time results bit for bit", "[determinism]") {
+TEST_CASE("determinism: constexpr sincos tables equal run-time results bit for bit", "[determinism][REQ-DET-1]") {
   CHECK(mismatches(d_pi, range::pi) == 0);
   CHECK(mismatches(d_big, range::big) == 0);
   CHECK(mismatches(d_bits, range::bits) == 0);
@@ -96,7 +96,7 @@ TEST_CASE("determinism: constexpr sincos tables equal run-time results bit for b
   CHECK(mismatches(f_bits, range::bits) == 0);
 }
 
-TEST_CASE("determinism: sqrt and atan2 at compile time equal run time", "[determinism]") {
+TEST_CASE("determinism: sqrt and atan2 at compile time equal run time", "[determinism][REQ-DET-2]") {
   constexpr auto table = [] {
     std::array<double, 1024> t{};
     for (std::size_t i = 0; i < t.size(); ++i) {

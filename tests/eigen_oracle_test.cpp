@@ -111,7 +111,7 @@ struct random_source {
 
 }  // namespace
 
-TEST_CASE("eigen oracle: quaternion component order and the mapping to Eigen", "[eigen][conventions]") {
+TEST_CASE("eigen oracle: quaternion component order and the mapping to Eigen", "[eigen][conventions][REQ-REP-1][REQ-REP-12]") {
   const quaternion<double> q{0.5, -0.5, 0.5, 0.5};
   const Eigen::Quaterniond e(0.5, -0.5, 0.5, 0.5);  // Eigen's constructor is w first, like rotkit's
   CHECK(e.w() == q.w());
@@ -144,7 +144,7 @@ TEST_CASE("eigen oracle: quaternion component order and the mapping to Eigen", "
   CHECK((Eigen::Map<const Eigen::Matrix3d>(&m(0, 0)) == em.transpose()));  // the trap
 }
 
-TEST_CASE("eigen oracle: Quaterniond <-> Matrix3d, products and apply", "[eigen][property]") {
+TEST_CASE("eigen oracle: Quaterniond <-> Matrix3d, products and apply", "[eigen][property][REQ-REP-2][REQ-REP-6][REQ-REP-12]") {
   random_source rnd(42);
   // q -> matrix: rotkit 12 u (tests/representations_test.cpp), Eigen's toRotationMatrix 1 - (a + b)
   // and a +- b of doubled products: 4 u; apart by < 16 u = 8 eps.
@@ -194,7 +194,7 @@ TEST_CASE("eigen oracle: Quaterniond <-> Matrix3d, products and apply", "[eigen]
   CHECK(eigen_negative_w > 0);  // the documented difference is real
 }
 
-TEST_CASE("eigen oracle: AngleAxisd", "[eigen][property]") {
+TEST_CASE("eigen oracle: AngleAxisd", "[eigen][property][REQ-REP-6][REQ-REP-12]") {
   random_source rnd(43);
   std::uniform_real_distribution<double> angle(-2 * pi, 2 * pi);
   // Rodrigues both (rotkit: 8 u after a < 1 ULP sincos; Eigen: sin/cos from glibc < 1 ULP, then
@@ -311,15 +311,15 @@ void check_sequences_against_eigen(int n) {
 
 }  // namespace
 
-TEST_CASE("eigen oracle: intrinsic Euler = AngleAxis products, and eulerAngles through the range mapping", "[eigen][euler][property]") {
+TEST_CASE("eigen oracle: intrinsic Euler = AngleAxis products, and eulerAngles through the range mapping", "[eigen][euler][property][REQ-REP-5][REQ-REP-12]") {
   check_sequences_against_eigen<rotkit::intrinsic>(samples);
 }
 
-TEST_CASE("eigen oracle: extrinsic Euler = reversed AngleAxis products", "[eigen][euler][property]") {
+TEST_CASE("eigen oracle: extrinsic Euler = reversed AngleAxis products", "[eigen][euler][property][REQ-REP-5][REQ-REP-12]") {
   check_sequences_against_eigen<rotkit::extrinsic>(samples);
 }
 
-TEST_CASE("eigen oracle: eulerAngles ranges and gimbal lock differ from rotkit's", "[eigen][euler][conventions]") {
+TEST_CASE("eigen oracle: eulerAngles ranges and gimbal lock differ from rotkit's", "[eigen][euler][conventions][REQ-REP-6][REQ-REP-12]") {
   using ypr = rotkit::yaw_pitch_roll<double>;
   // yaw -90 deg: rotkit keeps (-90, 0, 0); Eigen's first angle must be in [0, pi]: (90, 180, 180)
   const ypr e{rotkit::radians<double>{-pi / 2}, 0_rad, 0_rad};
@@ -353,7 +353,7 @@ TEST_CASE("eigen oracle: eulerAngles ranges and gimbal lock differ from rotkit's
   CHECK(std::abs(ef[2] - 0.3) <= 4 * eps);
 }
 
-TEST_CASE("eigen oracle: nearest_rotation = the SVD's U diag(1, 1, det) V^T", "[eigen][nearest][property]") {
+TEST_CASE("eigen oracle: nearest_rotation = the SVD's U diag(1, 1, det) V^T", "[eigen][nearest][property][REQ-REP-9]") {
   random_source rnd(44);
   std::uniform_real_distribution<double> expo(-12, -3), unif(-1, 1), sv(0.5, 2);
   // Near rotations: both backward stable, < 16 eps per entry. General matrices M = U S V^T with
@@ -393,7 +393,7 @@ TEST_CASE("eigen oracle: nearest_rotation = the SVD's U diag(1, 1, det) V^T", "[
   CHECK(w_negative <= 64 * eps);
 }
 
-TEST_CASE("eigen oracle: slerp", "[eigen][slerp][property]") {
+TEST_CASE("eigen oracle: slerp", "[eigen][slerp][property][REQ-REP-10][REQ-REP-12]") {
   random_source rnd(45);
   std::uniform_real_distribution<double> unit(0, 1);
   // Eigen: q0.slerp(t, q1) (t first, a member); rotkit: slerp(q0, q1, t). Both take the shorter arc.

@@ -63,7 +63,7 @@ std::int64_t mp_round_shift(mpfr_srcptr num, int shift) {
   return mpfr_get_si(t, MPFR_RNDN);
 }
 
-TEST_CASE("fixed: from_double rounds to nearest-even and saturates") {
+TEST_CASE("fixed: from_double rounds to nearest-even and saturates", "[REQ-ACC-10][REQ-BAD-5]") {
   lcg g{1};
   int bad = 0;
   for (int i = 0; i < 200000; ++i) {
@@ -100,10 +100,10 @@ void arithmetic_against_reference(std::uint64_t seed) {
   CHECK(bad == 0);
 }
 
-TEST_CASE("fixed: q15 arithmetic against exact references") { arithmetic_against_reference<q15>(2); }
-TEST_CASE("fixed: q31 arithmetic against exact references") { arithmetic_against_reference<q31>(3); }
+TEST_CASE("fixed: q15 arithmetic against exact references", "[REQ-ACC-10]") { arithmetic_against_reference<q15>(2); }
+TEST_CASE("fixed: q31 arithmetic against exact references", "[REQ-ACC-10]") { arithmetic_against_reference<q31>(3); }
 
-TEST_CASE("fixed: q15 multiplication, exhaustive over one operand") {
+TEST_CASE("fixed: q15 multiplication, exhaustive over one operand", "[REQ-ACC-10]") {
   // a * b for every a and 64 b values (edges and random): 4.2 million products
   lcg g{4};
   int bad = 0;
@@ -118,7 +118,7 @@ TEST_CASE("fixed: q15 multiplication, exhaustive over one operand") {
   CHECK(bad == 0);
 }
 
-TEST_CASE("fixed: fixed_cast") {
+TEST_CASE("fixed: fixed_cast", "[REQ-ACC-10]") {
   lcg g{5};
   int bad = 0;
   for (int i = 0; i < 100000; ++i) {
@@ -164,8 +164,8 @@ void clarke_bound(std::uint64_t seed) {
   CHECK(not_rn == 0);
 }
 
-TEST_CASE("fixed: Clarke transform error (q15)") { clarke_bound<q15>(6); }
-TEST_CASE("fixed: Clarke transform error (q31)") { clarke_bound<q31>(7); }
+TEST_CASE("fixed: Clarke transform error (q15)", "[REQ-ACC-11]") { clarke_bound<q15>(6); }
+TEST_CASE("fixed: Clarke transform error (q31)", "[REQ-ACC-11]") { clarke_bound<q31>(7); }
 
 // RN-even and saturated (c x + s y) 2^-F, exactly.
 template <class Q>
@@ -201,8 +201,8 @@ void rotation_given_pair(std::uint64_t seed) {
   CHECK(bad == 0);
 }
 
-TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q15)") { rotation_given_pair<q15>(8); }
-TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q31)") { rotation_given_pair<q31>(9); }
+TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q15)", "[REQ-ACC-11]") { rotation_given_pair<q15>(8); }
+TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q31)", "[REQ-ACC-11]") { rotation_given_pair<q31>(9); }
 
 // Against the exact rotation by the angle k / 4096 turn (MPFR), with the table's correctly rounded
 // (cos, sin): error in LSB compared with 0.5 + dc |x| + ds |y|, dc and ds the entries' own errors
@@ -264,10 +264,10 @@ void park_against_angle(std::uint64_t seed) {
   CHECK(worst_margin <= 1e-9);
 }
 
-TEST_CASE("fixed: Park and inverse Park against the exact angle (q15)") { park_against_angle<q15>(10); }
-TEST_CASE("fixed: Park and inverse Park against the exact angle (q31)") { park_against_angle<q31>(11); }
+TEST_CASE("fixed: Park and inverse Park against the exact angle (q15)", "[REQ-ACC-11]") { park_against_angle<q15>(10); }
+TEST_CASE("fixed: Park and inverse Park against the exact angle (q31)", "[REQ-ACC-11]") { park_against_angle<q31>(11); }
 
-TEST_CASE("fixed: compile time equals run time") {
+TEST_CASE("fixed: compile time equals run time", "[REQ-DET-3]") {
   constexpr auto r = rotkit::fixed_rotation2<q15>::from_angle(rotkit::turns<double>{0.1});
   constexpr auto c = rotkit::park(rotkit::alpha_beta<q15>{q15::from_double(0.3), q15::from_double(-0.7)}, r);
   volatile double a = 0.3, b = -0.7, t = 0.1;

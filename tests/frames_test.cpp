@@ -53,7 +53,7 @@ constexpr int samples = 5000;
 
 }  // namespace
 
-TEST_CASE("frames: framed composition and application are the plain ones, bit for bit", "[frames]") {
+TEST_CASE("frames: framed composition and application are the plain ones, bit for bit", "[frames][REQ-FRM-1][REQ-DET-3]") {
   std::mt19937_64 gen(7070);
   std::uniform_real_distribution<double> angle(-400.0, 400.0);
   std::uniform_real_distribution<double> coord(-100.0, 100.0);
@@ -89,7 +89,7 @@ TEST_CASE("frames: framed composition and application are the plain ones, bit fo
   }
 }
 
-TEST_CASE("frames: axis rotations, 2D and float through frames, bit for bit", "[frames]") {
+TEST_CASE("frames: axis rotations, 2D and float through frames, bit for bit", "[frames][REQ-FRM-1]") {
   std::mt19937 gen(99);
   std::uniform_real_distribution<float> anglef(-7.0f, 7.0f);
   std::uniform_real_distribution<double> angle(-7.0, 7.0);
@@ -114,7 +114,7 @@ TEST_CASE("frames: axis rotations, 2D and float through frames, bit for bit", "[
   }
 }
 
-TEST_CASE("frames: vector arithmetic in one frame is the plain arithmetic, bit for bit", "[frames]") {
+TEST_CASE("frames: vector arithmetic in one frame is the plain arithmetic, bit for bit", "[frames][REQ-FRM-1]") {
   std::mt19937_64 gen(31337);
   std::uniform_real_distribution<double> coord(-1e3, 1e3);
   for (int i = 0; i < samples; ++i) {
@@ -144,7 +144,7 @@ TEST_CASE("frames: vector arithmetic in one frame is the plain arithmetic, bit f
   }
 }
 
-TEST_CASE("frames: chains and their inverses come back to the identity", "[frames]") {
+TEST_CASE("frames: chains and their inverses come back to the identity", "[frames][REQ-FRM-5]") {
   std::mt19937_64 gen(424242);
   std::uniform_real_distribution<double> angle(-3.2, 3.2);
   std::uniform_real_distribution<double> coord(-10.0, 10.0);
@@ -174,7 +174,7 @@ TEST_CASE("frames: chains and their inverses come back to the identity", "[frame
   CHECK(worst_there_and_back <= tol);
 }
 
-TEST_CASE("frames: quarter turns stay exact through frames at run time", "[frames]") {
+TEST_CASE("frames: quarter turns stay exact through frames at run time", "[frames][REQ-FRM-5]") {
   const rotkit::degrees<double> q{opaque(90.0)};
   const auto R_WB = rotkit::frames<world, body>(rotkit::rot_z(q));
   const auto R_BS = rotkit::frames<body, sensor>(rotkit::rot_x(q));

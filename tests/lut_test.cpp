@@ -87,12 +87,12 @@ void check_all_sizes() {
   check_range<V, 37>(lut::turn_range{-3, 5, 7});
 }
 
-TEST_CASE("lut: every entry is correctly rounded (float)") { check_all_sizes<float>(); }
-TEST_CASE("lut: every entry is correctly rounded (double)") { check_all_sizes<double>(); }
-TEST_CASE("lut: every entry is correctly rounded (q15)") { check_all_sizes<q15>(); }
-TEST_CASE("lut: every entry is correctly rounded (q31)") { check_all_sizes<q31>(); }
+TEST_CASE("lut: every entry is correctly rounded (float)", "[REQ-ACC-8]") { check_all_sizes<float>(); }
+TEST_CASE("lut: every entry is correctly rounded (double)", "[REQ-ACC-8]") { check_all_sizes<double>(); }
+TEST_CASE("lut: every entry is correctly rounded (q15)", "[REQ-ACC-8]") { check_all_sizes<q15>(); }
+TEST_CASE("lut: every entry is correctly rounded (q31)", "[REQ-ACC-8]") { check_all_sizes<q31>(); }
 
-TEST_CASE("lut: compile-time tables equal run-time tables") {
+TEST_CASE("lut: compile-time tables equal run-time tables", "[REQ-DET-4]") {
   static constexpr auto cq = lut::sincos_table<q15, 1024>();
   static constexpr auto cd = lut::sin_table<double, 360>();
   static constexpr auto cf = lut::cos_table<float, 100>(lut::turn_range{1, 3, 8});
@@ -167,14 +167,14 @@ void interpolation_row(const char* type) {
   CHECK(ec <= bound<T>(mode::cubic, N));
 }
 
-TEST_CASE("lut: interpolation error per table size (float)") {
+TEST_CASE("lut: interpolation error per table size (float)", "[REQ-ACC-9]") {
   interpolation_row<float, 64>("float");
   interpolation_row<float, 256>("float");
   interpolation_row<float, 512>("float");
   interpolation_row<float, 1024>("float");
   interpolation_row<float, 4096>("float");
 }
-TEST_CASE("lut: interpolation error per table size (double)") {
+TEST_CASE("lut: interpolation error per table size (double)", "[REQ-ACC-9]") {
   interpolation_row<double, 64>("double");
   interpolation_row<double, 256>("double");
   interpolation_row<double, 512>("double");
@@ -182,7 +182,7 @@ TEST_CASE("lut: interpolation error per table size (double)") {
   interpolation_row<double, 4096>("double");
 }
 
-TEST_CASE("lut: interpolation special phases") {
+TEST_CASE("lut: interpolation special phases", "[REQ-ACC-9][REQ-BAD-6]") {
   const auto t = lut::sin_table<float, 256>();
   CHECK(std::isnan(lut::lookup_linear(t, rotkit::turns<float>{std::numeric_limits<float>::infinity()})));
   CHECK(lut::lookup_linear(t, rotkit::turns<float>{-1e30f}) == 0.0f);  // an integer number of turns

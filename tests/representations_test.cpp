@@ -108,7 +108,7 @@ struct random_rotations {
 
 }  // namespace
 
-TEST_CASE("representations: rotation3 <-> quaternion (Shepperd) on random rotations", "[representations][property]") {
+TEST_CASE("representations: rotation3 <-> quaternion (Shepperd) on random rotations", "[representations][property][REQ-REP-6]") {
   random_rotations<double> rnd(20261214);
   // q -> R: each entry is 1 - s (a + b) or s (a +- b) with products of unit components (1 rounding
   // each), the sum (1), s = 2/|q|^2 (|q|^2: 4 products + 3 sums, then the division: 8), the
@@ -144,7 +144,7 @@ TEST_CASE("representations: rotation3 <-> quaternion (Shepperd) on random rotati
   CHECK(not_canonical == 0);
 }
 
-TEST_CASE("representations: quaternion product = matrix product, apply = matrix apply", "[representations][property]") {
+TEST_CASE("representations: quaternion product = matrix product, apply = matrix apply", "[representations][property][REQ-REP-2]") {
   random_rotations<double> rnd(11);
   std::uniform_real_distribution<double> coord(-10, 10);
   // (q1 q2).matrix() vs q1.matrix() q2.matrix(): the Hamilton product has 4 products and 3 sums per
@@ -171,7 +171,7 @@ TEST_CASE("representations: quaternion product = matrix product, apply = matrix 
   CHECK(worst_chain <= 2 * tol_apply);  // two applies against one apply of the product
 }
 
-TEST_CASE("representations: axis_angle <-> rotation3 / quaternion on random rotations", "[representations][property]") {
+TEST_CASE("representations: axis_angle <-> rotation3 / quaternion on random rotations", "[representations][property][REQ-REP-6]") {
   random_rotations<double> rnd(7);
   std::uniform_real_distribution<double> rad(-4 * pi, 4 * pi), deg(-720, 720);
   // Rodrigues (sincos < 1 ULP; v = 1 - c or s^2/(1 + c): 3 roundings; entries c + v n_i n_j +- s n_k:
@@ -203,7 +203,7 @@ TEST_CASE("representations: axis_angle <-> rotation3 / quaternion on random rota
   CHECK(out_of_range == 0);
 }
 
-TEST_CASE("representations: axis_angle accurate near the identity and near a half turn", "[representations][property]") {
+TEST_CASE("representations: axis_angle accurate near the identity and near a half turn", "[representations][property][REQ-ACC-13]") {
   random_rotations<double> rnd(5);
   std::uniform_real_distribution<double> expo(-12, -2);
   // Near 0: the angle 2 atan2(|v|, w) has a relative error of a few u (|v| from Shepperd's d * h:
@@ -311,15 +311,15 @@ void check_all_sequences(int n) {
 
 }  // namespace
 
-TEST_CASE("representations: every intrinsic Euler sequence on random rotations", "[representations][euler][property]") {
+TEST_CASE("representations: every intrinsic Euler sequence on random rotations", "[representations][euler][property][REQ-REP-5][REQ-REP-6]") {
   check_all_sequences<rotkit::intrinsic>(samples);
 }
 
-TEST_CASE("representations: every extrinsic Euler sequence on random rotations", "[representations][euler][property]") {
+TEST_CASE("representations: every extrinsic Euler sequence on random rotations", "[representations][euler][property][REQ-REP-5][REQ-REP-6]") {
   check_all_sequences<rotkit::extrinsic>(samples);
 }
 
-TEST_CASE("representations: nearest_rotation projects drifted matrices", "[representations][nearest][property]") {
+TEST_CASE("representations: nearest_rotation projects drifted matrices", "[representations][nearest][property][REQ-REP-9]") {
   random_rotations<double> rnd(3);
   std::uniform_real_distribution<double> expo(-12, -3), unif(-1, 1);
   // Oracle: the polar factor by Newton's iteration X <- (X + X^-T)/2 (Higham), in double, run to
@@ -369,7 +369,7 @@ TEST_CASE("representations: nearest_rotation projects drifted matrices", "[repre
   CHECK(worst_excess <= 16 * eps);
 }
 
-TEST_CASE("representations: slerp is uniform in the angle, nlerp stays on the arc", "[representations][slerp][property]") {
+TEST_CASE("representations: slerp is uniform in the angle, nlerp stays on the arc", "[representations][slerp][property][REQ-REP-10]") {
   random_rotations<double> rnd(9);
   std::uniform_real_distribution<double> unit(0, 1);
   // angle(a, slerp(a, b, t)) = t angle(a, b): the arc angle (2 sqrt + atan2: 3 ULP), the weights
@@ -395,7 +395,7 @@ TEST_CASE("representations: slerp is uniform in the angle, nlerp stays on the ar
   CHECK(worst_norm <= rotkit::default_tolerance<double>);
 }
 
-TEST_CASE("representations: float round trips on random rotations", "[representations][float][property]") {
+TEST_CASE("representations: float round trips on random rotations", "[representations][float][property][REQ-REP-11]") {
   random_rotations<float> rnd(13);
   double worst_q = 0, worst_R = 0, worst_e = 0, worst_orth = 0;
   for (int i = 0; i < samples; ++i) {
@@ -417,7 +417,7 @@ TEST_CASE("representations: float round trips on random rotations", "[representa
   CHECK(worst_e <= 16 * epsf);
 }
 
-TEST_CASE("representations: internal rsqrt against MPFR", "[representations][accuracy][mpfr]") {
+TEST_CASE("representations: internal rsqrt against MPFR", "[representations][accuracy][mpfr][REQ-ACC-13]") {
   std::mt19937_64 gen(17);
   std::uniform_real_distribution<double> mant(1, 2);
   std::uniform_int_distribution<int> expo(-100, 100);
@@ -446,7 +446,7 @@ TEST_CASE("representations: internal rsqrt against MPFR", "[representations][acc
   CHECK(rotkit::detail::rsqrt(opaque(2.0f)) == 0x1.6a09e6p-1f);
 }
 
-TEST_CASE("representations: bad input at run time: poisoned values and empty optionals", "[representations][bad-input]") {
+TEST_CASE("representations: bad input at run time: poisoned values and empty optionals", "[representations][bad-input][REQ-BAD-4][REQ-REP-3]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   // quaternion: the checked constructor poisons, try_ is empty
   const quaternion<double> bad{opaque(1.0), opaque(1.0), 0, 0};
@@ -494,7 +494,7 @@ TEST_CASE("representations: bad input at run time: poisoned values and empty opt
   CHECK(rotkit::try_rotation_cast<quaternion<double>>(rotkit::nearest_rotation(drifted.matrix())).has_value());
 }
 
-TEST_CASE("representations: run time gives the compile-time bits", "[representations][bits]") {
+TEST_CASE("representations: run time gives the compile-time bits", "[representations][bits][REQ-DET-3]") {
   constexpr auto e = rotkit::yaw_pitch_roll<double>{0.3_rad, -1.1_rad, 2.5_rad};
   constexpr auto Rc = rotation_cast<rotation3<double>>(e);
   constexpr auto qc = rotation_cast<quaternion<double>>(Rc);

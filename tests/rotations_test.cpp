@@ -33,7 +33,7 @@ constexpr int samples = 20000;
 
 }  // namespace
 
-TEST_CASE("derivation matrices at run time equal the compile-time ones", "[derivation]") {
+TEST_CASE("derivation matrices at run time equal the compile-time ones", "[derivation][REQ-DER-1][REQ-DER-3][REQ-DER-4][REQ-DER-5][REQ-DET-3]") {
   constexpr auto z30 = rotkit::rot_z(30_deg).matrix();
   constexpr auto x45 = rotkit::rot_x(45_deg).matrix();
   constexpr auto y60 = rotkit::rot_y(60_deg).matrix();
@@ -52,7 +52,7 @@ TEST_CASE("derivation matrices at run time equal the compile-time ones", "[deriv
   CHECK(ry(2, 0) == rz(0, 1));
 }
 
-TEST_CASE("right-hand rule at run time", "[derivation]") {
+TEST_CASE("right-hand rule at run time", "[derivation][REQ-DER-3][REQ-DER-4][REQ-DER-5]") {
   const auto q = rotkit::degrees<double>{opaque(90.0)};
   CHECK(rotkit::rot_z(q) * vec3<double>{1, 0, 0} == vec3<double>{0, 1, 0});
   CHECK(rotkit::rot_x(q) * vec3<double>{0, 1, 0} == vec3<double>{0, 0, 1});
@@ -60,7 +60,7 @@ TEST_CASE("right-hand rule at run time", "[derivation]") {
   CHECK(rotkit::rotation2(q) * rotkit::vec2<double>{1, 0} == rotkit::vec2<double>{0, 1});
 }
 
-TEST_CASE("random rotations: composition, orthonormality, determinant, inverse", "[property]") {
+TEST_CASE("random rotations: composition, orthonormality, determinant, inverse", "[property][REQ-ACC-12][REQ-DER-8]") {
   std::mt19937_64 gen(20261213);
   std::uniform_real_distribution<double> angle(-720.0, 720.0);
   std::uniform_real_distribution<double> coord(-10.0, 10.0);
@@ -98,7 +98,7 @@ TEST_CASE("random rotations: composition, orthonormality, determinant, inverse",
   CHECK(worst_apply <= tol);
 }
 
-TEST_CASE("random float rotations stay rotations", "[property][float]") {
+TEST_CASE("random float rotations stay rotations", "[property][float][REQ-ACC-12]") {
   std::mt19937 gen(7);
   std::uniform_real_distribution<float> angle(-3.5f, 3.5f);
   for (int i = 0; i < samples; ++i) {
@@ -109,7 +109,7 @@ TEST_CASE("random float rotations stay rotations", "[property][float]") {
   }
 }
 
-TEST_CASE("rotation3 from matrices at run time", "[rotation3]") {
+TEST_CASE("rotation3 from matrices at run time", "[rotation3][REQ-API-12][REQ-BAD-4]") {
   const double e = opaque(0.01);
   const mat3<double> skewed{1, e, 0, 0, 1, 0, 0, 0, 1};
   CHECK_FALSE(rotkit::rotation3<double>::try_from_matrix(skewed).has_value());
@@ -127,7 +127,7 @@ TEST_CASE("rotation3 from matrices at run time", "[rotation3]") {
   CHECK(ok->matrix() == rotkit::rot_x(0.3_rad).matrix());
 }
 
-TEST_CASE("angles at run time: conversion and normalisation", "[angle]") {
+TEST_CASE("angles at run time: conversion and normalisation", "[angle][REQ-API-2][REQ-API-4]") {
   std::mt19937_64 gen(99);
   std::uniform_real_distribution<double> mag(-1e6, 1e6);
   for (int i = 0; i < samples; ++i) {

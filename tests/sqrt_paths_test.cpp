@@ -23,7 +23,7 @@ bool same_bits(T a, T b) {
 }
 }  // namespace
 
-TEST_CASE("sqrt: instruction and integer algorithm agree bit for bit", "[sqrt]") {
+TEST_CASE("sqrt: instruction and integer algorithm agree bit for bit", "[sqrt][REQ-DET-2]") {
   std::mt19937_64 gen(5);
   std::size_t bad = 0;
   for (int i = 0; i < 200000; ++i) {

@@ -478,12 +478,12 @@ void check_sqrt_hypot_specials() {
 
 }  // namespace
 
-TEST_CASE("accuracy: math::sin cos sincos below 1 ULP", "[accuracy][mpfr]") {
+TEST_CASE("accuracy: math::sin cos sincos below 1 ULP", "[accuracy][mpfr][REQ-ACC-1]") {
   check_radian_trig<float>();
   check_radian_trig<double>();
 }
 
-TEST_CASE("accuracy: sin cos of degrees turns gradians below 1 ULP", "[accuracy][mpfr]") {
+TEST_CASE("accuracy: sin cos of degrees turns gradians below 1 ULP", "[accuracy][mpfr][REQ-ACC-2]") {
   check_periodic_trig<float, rotkit::degree>("degrees");
   check_periodic_trig<double, rotkit::degree>("degrees");
   check_periodic_trig<float, rotkit::turn>("turns");
@@ -492,42 +492,42 @@ TEST_CASE("accuracy: sin cos of degrees turns gradians below 1 ULP", "[accuracy]
   check_periodic_trig<double, rotkit::gradian>("gradians");
 }
 
-TEST_CASE("accuracy: math::atan below 1 ULP", "[accuracy][mpfr]") {
+TEST_CASE("accuracy: math::atan below 1 ULP", "[accuracy][mpfr][REQ-ACC-4]") {
   check_atan<float>();
   check_atan<double>();
 }
 
-TEST_CASE("accuracy: math::atan2 below 2 ULP", "[accuracy][mpfr]") {
+TEST_CASE("accuracy: math::atan2 below 2 ULP", "[accuracy][mpfr][REQ-ACC-4]") {
   check_atan2<float>();
   check_atan2<double>();
 }
 
-TEST_CASE("accuracy: math::sqrt correctly rounded", "[accuracy][mpfr]") {
+TEST_CASE("accuracy: math::sqrt correctly rounded", "[accuracy][mpfr][REQ-ACC-5]") {
   check_sqrt<float>();
   check_sqrt<double>();
 }
 
-TEST_CASE("accuracy: math::hypot below 1 ULP", "[accuracy][mpfr]") {
+TEST_CASE("accuracy: math::hypot below 1 ULP", "[accuracy][mpfr][REQ-ACC-5]") {
   check_hypot<float>();
   check_hypot<double>();
 }
 
-TEST_CASE("special values: sin cos sincos atan", "[accuracy][special]") {
+TEST_CASE("special values: sin cos sincos atan", "[accuracy][special][REQ-BAD-1]") {
   check_trig_specials<float>();
   check_trig_specials<double>();
 }
 
-TEST_CASE("special values: atan2 C Annex F", "[accuracy][special]") {
+TEST_CASE("special values: atan2 C Annex F", "[accuracy][special][REQ-BAD-2]") {
   check_atan2_specials<float>();
   check_atan2_specials<double>();
 }
 
-TEST_CASE("special values: sqrt and hypot", "[accuracy][special]") {
+TEST_CASE("special values: sqrt and hypot", "[accuracy][special][REQ-BAD-3]") {
   check_sqrt_hypot_specials<float>();
   check_sqrt_hypot_specials<double>();
 }
 
-TEST_CASE("mpfr oracle: ULP definition and rounding", "[accuracy][oracle]") {
+TEST_CASE("mpfr oracle: ULP definition and rounding", "[accuracy][oracle][REQ-ACC-7]") {
   mp v(300);
   // ulp at and just below a power of two.
   mpfr_set_ui(v, 1, MPFR_RNDN);
@@ -570,7 +570,7 @@ TEST_CASE("mpfr oracle: ULP definition and rounding", "[accuracy][oracle]") {
 }
 
 #if MPFR_VERSION >= MPFR_VERSION_NUM(4, 2, 0)
-TEST_CASE("mpfr oracle: periodic reference agrees with mpfr_sinu and mpfr_cosu", "[accuracy][oracle]") {
+TEST_CASE("mpfr oracle: periodic reference agrees with mpfr_sinu and mpfr_cosu", "[accuracy][oracle][REQ-ACC-7]") {
   mp s, c, su, cu;
   mp xm(64);
   for (unsigned long period : {1ul, 360ul, 400ul}) {

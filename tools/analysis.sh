@@ -4,8 +4,9 @@
 #   tools/analysis.sh tidy       clang-tidy-19 (.clang-tidy) on a TU including every header,
 #                                and on static_tests/*.cpp; findings reported in include/rotkit/ only
 #   tools/analysis.sh cppcheck   cppcheck on the TU including every header
-#   tools/analysis.sh coverage   gcovr line/branch coverage of include/rotkit/ from the run-time
-#                                Catch2 tests (ctest -L unit), against the gate below
+#   tools/analysis.sh coverage   line/branch coverage of include/rotkit/ from the run-time Catch2
+#                                tests (ctest -L unit): gcov's JSON merged over template
+#                                instantiations, reported by gcovr, against the gate below
 #   tools/analysis.sh all        all three (each runs even if an earlier one failed)
 #
 # Each subcommand prints one summary line "analysis <name>: ..." and exits non-zero on any finding
@@ -14,6 +15,7 @@
 #
 # Environment: ANALYSIS_JOBS (default 2), ANALYSIS_BUILD_DIR (default build/analysis, the coverage
 # build), CLANG_TIDY (default clang-tidy-19).
+# covers: REQ-ASR-1, REQ-ASR-2, REQ-ASR-3
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -121,12 +123,14 @@ run_cppcheck() {
 run_coverage() {
   tools/install-deps.sh
   ensure_packages "${COVERAGE_PACKAGES[@]}"
+  local t0=${SECONDS} t1 t2
   # Unoptimised, instrumented build of the Catch2 tests only (no examples, no static tests).
   cmake -S . -B "${BUILD_DIR}" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=g++ \
     -DCMAKE_CXX_STANDARD=17 "-DCMAKE_CXX_FLAGS=--coverage -O0" -DCMAKE_EXE_LINKER_FLAGS=--coverage \
     -DROTKIT_BUILD_TESTS=ON -DROTKIT_BUILD_EXAMPLES=OFF -DROTKIT_INSTALL=OFF >"${WORK}/configure.log"
   cmake --build "${BUILD_DIR}" --target rotkit_tests -j "${JOBS}" >"${WORK}/build.log" \
     || { cat "${WORK}/build.log"; echo "analysis coverage: build FAILED"; return 1; }
+  t1=${SECONDS}
   find "${BUILD_DIR}" -name '*.gcda' -delete  # counts from this run only
   local rc=0
   ctest --test-dir "${BUILD_DIR}" -L unit -j "${JOBS}" --output-on-failure >"${WORK}/ctest.log" 2>&1 || rc=$?
@@ -136,14 +140,128 @@ run_coverage() {
     echo "analysis coverage: unit tests FAILED"
     return 1
   fi
-  # Branches: those of exception paths (rotkit has none; the tests' own are not in the filter)
-  # and of lines gcov marks unreachable are excluded.
-  local gcovr_args=(--root . --filter 'include/rotkit/' --exclude-throw-branches
-    --exclude-unreachable-branches "${BUILD_DIR}/tests")
-  gcovr "${gcovr_args[@]}" --txt "${BUILD_DIR}/coverage-lines.txt" \
-    --json-summary "${BUILD_DIR}/coverage-summary.json" --json "${BUILD_DIR}/coverage.json" 2>/dev/null
-  gcovr "${gcovr_args[@]}" --branches --txt "${BUILD_DIR}/coverage-branches.txt" 2>/dev/null
+  t2=${SECONDS}
+  # The measurement (docs/static-analysis.md, "Coverage"): gcov's JSON output, which lists each
+  # template instantiation's branches, merged by the script below into one gcovr tracefile, then
+  # gcovr for the reports. gcovr 5.2 reading gcov's text output itself loses the branches of the
+  # copy of a header template that actually ran (measured: mat.hpp operator==, 431,666 executions,
+  # 6 branches reported never taken).
+  local gcda_dirs d
+  gcda_dirs=$(find "${BUILD_DIR}" -name '*.gcda' -printf '%h\n' | LC_ALL=C sort -u)
+  : >"${WORK}/gcov.jsonl"
+  for d in ${gcda_dirs}; do
+    gcov --json-format --stdout --branch-probabilities --object-directory "${d}" "${d}"/*.gcda \
+      >>"${WORK}/gcov.jsonl" 2>>"${WORK}/gcov.log" \
+      || { tail -n 20 "${WORK}/gcov.log"; echo "analysis coverage: gcov FAILED"; return 1; }
+  done
+  # Only rotkit's headers matter (the report is of include/rotkit/; a test source edited by
+  # someone else meanwhile does not change it).
+  if grep -q 'include/rotkit/.*is newer than notes file' "${WORK}/gcov.log"; then
+    grep 'include/rotkit/.*is newer than notes file' "${WORK}/gcov.log" | head -n 5
+    echo "analysis coverage: a header changed after the build (line numbers would not match): rerun"
+    return 1
+  fi
+  rm -f "${BUILD_DIR}"/coverage-*.txt "${BUILD_DIR}"/coverage*.json
+  python3 - "${WORK}/gcov.jsonl" . "${BUILD_DIR}/coverage-tracefile.json" \
+    "${BUILD_DIR}/coverage-untaken.txt" <<'EOF' || { echo "analysis coverage: merge FAILED"; return 1; }
+# gcov JSON (one document per object file) -> one gcovr 0.3 tracefile of include/rotkit/.
+#
+# Lines: a line's count is the sum over objects and instantiations; a line is code if gcov
+# lists it, except (as gcovr 5.2) a never-executed line that is only a brace, "else" or comment.
+# Branches: gcov lists a line's branches per function (each template instantiation, each
+# lambda). Lists of equal length are added position by position, so a branch counts as taken
+# if any instantiation in any object took it (the meaning of branch coverage for header
+# templates: the outcome of that source construct was exercised). gcov does not always list
+# instantiations apart: it may give one list for a line (no function name) that concatenates
+# the branches of several instantiations, and the two shapes of one line can occur in
+# different objects. Lists of different lengths are kept apart (never added position by
+# position), which can only under-count. As gcovr's --exclude-unreachable-branches and
+# --exclude-throw-branches: no branches on lines that are only braces, none of exception edges.
+# Excluded on principle: branches on a line calling __builtin_is_constant_evaluated(), whose
+# other outcome exists only in constant evaluation (invisible to gcov; proven by static_assert).
+import json, os, re, sys
+src, root, out, untaken = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], sys.argv[4]
+prefix = os.path.join(root, 'include', 'rotkit') + os.sep
+comment = re.compile(r'//.*$|/\*.*?\*/')
+constant_evaluation_only = re.compile(r'__builtin_is_constant_evaluated\(\)')
+files, funcs = {}, {}
+for doc in open(src):
+    d = json.loads(doc)
+    for f in d['files']:
+        path = os.path.normpath(os.path.join(d['current_working_directory'], f['file']))
+        if not path.startswith(prefix):
+            continue
+        fl = files.setdefault(path, {})
+        for l in f['lines']:
+            e = fl.setdefault(l['line_number'], [0, {}])
+            e[0] += l['count']
+            name = l.get('function_name', '')
+            counts = [0 if b['throw'] else b['count'] for b in l['branches']]
+            keep = [not b['throw'] for b in l['branches']]
+            key = (name, len(counts))
+            if key in e[1]:
+                e[1][key] = [[a + c for a, c in zip(e[1][key][0], counts)], e[1][key][1]]
+            elif any(k[0] == name and name for k in e[1]):
+                sys.exit(f'{path}:{l["line_number"]}: {name}: different branches in two objects '
+                         '(a header changed during the build? rebuild and rerun)')
+            else:
+                e[1][key] = [counts, keep]
+        fu = funcs.setdefault(path, {})
+        for fn in f['functions']:
+            k = (fn['start_line'], fn['demangled_name'])
+            fu[k] = fu.get(k, 0) + fn['execution_count']
+
+report, uneven, excluded, missing = {'gcovr/format_version': '0.3', 'files': []}, [], [], []
+for path in sorted(files):
+    rel = os.path.relpath(path, root)
+    text = open(path, encoding='utf-8').read().split('\n')
+    lines = []
+    for n in sorted(files[path]):
+        count, lists = files[path][n]
+        code = comment.sub('', text[n - 1]).strip() if n <= len(text) else ''
+        if count == 0 and code in ('', '{', '}', 'else'):
+            continue
+        shapes = {}  # length -> (counts added position by position, not-a-throw-edge)
+        for counts, keep in lists.values():
+            if counts:
+                acc = shapes.setdefault(len(counts), [[0] * len(counts), keep])
+                acc[0] = [a + c for a, c in zip(acc[0], counts)]
+        if len(shapes) > 1:
+            uneven.append(f'{rel}:{n}')
+        branches = []
+        if constant_evaluation_only.search(code):
+            excluded.append(f'{rel}:{n} ({sum(len(s[0]) for s in shapes.values())} branches)')
+        elif code.replace(' ', '') not in ('', '{', '}', '{}'):
+            for width in sorted(shapes):
+                c, keep = shapes[width]
+                branches += [{'count': x, 'fallthrough': False, 'throw': False}
+                             for x, k in zip(c, keep) if k]
+        taken = sum(1 for b in branches if b['count'] > 0)
+        if taken < len(branches):
+            missing.append(f"{rel}:{n}  {taken}/{len(branches)} taken  [{' '.join(str(b['count']) for b in branches)}]"
+                           f"  {text[n - 1].strip()[:80]}")
+        lines.append({'line_number': n, 'count': count, 'branches': branches,
+                      'gcovr/noncode': False, 'gcovr/excluded': False})
+    report['files'].append({'file': rel, 'lines': lines, 'functions': [
+        {'lineno': k[0], 'name': k[1], 'execution_count': c} for k, c in sorted(funcs[path].items())]})
+json.dump(report, open(out, 'w'))
+open(untaken, 'w').write(''.join(m + '\n' for m in missing))
+print(f"merged {sum(1 for _ in open(src))} objects; branches excluded (constant evaluation only): "
+      f"{', '.join(excluded) or 'none'}; lines with two list shapes (kept apart): {', '.join(uneven) or 'none'}")
+EOF
+  local gcovr_args=(--root . --filter 'include/rotkit/' --add-tracefile "${BUILD_DIR}/coverage-tracefile.json")
+  if ! gcovr "${gcovr_args[@]}" --txt "${BUILD_DIR}/coverage-lines.txt" \
+      --json-summary "${BUILD_DIR}/coverage-summary.json" --json "${BUILD_DIR}/coverage.json" \
+      >"${WORK}/gcovr.log" 2>&1 \
+    || ! gcovr "${gcovr_args[@]}" --branches --txt "${BUILD_DIR}/coverage-branches.txt" \
+      >>"${WORK}/gcovr.log" 2>&1; then
+    tail -n 20 "${WORK}/gcovr.log"
+    echo "analysis coverage: gcovr FAILED"
+    return 1
+  fi
   cat "${BUILD_DIR}/coverage-lines.txt" "${BUILD_DIR}/coverage-branches.txt"
+  echo "untaken branches (file:line, taken/total, the count of each branch, the source):"
+  sed 's/^/  /' "${BUILD_DIR}/coverage-untaken.txt"
   python3 - "${BUILD_DIR}/coverage.json" <<'EOF'
 # The least-covered functions: instantiations of one template merged by line.
 import json, re, sys
@@ -173,13 +291,16 @@ EOF
 import json, sys
 s = json.load(open(sys.argv[1]))
 lines, branches = s['line_percent'], s['branch_percent']
-ok = lines >= float(sys.argv[2]) and branches >= float(sys.argv[3])
+# On the counts, not gcovr's percentages (rounded to 0.1: 89.96 % would print, and pass, as 90.0).
+ok = (s['line_total'] > 0 and s['branch_total'] > 0  # no data is a failure, not 100 %
+      and 100 * s['line_covered'] >= float(sys.argv[2]) * s['line_total']
+      and 100 * s['branch_covered'] >= float(sys.argv[3]) * s['branch_total'])
 print(f"lines {lines:.1f}% ({s['line_covered']}/{s['line_total']}, gate {sys.argv[2]}%), "
       f"branches {branches:.1f}% ({s['branch_covered']}/{s['branch_total']}, gate {sys.argv[3]}%): "
       + ("gate passed" if ok else "gate FAILED"))
 EOF
 )
-  echo "analysis coverage: ${verdict}"
+  echo "analysis coverage: ${verdict} (build $((t1 - t0)) s, tests $((t2 - t1)) s, report $((SECONDS - t2)) s)"
   [[ "${verdict}" == *"gate passed" ]]
 }
 

@@ -17,6 +17,7 @@
 # Environment: FUZZ_SMOKE_RUNS, FUZZ_SMOKE_SECONDS, FUZZ_BUILD_DIR (default build/fuzz; configured with the `fuzz` preset, clang++-19),
 # FUZZ_WORK_DIR, FUZZ_SMOKE_SECONDS, FUZZ_TARGETS (default: every target built), FUZZ_JOBS (build
 # jobs, default 2), FUZZ_SEED (smoke seed, default 20241213).
+# covers: REQ-ASR-5 (the smoke run is in .ci/run)
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -13,7 +13,7 @@ if [[ "${1:-}" != "--demo" ]]; then
     libboost-dev                 # Boost.Units bridge and its tests
     libeigen3-dev libglm-dev     # independent oracles in the tests, peers in the benchmarks
     libbenchmark-dev             # benchmarks/ (Google Benchmark)
-    gcovr                        # coverage gate (tools/analysis.sh coverage)
+    gcovr python3                # coverage gate (tools/analysis.sh coverage merges gcov's JSON)
     gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
                                  # Cortex-M4F target build (firmware/)
     qemu-system-arm              # runs the Cortex-M4F suite (mps2-an386)

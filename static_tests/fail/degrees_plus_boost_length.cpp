@@ -1,3 +1,4 @@
+// covers: REQ-API-15
 // expect: rotkit: a Boost\.Units quantity of dimension other than plane angle cannot be used as an angle
 //
 // Adding a Boost.Units length to a rotkit angle does not compile, and the diagnostic says that

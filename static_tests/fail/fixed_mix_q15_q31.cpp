@@ -1,4 +1,5 @@
 // q15 and q31 do not mix implicitly: the message names the conversion to write.
+// covers: REQ-API-17
 // expect: rotkit: mixing q15 and q31 in one operation
 #include <rotkit/fixed.hpp>
 

@@ -1,4 +1,5 @@
 // A double is not silently rounded into a float angle (firmware code stays float-only).
+// covers: REQ-API-2
 // expect-gcc: use of deleted function
 // expect-clang: call to deleted constructor
 #include <rotkit/rotkit.hpp>

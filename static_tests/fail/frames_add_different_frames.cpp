@@ -2,6 +2,7 @@
 // The error names both frames (left, right).
 // (In the expect lines '.' stands for '[' and ';': compile_check.cmake reads the lines as a CMake
 // list, in which an unmatched '[' joins the following lines into one item.)
+// covers: REQ-FRM-2
 // expect-gcc: error: static assertion failed: rotkit: frame mismatch in v_F \+ w_G: the vectors are expressed in different frames F and G
 // expect-gcc: note: 'rotkit::detail::frames_match<world, body>::value' evaluates to false
 // expect-gcc: In instantiation of 'constexpr auto rotkit::operator\+\(const vec_in<F, V>&, .*\) .with G = body. .*F = world

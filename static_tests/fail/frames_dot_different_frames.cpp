@@ -1,6 +1,7 @@
 // A dot product of coordinates in different frames has no meaning; the error names both frames.
 // (In the expect lines '.' stands for '[' and ';': compile_check.cmake reads the lines as a CMake
 // list, in which an unmatched '[' joins the following lines into one item.)
+// covers: REQ-FRM-2
 // expect-gcc: error: static assertion failed: rotkit: frame mismatch in dot\(v_F, w_G\): the vectors are expressed in different frames F and G
 // expect-gcc: note: 'rotkit::detail::frames_match<world, sensor>::value' evaluates to false
 // expect-gcc: In instantiation of 'constexpr auto rotkit::dot\(const vec_in<F, V>&, const vec_in<G, V2>&\) .with F = world. .*G = sensor

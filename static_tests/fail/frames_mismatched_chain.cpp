@@ -2,6 +2,7 @@
 // sensor<-body after world<-body skips a frame. The error names both frames (frames_match<B, C>,
 // (In the expect lines '.' stands for '[' and ';': compile_check.cmake reads the lines as a CMake
 // list, in which an unmatched '[' joins the following lines into one item.)
+// covers: REQ-FRM-2
 // expected first) and says what was expected.
 // expect-gcc: error: static assertion failed: rotkit: frame mismatch in R_AB \* R_CD: the left rotation takes coordinates expressed in frame B, so the right one must give coordinates in B, but it gives them in frame C
 // expect-gcc: note: 'rotkit::detail::frames_match<body, sensor>::value' evaluates to false

@@ -1,5 +1,6 @@
 // frames<A, B>(r) takes a plain rotation: giving it an already framed one would silently relabel
 // its frames, so it is refused, and the message shows the explicit spelling.
+// covers: REQ-FRM-2
 // expect: rotkit: framed<A, B, R>: R is already a framed rotation. relabelling its frames must be explicit: frames<A, B>\(r\.unframed\(\)\)
 #include <rotkit/frames.hpp>
 #include <rotkit/rotkit.hpp>

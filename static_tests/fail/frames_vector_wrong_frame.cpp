@@ -2,6 +2,7 @@
 // R_BS first. The error names the expected frame (body) and the given one (sensor).
 // (In the expect lines '.' stands for '[' and ';': compile_check.cmake reads the lines as a CMake
 // list, in which an unmatched '[' joins the following lines into one item.)
+// covers: REQ-FRM-2
 // expect-gcc: error: static assertion failed: rotkit: frame mismatch in R_AB \* v_C: the rotation takes coordinates expressed in frame B, but the vector is expressed in frame C
 // expect-gcc: note: 'rotkit::detail::frames_match<body, sensor>::value' evaluates to false
 // expect-gcc: In instantiation of 'constexpr auto rotkit::operator\*\(const framed<A, B, R>&, .*\) .with C = sensor. .*A = world. B = body

@@ -1,5 +1,6 @@
 // A function that needs R_WB (body -> world) refuses R_BW (world -> body): there is no
 // conversion between framed types of different frame pairs, and the diagnostic names both pairs.
+// covers: REQ-FRM-2
 // expect-gcc: error: could not convert 'R_BW' from 'framed<body,world,\[\.\.\.\]>' to 'framed<world,body,\[\.\.\.\]>'
 // expect-clang: error: no matching function for call to 'heading_of'
 // expect-clang: note: candidate function not viable: no known conversion from 'const framed<body, world, \[\.\.\.\]>' to 'framed<world, body, \[\.\.\.\]>' for 1st argument

@@ -1,4 +1,5 @@
 // A matrix with a NaN or infinite entry is rejected by name.
+// covers: REQ-API-11
 // expect: rotation3_from_matrix_error_matrix_has_non_finite_entries
 #include <rotkit/rotkit.hpp>
 

@@ -1,4 +1,5 @@
 // rotation3::from_matrix in a constant expression rejects a non-orthonormal matrix by name.
+// covers: REQ-API-11
 // expect: rotation3_from_matrix_error_matrix_is_not_orthonormal
 #include <rotkit/rotkit.hpp>
 

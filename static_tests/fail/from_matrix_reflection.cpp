@@ -1,4 +1,5 @@
 // An orthonormal matrix with determinant -1 is a reflection, not a rotation.
+// covers: REQ-API-11
 // expect: rotation3_from_matrix_error_matrix_is_a_reflection_determinant_is_minus_1
 #include <rotkit/rotkit.hpp>
 

@@ -1,4 +1,5 @@
 // from_rows with a left-handed frame (z' = -(x' x y')) is a reflection.
+// covers: REQ-API-11
 // expect: rotation3_from_matrix_error_matrix_is_a_reflection_determinant_is_minus_1
 #include <rotkit/rotkit.hpp>
 

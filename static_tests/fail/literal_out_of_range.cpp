@@ -1,4 +1,5 @@
 // An angle literal that does not fit its type is a compile error, not an infinity.
+// covers: REQ-API-6
 // expect: rotkit: angle literal is out of range for the type: too large
 #include <rotkit/rotkit.hpp>
 

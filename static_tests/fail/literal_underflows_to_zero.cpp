@@ -1,4 +1,5 @@
 // A nonzero literal that would round to zero in its type (float here) is a compile error.
+// covers: REQ-API-6
 // expect: rotkit: angle literal is out of range for the type: too small
 #include <rotkit/rotkit.hpp>
 

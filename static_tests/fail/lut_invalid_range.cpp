@@ -1,4 +1,5 @@
 // An empty range [1/4, 1/4) cannot be tabulated: constant evaluation names the error.
+// covers: REQ-BAD-6
 // expect: lut_error_invalid_range
 #include <rotkit/lut.hpp>
 

@@ -1,4 +1,5 @@
 // A look-up table of 0 entries is refused with a message.
+// covers: REQ-BAD-6
 // expect: rotkit: a look-up table needs at least one entry
 #include <rotkit/lut.hpp>
 

@@ -1,4 +1,5 @@
 // Adding degrees to radians needs an explicit conversion.
+// covers: REQ-API-3
 // expect: rotkit: adding angles of different units
 #include <rotkit/rotkit.hpp>
 

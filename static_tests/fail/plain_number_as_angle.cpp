@@ -1,4 +1,5 @@
 // A plain number is not an angle: rot_z(0.5) must not compile, and the message must say why.
+// covers: REQ-API-1
 // expect: rotkit: rot_z takes an angle, not a plain number
 #include <rotkit/rotkit.hpp>
 

@@ -1,4 +1,5 @@
 // No implicit conversion from a number to an angle (the constructor is explicit).
+// covers: REQ-API-1
 // expect-gcc: conversion from .double. to non-scalar type .rotkit::radians<double>.
 // expect-clang: no viable conversion from 'double' to 'const rotkit::radians<double>'
 #include <rotkit/rotkit.hpp>

@@ -1,4 +1,5 @@
 // rotkit::sin takes an angle; a double in radians goes to rotkit::math::sin.
+// covers: REQ-API-1
 // expect: rotkit: sin takes an angle, not a plain number
 #include <rotkit/rotkit.hpp>
 

@@ -1,4 +1,5 @@
 // A non-finite angle in an axis_angle is a compile error in a constant expression.
+// covers: REQ-REP-4
 // expect: axis_angle_error_angle_is_not_finite
 #include <limits>
 #include <rotkit/rotkit.hpp>

@@ -1,4 +1,5 @@
 // A non-finite axis is a compile error in a constant expression, naming the problem.
+// covers: REQ-REP-4
 // expect: axis_angle_error_axis_is_not_finite
 #include <limits>
 #include <rotkit/rotkit.hpp>

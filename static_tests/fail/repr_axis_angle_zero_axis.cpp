@@ -1,5 +1,6 @@
 // A zero axis in a constant-expression axis_angle -> rotation conversion is a compile error
 // naming the problem (at run time: the poisoned value, or an empty optional from try_make).
+// covers: REQ-REP-4
 // expect: axis_angle_error_axis_is_zero
 #include <rotkit/rotkit.hpp>
 #include <rotkit/rotation_cast.hpp>

@@ -1,4 +1,5 @@
 // A non-finite Euler angle is a compile error in a constant expression.
+// covers: REQ-REP-5
 // expect: euler_error_angle_is_not_finite
 #include <limits>
 #include <rotkit/euler.hpp>

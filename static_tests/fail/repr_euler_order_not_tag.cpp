@@ -1,5 +1,6 @@
 // The order is a required tag, rotkit::intrinsic or rotkit::extrinsic; swapping it with the value
 // type (or leaving it out) does not compile, and the error says what is expected.
+// covers: REQ-REP-5
 // expect: rotkit: euler<A1, A2, A3, Order, T>: Order must be rotkit::intrinsic or rotkit::extrinsic
 #include <rotkit/euler.hpp>
 

@@ -1,4 +1,5 @@
 // Consecutive equal axes are not an Euler sequence: a compile error that says so.
+// covers: REQ-REP-5
 // expect: rotkit: euler<A1, A2, A3, Order, T>: consecutive axes must differ
 #include <rotkit/euler.hpp>
 

@@ -1,4 +1,5 @@
 // nearest_rotation of a matrix with a non-finite entry is a compile error naming the problem.
+// covers: REQ-REP-9
 // expect: nearest_rotation_error_matrix_has_non_finite_entries
 #include <limits>
 #include <rotkit/nearest_rotation.hpp>

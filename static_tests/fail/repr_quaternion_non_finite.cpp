@@ -1,4 +1,5 @@
 // A non-finite quaternion component is a compile error naming the problem.
+// covers: REQ-REP-3
 // expect: quaternion_error_components_are_not_finite
 #include <limits>
 #include <rotkit/quaternion.hpp>

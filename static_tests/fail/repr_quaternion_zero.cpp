@@ -1,4 +1,5 @@
 // The zero quaternion cannot be normalised: a compile error naming the problem.
+// covers: REQ-REP-3
 // expect: quaternion_error_components_are_all_zero
 #include <rotkit/quaternion.hpp>
 

@@ -1,5 +1,6 @@
 // A general rotation is not a rotation about a principal axis: rotation_cast cannot target
 // axis_rotation, and says so.
+// covers: REQ-REP-7
 // expect: rotkit: rotation_cast<To>: To cannot be an axis_rotation
 #include <rotkit/rotkit.hpp>
 #include <rotkit/rotation_cast.hpp>

@@ -1,4 +1,5 @@
 // slerp's parameter must be finite: a compile error naming the problem in a constant expression.
+// covers: REQ-REP-10
 // expect: slerp_error_parameter_t_is_not_finite
 #include <limits>
 #include <rotkit/quaternion.hpp>

@@ -1,4 +1,5 @@
 // A 2D rotation cannot be applied to a 3D vector.
+// covers: REQ-API-13
 // expect: rotkit: a 2D rotation \(rotation2\) cannot be applied to a 3D vector
 #include <rotkit/rotkit.hpp>
 

@@ -1,6 +1,7 @@
 // Negative control for cmake/codegen_check.cmake (run with EXPECT=different): pairs that compute
 // the same values in different ways must be reported as different, so that a comparison that
 // always succeeded (say, after a change in the assembly format) would be noticed.
+// covers: REQ-FRM-4
 #include <rotkit/rotkit.hpp>
 
 namespace {

@@ -5,6 +5,7 @@
 // pair have the same instructions once labels are renamed canonically (constants compared by
 // value). Arguments are passed by pointer so that both functions see the same ABI. Not a test of
 // its own: never compiled into an executable.
+// covers: REQ-FRM-4
 #include <rotkit/frames.hpp>
 #include <rotkit/rotkit.hpp>
 

@@ -1,6 +1,7 @@
 # A consumer of rotkit, built by the package.* tests (tests/CMakeLists.txt):
 #   -DROTKIT_CONSUME=find_package      with CMAKE_PREFIX_PATH at an install
 #   -DROTKIT_CONSUME=add_subdirectory  with ROTKIT_SOURCE_DIR at the sources
+# covers: REQ-API-16
 cmake_minimum_required(VERSION 3.25)
 project(rotkit_consumer LANGUAGES CXX)
 
