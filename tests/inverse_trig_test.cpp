@@ -28,6 +28,7 @@
 
 #include "catch.hpp"
 #include "mpfr_oracle.hpp"
+#include "sampling.hpp"
 
 namespace {
 
@@ -36,65 +37,20 @@ using rotkit_test::mp;
 constexpr int samples_per_range = 4000;
 constexpr std::uint64_t seed = 0x696e7674726967u;  // "invtrig"
 
-constexpr std::uint64_t mix64(std::uint64_t z) noexcept {
-  z += 0x9e3779b97f4a7c15u;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-  return z ^ (z >> 31);
-}
+using rotkit_test::bits_to;
+using rotkit_test::describe;
+using rotkit_test::hex;
+using rotkit_test::type_name;
+using rotkit_test::worst;
 
-class rng {
- public:
-  explicit rng(std::uint64_t stream) noexcept : state_(mix64(seed ^ mix64(stream))) {}
-  std::uint64_t next() noexcept {
-    state_ += 0x9e3779b97f4a7c15u;
-    return mix64(state_);
-  }
-  double unit() noexcept { return static_cast<double>(next() >> 11) * 0x1p-53; }
-
- private:
-  std::uint64_t state_;
+// This file's streams: rotkit_test::rng with this file's seed.
+struct rng : rotkit_test::rng {
+  explicit rng(std::uint64_t stream) noexcept : rotkit_test::rng(seed, stream) {}
 };
 
-template <class T>
-T bits_to(std::uint64_t b) noexcept {
-  T r;
-  if constexpr (std::is_same_v<T, float>) {
-    const auto u = static_cast<std::uint32_t>(b);
-    std::memcpy(&r, &u, sizeof r);
-  } else {
-    std::memcpy(&r, &b, sizeof r);
-  }
-  return r;
-}
 
-template <class T>
-const char* type_name() {
-  return std::is_same_v<T, float> ? "float" : "double";
-}
 
-std::string hex(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
 
-struct worst {
-  double err = -1;
-  std::string where;
-  void update(double e, const std::string& what) {
-    if (e > err) {
-      err = e;
-      where = what;
-    }
-  }
-};
-
-template <class T>
-std::string describe(const char* fn, T x, T got, mpfr_srcptr exact) {
-  return std::string(fn) + "(" + hex(static_cast<double>(x)) + ") = " + hex(static_cast<double>(got)) +
-         ", RN(exact) = " + hex(static_cast<double>(rotkit_test::round_to<T>(exact)));
-}
 
 template <class T>
 T random_sign(rng& g, T v) {
