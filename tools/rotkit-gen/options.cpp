@@ -210,8 +210,18 @@ std::string default_name(const options& o) {
   if (o.range.k == table_range::kind::quarter) {
     n += "_quarter";
   } else if (o.range.k == table_range::kind::custom) {
-    const auto part = [](std::int64_t v) { return v < 0 ? "m" + std::to_string(-v) : std::to_string(v); };
-    n += "_" + part(o.range.first) + "_" + part(o.range.last) + "_" + part(o.range.den);
+    // Appended piece by piece: GCC 12 at -O3 in C++20 reports a false -Wrestrict for
+    // "literal" + std::string&& (GCC bug 105329), and the magnitude is taken unsigned so that
+    // INT64_MIN cannot overflow.
+    const auto append_part = [&n](std::int64_t v) {
+      n += '_';
+      if (v < 0) n += 'm';
+      const std::uint64_t magnitude = v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+      n += std::to_string(magnitude);
+    };
+    append_part(o.range.first);
+    append_part(o.range.last);
+    append_part(o.range.den);
   }
   return n;
 }
