@@ -15,6 +15,7 @@
 #         expect lines for that compiler family. The regexes are CMake regexes
 #         (no \d, no {n}); they are matched against the compiler's output
 #         produced in the C locale (plain ASCII quotes) without colour.
+# In pass and twin modes a -Wfloat-equal warning located in include/rotkit/ is a failure.
 # A "// flags: <flag> ..." line adds compiler flags for that file only (e.g. a
 # case that needs another floating-point unit); the twin gets them too.
 
@@ -54,6 +55,12 @@ set(problem "")
 if(NOT MODE STREQUAL "fail")
   if(NOT rc EQUAL 0)
     set(problem "must compile, but did not (exit code ${rc})")
+  elseif(diagnostics MATCHES "include/rotkit/[^\n]*\\[-Wfloat-equal\\]")
+    # The flags include -Wfloat-equal as a warning (static_tests/CMakeLists.txt): the suites'
+    # own exact comparisons are their statements, but in rotkit's headers every intended exact
+    # comparison is written detail::exactly_equal (detail/float_bits.hpp), so a warning there is
+    # an unintended floating-point ==.
+    set(problem "instantiates a floating-point == in include/rotkit/ outside detail::exactly_equal (-Wfloat-equal)")
   endif()
 elseif(rc EQUAL 0)
   set(problem "must not compile, but it compiled")

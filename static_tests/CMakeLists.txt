@@ -24,7 +24,19 @@ file(GLOB ROTKIT_FAIL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fai
 # include dir and usage requirements.
 include("${PROJECT_SOURCE_DIR}/cmake/compiler_flags_file.cmake")
 set(ROTKIT_COMPILE_CHECK_FLAGS "${CMAKE_CURRENT_BINARY_DIR}/compile_check_flags.cmake")
-rotkit_write_flags_file("${ROTKIT_COMPILE_CHECK_FLAGS}" BUILD_TYPE_FLAGS)
+# -Wfloat-equal stays a warning: cmake/compile_check.cmake fails a suite only when the warning
+# points into include/rotkit/ (see detail::exactly_equal).
+rotkit_write_flags_file("${ROTKIT_COMPILE_CHECK_FLAGS}" BUILD_TYPE_FLAGS
+  EXTRA -Wfloat-equal -Wno-error=float-equal)
+
+# Negative control of that check: a header under a directory named include/rotkit with a plain
+# floating-point == must be reported.
+add_test(NAME static.float_equal_negative_control
+  COMMAND "${CMAKE_COMMAND}" "-DFLAGS_FILE=${ROTKIT_COMPILE_CHECK_FLAGS}"
+          "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/float_equal_control/control.cpp" -DMODE=pass
+          -P "${PROJECT_SOURCE_DIR}/cmake/compile_check.cmake")
+set_tests_properties(static.float_equal_negative_control PROPERTIES LABELS static
+  PASS_REGULAR_EXPRESSION "floating-point == in include/rotkit/ outside detail::exactly_equal")
 
 set(_check "${PROJECT_SOURCE_DIR}/cmake/compile_check.cmake")
 function(rotkit_compile_check name source mode)

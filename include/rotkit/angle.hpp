@@ -105,7 +105,7 @@ struct unit_traits<turn> {
 // every finite a: scaled by a power of two at both ends of the range (see mul_rounded).
 template <class T>
 constexpr T mul_ratio(T a, std::uint32_t num, std::uint32_t den) noexcept {
-  if (num == den || !is_finite(a) || a == T(0)) return a;
+  if (num == den || !is_finite(a) || detail::exactly_equal(a, T(0))) return a;
   const scaled<T> s = scale_for_products(a);
   const dword<T> p = two_prod(s.value, static_cast<T>(num));  // exact
   const T d = static_cast<T>(den);
@@ -135,7 +135,7 @@ constexpr T wrap_radians(T x) noexcept {
   if (!is_finite(x)) return is_nan(x) ? x : quiet_nan<T>();
   // Already in [-pi, pi)? RN(pi) is below pi for double (pi.lo > 0) and above it for float.
   constexpr dword<T> pi = constants<T>::pi;
-  if (abs(x) < pi.hi || (x == pi.hi && pi.lo > T(0)) || (x == -pi.hi && pi.lo >= T(0))) return x;
+  if (abs(x) < pi.hi || (exactly_equal(x, pi.hi) && pi.lo > T(0)) || (exactly_equal(x, -pi.hi) && pi.lo >= T(0))) return x;
   const quadrant_reduced<T> red = reduce_half_pi(x);
   // x = q*pi/2 + r (mod 2 pi), |r| <= pi/4: take k = q, q - 4 or, for q = 2, -2 when r >= 0.
   int k = (red.quadrant == 3u) ? -1 : static_cast<int>(red.quadrant);

@@ -201,7 +201,7 @@ constexpr axis_angle<T, radian> axis_angle_from_quaternion(const quaternion<T>& 
   T m = T(0);
   for (T c : v)
     if (abs(c) > m) m = abs(c);
-  if (m == T(0)) return axis_angle_access::unchecked(vec3<T>{T(1), T(0), T(0)}, radians<T>{T(0)});
+  if (detail::exactly_equal(m, T(0))) return axis_angle_access::unchecked(vec3<T>{T(1), T(0), T(0)}, radians<T>{T(0)});
   const T r0 = v[0] / m, r1 = v[1] / m, r2 = v[2] / m;
   const T n = math::sqrt((r0 * r0 + r1 * r1) + r2 * r2);  // in [1, sqrt 3]
   const T angle = T(2) * math::atan2(m * n, q.w());

@@ -133,7 +133,7 @@ constexpr std::int64_t round_saturate(double v, std::int64_t lo, std::int64_t hi
   auto t = static_cast<std::int64_t>(v);  // in range: truncation is defined
   if (v < static_cast<double>(t)) t -= 1;  // floor
   const double f = v - static_cast<double>(t);  // exact: |v| < 2^32, f in [0, 1)
-  if (f > 0.5 || (f == 0.5 && (t % 2) != 0)) t += 1;
+  if (f > 0.5 || (detail::exactly_equal(f, 0.5) && (t % 2) != 0)) t += 1;
   return t < lo ? lo : (t > hi ? hi : t);
 }
 

@@ -192,7 +192,7 @@ struct float_grid {
   static constexpr rep round(double v) noexcept { return static_cast<T>(v); }
   static constexpr double value(rep r) noexcept { return static_cast<double>(r); }
   static constexpr rep next_up(rep r) noexcept {
-    if (r == T(0)) return from_bits<T>(1);
+    if (exactly_equal(r, T(0))) return from_bits<T>(1);
     return sign_bit(r) ? from_bits<T>(to_bits(r) - 1) : from_bits<T>(to_bits(r) + 1);
   }
   static constexpr rep next_down(rep r) noexcept { return -next_up(-r); }
@@ -220,7 +220,7 @@ struct grid<fixed<I, F>> {
 template <class V>
 constexpr bool decide(const bounded& b, typename grid<V>::rep& out) noexcept {
   using G = grid<V>;
-  if (b.err == 0.0) {  // an exact value (0, +-1/2, +-1): on every grid
+  if (exactly_equal(b.err, 0.0)) {  // an exact value (0, +-1/2, +-1): on every grid
     out = G::round(b.v.hi);
     return true;
   }

@@ -63,7 +63,7 @@ constexpr vec<T, 4> top_eigenvector(T (&a)[4][4]) noexcept {
     for (std::size_t p = 0; p < 4; ++p)
       for (std::size_t q = p + 1; q < 4; ++q) {
         const T apq = a[p][q];
-        if (apq == T(0)) continue;
+        if (detail::exactly_equal(apq, T(0))) continue;
         const T theta = (a[q][q] - a[p][p]) / (T(2) * apq);
         const T at = abs(theta);
         T t = T(0);

@@ -199,7 +199,7 @@ class quaternion {
   /// is positive; zeros are +0. rotation_cast to quaternion returns this form.
   [[nodiscard]] constexpr quaternion canonical() const noexcept {
     bool flip = w_ < T(0);
-    if (w_ == T(0)) flip = x_ < T(0) || (x_ == T(0) && (y_ < T(0) || (y_ == T(0) && z_ < T(0))));
+    if (detail::exactly_equal(w_, T(0))) flip = x_ < T(0) || (detail::exactly_equal(x_, T(0)) && (y_ < T(0) || (detail::exactly_equal(y_, T(0)) && z_ < T(0))));
     const T s = flip ? T(-1) : T(1);
     return quaternion{s * w_ + T(0), s * x_ + T(0), s * y_ + T(0), s * z_ + T(0), unchecked_tag{}};
   }
@@ -307,7 +307,7 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   // Either way the result satisfies the unit invariant with an eightfold margin.
   const T n2 = (q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z());
   if (!(abs(n2 - T(1)) <= T(8) * std::numeric_limits<T>::epsilon())) q = q.normalized();
-  return row[0] == T(0) ? q.canonical() : q;  // a half turn: the first non-zero component positive
+  return exactly_equal(row[0], T(0)) ? q.canonical() : q;  // a half turn: the first non-zero component positive
 }
 
 }  // namespace detail

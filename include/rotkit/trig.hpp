@@ -47,10 +47,10 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
   const unsigned q = static_cast<unsigned>(k + 4) & 3u;
   T s = T(0);
   T c = T(1);
-  if (abs(rem) == eighth) {  // 45 degrees
+  if (exactly_equal(abs(rem), eighth)) {  // 45 degrees
     s = copysign(constants<T>::sqrt1_2, rem);
     c = constants<T>::sqrt1_2;
-  } else if (U::period % 12 == 0 && abs(rem) == p / T(12)) {  // 30 degrees, where representable
+  } else if (U::period % 12 == 0 && exactly_equal(abs(rem), p / T(12))) {  // 30 degrees, where representable
     s = copysign(T(0.5), rem);
     c = constants<T>::sqrt3_2;
   } else if (abs(rem) < pow2<T>(float_format<T>::min_exponent + 2 * float_format<T>::digits)) {
@@ -69,7 +69,7 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
     const dword<T> r = mul(rem, unit_traits<U>::template to_radians<T>);
     s = sin_kernel(r);
     c = cos_kernel(r);
-    if (rem == T(0)) s = rem;  // keeps the sign of zero: sin(-0 deg) = -0
+    if (exactly_equal(rem, T(0))) s = rem;  // keeps the sign of zero: sin(-0 deg) = -0
   }
   return rotate_quadrant(s, c, q);
 }

@@ -106,7 +106,7 @@ constexpr scaled<T> scale_for_products(T a) noexcept {
 
 template <class T>
 constexpr T mul_rounded(T a, dword<T> c) noexcept {
-  if (!is_finite(a) || a == T(0)) return is_nan(a) ? a : a * c.hi;
+  if (!is_finite(a) || exactly_equal(a, T(0))) return is_nan(a) ? a : a * c.hi;
   const scaled<T> s = scale_for_products(a);
   return scale_rounded(mul(s.value, c), s.e);
 }

@@ -80,6 +80,23 @@ constexpr bool is_finite(T x) noexcept {
   return (to_bits(x) & exponent_mask<T>) != exponent_mask<T>;
 }
 
+// Exact IEEE-754 equality, a == b (so -0 equals +0 and a NaN equals nothing), for the
+// comparisons whose exactness is the point: zero tests, exact special angles, exact boundaries.
+// Every intended floating-point == in rotkit's headers goes through this one function, so that
+// -Wfloat-equal can flag any other (the compile checks fail on such a warning in include/rotkit,
+// cmake/compile_check.cmake). Quiet comparison: raises no flag for quiet NaN operands.
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wfloat-equal"
+#endif
+template <class T>
+constexpr bool exactly_equal(T a, T b) noexcept {
+  return a == b;
+}
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
 template <class T>
 constexpr bool sign_bit(T x) noexcept {
   return (to_bits(x) & sign_mask<T>) != 0;

@@ -170,7 +170,7 @@ constexpr std::uint64_t pow_mod(std::uint64_t b, int e, std::uint64_t p) noexcep
 template <class T>
 constexpr T mod_period(T x, std::uint32_t period) noexcept {
   const T ax = abs(x);
-  if (ax < static_cast<T>(period) || ax == T(0)) return x;
+  if (ax < static_cast<T>(period) || exactly_equal(ax, T(0))) return x;
   const decomposed<T> d = decompose(ax);
   T r = T(0);
   if (d.e >= 0) {  // an integer: m * 2^e mod P = (m mod P) * (2^e mod P) mod P

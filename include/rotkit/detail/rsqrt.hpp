@@ -127,7 +127,7 @@ constexpr scaled_components<T, N> scale_to_unit_range(const T (&in)[N]) noexcept
     }
     if (abs(in[i]) > big) big = abs(in[i]);
   }
-  if (big == T(0)) {
+  if (exactly_equal(big, T(0))) {
     out.status = scaled_status::zero;
     return out;
   }

@@ -95,7 +95,7 @@ constexpr dword<T> asin_kernel(dword<T> a, dword<T> t) noexcept {
 template <class T>
 constexpr dword<T> twice_asin_sqrt_half(T ax) noexcept {
   const T z = (T(1) - ax) * T(0.5);  // exact: Sterbenz, then a halving of a normal number
-  if (z == T(0)) return {T(0), T(0)};
+  if (exactly_equal(z, T(0))) return {T(0), T(0)};
   const T s = math::sqrt(z);          // correctly rounded
   const dword<T> s2 = two_prod(s, s);
   const T ds = ((z - s2.hi) - s2.lo) / (T(2) * s);  // sqrt z = s + ds to ~u^2 (z - s2.hi exact)

@@ -114,8 +114,8 @@ constexpr T atan2(T y, T x) noexcept {
   const auto with_sign = [y_neg](T v) { return y_neg ? -v : v; };
   const T pi = c::pi.hi;
   const T pi_2 = c::pi_2.hi;
-  if (y == T(0)) return with_sign(x_neg ? pi : T(0));
-  if (x == T(0)) return with_sign(pi_2);
+  if (detail::exactly_equal(y, T(0))) return with_sign(x_neg ? pi : T(0));
+  if (detail::exactly_equal(x, T(0))) return with_sign(pi_2);
   if (detail::is_inf(x)) {
     if (detail::is_inf(y)) return with_sign(x_neg ? T(3) * c::pi_4.hi : c::pi_4.hi);
     return with_sign(x_neg ? pi : T(0));

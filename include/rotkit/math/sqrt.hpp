@@ -107,7 +107,7 @@ template <class T>
 constexpr T sqrt(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sqrt takes float or double");
   if (detail::is_nan(x)) return x;
-  if (x == T(0)) return x;  // keeps the sign of zero
+  if (detail::exactly_equal(x, T(0))) return x;  // keeps the sign of zero
   if (x < T(0)) return detail::quiet_nan<T>();
   if (detail::is_inf(x)) return x;
   if (!__builtin_is_constant_evaluated()) {
@@ -132,7 +132,7 @@ constexpr T hypot(T x, T y) noexcept {
     a = b;
     b = tmp;
   }
-  if (b == T(0)) return a;
+  if (detail::exactly_equal(b, T(0))) return a;
   // Scale so that a is near 1: a * 2^-k in [1, 2). Squares then neither overflow nor underflow
   // for b/a >= 2^-(digits+2); smaller b cannot change the rounded result.
   const int k = static_cast<int>(detail::decompose(a).e) + detail::float_format<T>::digits - 1;

@@ -133,13 +133,13 @@ constexpr T tan_kernel(dword<T> r, bool odd) noexcept {
       // tan r = r + r^3/3 + ...: below tiny, r^3/3 is under 0.17 ULP of r, and under 2^-80 |r|
       // below tiny_floor. r.lo == 0 (an unreduced input, possibly subnormal) returns r itself:
       // correctly rounded, and no arithmetic that could underflow.
-      if (r.lo == T(0)) return r.hi;
+      if (exactly_equal(r.lo, T(0))) return r.hi;
       if (abs(r.hi) < tc::tiny_floor) return r.hi + r.lo;
       return r.hi + (r.lo + r.hi * (r.hi * r.hi) * (T(1) / T(3)));
     }
     // -cot r = -(1/r - r/3 - ...): the reciprocal of r.hi + r.lo as q + q*e. Near a pole in
     // radians |r| >= 2^-61 (double) / 2^-30 (float), so 1/r cannot overflow.
-    if (r.hi == T(0)) return sign_bit(r.hi) ? infinity<T>() : -infinity<T>();  // unreachable from math::tan
+    if (exactly_equal(r.hi, T(0))) return sign_bit(r.hi) ? infinity<T>() : -infinity<T>();  // unreachable from math::tan
     const T q = T(1) / r.hi;
     const dword<T> p = two_prod(q, r.hi);
     const T e = ((T(1) - p.hi) - p.lo) - q * r.lo;  // 1 - q r, to ~u^2
@@ -166,7 +166,7 @@ constexpr T tan_periodic(T x, std::uint32_t period, dword<T> to_radians) noexcep
   else if (w < -eighth) k = -1;
   const T rem = w - static_cast<T>(k) * quarter;  // [-p/8, p/8], exact (Sterbenz)
   const bool odd = (k & 1) != 0;
-  if (rem == T(0)) {
+  if (exactly_equal(rem, T(0))) {
     // C23 tanpi: poles +Inf at +quarter (w = p/4), -Inf at -quarter (w = -p/4); zeros at whole
     // half turns, signed by x and by the parity of the number of half turns (w = -p/2: odd).
     if (odd) return k > 0 ? infinity<T>() : -infinity<T>();
@@ -174,8 +174,8 @@ constexpr T tan_periodic(T x, std::uint32_t period, dword<T> to_radians) noexcep
     return negative ? -T(0) : T(0);
   }
   const T ar = abs(rem);
-  if (ar == eighth) return (rem > T(0)) != odd ? T(1) : T(-1);  // tan(+-45 deg) = +-1
-  if (period % 12 == 0 && ar == p / T(12)) {  // 30 degrees: tan = 1/sqrt 3, -cot = -sqrt 3
+  if (exactly_equal(ar, eighth)) return (rem > T(0)) != odd ? T(1) : T(-1);  // tan(+-45 deg) = +-1
+  if (period % 12 == 0 && exactly_equal(ar, p / T(12))) {  // 30 degrees: tan = 1/sqrt 3, -cot = -sqrt 3
     const T v = odd ? -tan_constants<T>::sqrt3 : tan_constants<T>::inv_sqrt3;
     return rem > T(0) ? v : -v;
   }
