@@ -49,6 +49,7 @@ static_assert(EIGEN_WORLD_VERSION == 3 && EIGEN_MAJOR_VERSION >= 4, "the oracle 
 #include <type_traits>
 
 #include "catch.hpp"
+#include "euler_sequences.hpp"
 
 #ifndef ROTKIT_EIGEN_ORACLE
 
@@ -299,14 +300,14 @@ void check_against_eigen(int n) {
       ...);
 }
 
+template <class... E>
+void check_list_against_eigen(rotkit_test::type_list<E...>, int n) {
+  check_against_eigen<E...>(n);
+}
+
 template <class O>
 void check_sequences_against_eigen(int n) {
-  check_against_eigen<euler<ax::x, ax::y, ax::z, O, double>, euler<ax::x, ax::z, ax::y, O, double>,
-                      euler<ax::y, ax::x, ax::z, O, double>, euler<ax::y, ax::z, ax::x, O, double>,
-                      euler<ax::z, ax::x, ax::y, O, double>, euler<ax::z, ax::y, ax::x, O, double>,
-                      euler<ax::x, ax::y, ax::x, O, double>, euler<ax::x, ax::z, ax::x, O, double>,
-                      euler<ax::y, ax::x, ax::y, O, double>, euler<ax::y, ax::z, ax::y, O, double>,
-                      euler<ax::z, ax::x, ax::z, O, double>, euler<ax::z, ax::y, ax::z, O, double>>(n);
+  check_list_against_eigen(rotkit_test::all_euler_sequences<O, double>{}, n);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include <type_traits>
 
 #include "catch.hpp"
+#include "euler_sequences.hpp"
 #include "mpfr_oracle.hpp"
 
 namespace {
@@ -299,14 +300,14 @@ void check_euler_conventions(int n) {
       ...);
 }
 
+template <class O, class... E>
+void check_list(rotkit_test::type_list<E...>, int n) {
+  check_euler_conventions<O, E...>(n);
+}
+
 template <class O>
 void check_all_sequences(int n) {
-  check_euler_conventions<O, euler<ax::x, ax::y, ax::z, O, double>, euler<ax::x, ax::z, ax::y, O, double>,
-                          euler<ax::y, ax::x, ax::z, O, double>, euler<ax::y, ax::z, ax::x, O, double>,
-                          euler<ax::z, ax::x, ax::y, O, double>, euler<ax::z, ax::y, ax::x, O, double>,
-                          euler<ax::x, ax::y, ax::x, O, double>, euler<ax::x, ax::z, ax::x, O, double>,
-                          euler<ax::y, ax::x, ax::y, O, double>, euler<ax::y, ax::z, ax::y, O, double>,
-                          euler<ax::z, ax::x, ax::z, O, double>, euler<ax::z, ax::y, ax::z, O, double>>(n);
+  check_list<O>(rotkit_test::all_euler_sequences<O, double>{}, n);
 }
 
 }  // namespace
