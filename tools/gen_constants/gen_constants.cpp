@@ -1,7 +1,8 @@
 // Prints the numeric constants that rotkit's math kernels use, computed with MPFR at 2048 bits and
 // rounded once to the target format. Run: tools/gen_constants/run.sh
-// The output is pasted into include/rotkit/math/constants.hpp; tests/constants_test.cpp re-derives
-// every value with MPFR at test time, so a wrong paste fails the test run.
+// The output is pasted into include/rotkit/detail/constants.hpp (and the sin/cos node table into
+// include/rotkit/math/sincos.hpp); tests/constants_test.cpp and tests/sincos_table_test.cpp
+// re-derive every value with MPFR at test time, so a wrong paste fails the test run.
 #include <mpfr.h>
 #include <cstdio>
 #include <cstdint>
@@ -22,6 +23,39 @@ void print_split(const char* name, mpfr_t v) {
   std::printf("%-14s double {%a, %a}  float {%af, %af}\n", name, hi, lo, static_cast<double>(fhi),
               static_cast<double>(flo));
   mpfr_clear(t);
+}
+
+// v as hi + lo: hi = v rounded to nearest with 26 significant bits (so that hi times a number of
+// at most 27 bits is exact in double), lo = RN(v - hi) in double.
+void print_short_split(mpfr_t v) {
+  mpfr_t hi, t;
+  mpfr_init2(hi, 26);
+  mpfr_init2(t, work);
+  mpfr_set(hi, v, MPFR_RNDN);
+  mpfr_sub(t, v, hi, MPFR_RNDN);
+  std::printf("%a, %a", mpfr_get_d(hi, MPFR_RNDN), mpfr_get_d(t, MPFR_RNDN));
+  mpfr_clears(hi, t, static_cast<mpfr_ptr>(nullptr));
+}
+
+// The node table of the double sin/cos kernel (include/rotkit/math/sincos.hpp): for
+// x_k = k/128, k = 0 .. 101 (every |r| <= pi/4 + 2^-10 rounds to k <= 101), {sin hi, sin lo, cos hi, cos lo, RN(sin),
+// RN(cos)} with the short split above. Printed as C++ initialisers, one node per line.
+void print_sincos_nodes() {
+  constexpr int nodes = 102;
+  mpfr_t x, s, c;
+  mpfr_inits2(work, x, s, c, static_cast<mpfr_ptr>(nullptr));
+  std::printf("sin/cos nodes k/128, k = 0 .. %d ({sin hi, sin lo, cos hi, cos lo, sin, cos}):\n", nodes - 1);
+  for (int k = 0; k < nodes; ++k) {
+    mpfr_set_si(x, k, MPFR_RNDN);
+    mpfr_div_2ui(x, x, 7, MPFR_RNDN);  // exact
+    mpfr_sin_cos(s, c, x, MPFR_RNDN);
+    std::printf("    {");
+    print_short_split(s);
+    std::printf(", ");
+    print_short_split(c);
+    std::printf(", %a, %a},  // %d\n", mpfr_get_d(s, MPFR_RNDN), mpfr_get_d(c, MPFR_RNDN), k);
+  }
+  mpfr_clears(x, s, c, static_cast<mpfr_ptr>(nullptr));
 }
 }  // namespace
 
@@ -47,10 +81,11 @@ int main() {
 
   // Cody-Waite pieces of pi/2: the leading pieces hold `bits` significant bits each (truncated),
   // so k*piece is exact for |k| < 2^(digits - bits); the last one is RN of what is left.
-  for (int pass = 0; pass < 2; ++pass) {
-    const bool dbl = pass == 0;
-    const int bits = dbl ? 33 : 12;
-    const int pieces = dbl ? 4 : 5;
+  // Pass 2 is the double reduction of |x| < 2^6 (k < 2^6): 47-bit pieces, three in all.
+  for (int pass = 0; pass < 3; ++pass) {
+    const bool dbl = pass != 1;
+    const int bits = pass == 0 ? 33 : (pass == 1 ? 12 : 47);
+    const int pieces = pass == 0 ? 4 : (pass == 1 ? 5 : 3);
     mpfr_t rest, part;
     mpfr_init2(rest, work);
     mpfr_init2(part, bits);
@@ -80,6 +115,7 @@ int main() {
     std::printf("0x%08lXu,%s", limb, (j % 6 == 5) ? "\n" : " ");
   }
   std::printf("\n");
+  print_sincos_nodes();
   mpfr_clears(pi, v, t, static_cast<mpfr_ptr>(nullptr));
   return 0;
 }

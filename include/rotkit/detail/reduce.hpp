@@ -126,31 +126,62 @@ constexpr quadrant_reduced<T> payne_hanek(T x) noexcept {
 // The closest a double below 2^20 comes to a multiple of pi/2 is about 2^-54 (spacing 2^-33 over
 // 2^20 multiples), so the ~2^-150 absolute error left keeps r to far better than working precision;
 // likewise for float (2^-25 against ~2^-66).
+//
+// Written out without a loop and with few declarations, because constant evaluation is metered:
+// Clang counts statements executed (-fconstexpr-steps) and GCC expression evaluations
+// (-fconstexpr-ops-limit), and a table of sines is one evaluation. The sums are Knuth's TwoSum:
+// s = a + m, b = s - a, error (a - (s - b)) + (m - b).
+// x + round_shifter - round_shifter rounds |x| < 2^(digits-2) to an integer (nearest, ties even).
+template <class T>
+inline constexpr T round_shifter = T(1.5) * pow2<T>(float_format<T>::digits - 1);
+
 template <class T>
 constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
   using c = constants<T>;
   constexpr std::size_t n = std::extent_v<decltype(c::cody_waite_pi_2)>;
-  constexpr T shifter = T(1.5) * pow2<T>(float_format<T>::digits - 1);
-  const T k = (x * c::two_over_pi + shifter) - shifter;  // round to nearest integer
-  T hi = x - k * c::cody_waite_pi_2[0];                  // exact (Sterbenz)
-  T lo = T(0);
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const dword<T> s = two_sum(hi, -(k * c::cody_waite_pi_2[i]));  // the product is exact
-    hi = s.hi;
-    lo += s.lo;
+  static_assert(n == 4 || n == 5, "cody_waite sums 3 (double) or 4 (float) pieces, then the last one");
+  // k rounds x*2/pi to the nearest integer (adding and subtracting 1.5 * 2^(digits-1));
+  // x - k*piece0 is exact (Sterbenz), each k*piece is exact.
+  const T k = (x * c::two_over_pi + round_shifter<T>) - round_shifter<T>, h0 = x - k * c::cody_waite_pi_2[0],
+          m1 = -(k * c::cody_waite_pi_2[1]), s1 = h0 + m1, b1 = s1 - h0, m2 = -(k * c::cody_waite_pi_2[2]),
+          s2 = s1 + m2, b2 = s2 - s1, e12 = ((h0 - (s1 - b1)) + (m1 - b1)) + ((s1 - (s2 - b2)) + (m2 - b2));
+  if constexpr (n == 4) {
+    const T l = e12 - k * c::cody_waite_pi_2[3], s = s2 + l, b = s - s2;
+    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s2 - (s - b)) + (l - b)}};
+  } else {
+    const T m3 = -(k * c::cody_waite_pi_2[3]), s3 = s2 + m3, b3 = s3 - s2,
+            l = (e12 + ((s2 - (s3 - b3)) + (m3 - b3))) - k * c::cody_waite_pi_2[n - 1], s = s3 + l, b = s - s3;
+    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s3 - (s - b)) + (l - b)}};
   }
-  lo -= k * c::cody_waite_pi_2[n - 1];
-  const auto quadrant = static_cast<unsigned>(static_cast<std::int32_t>(k) & 3);
-  return {quadrant, two_sum(hi, lo)};
 }
 
+// Double, |x| < 2^6 (so k <= 41 < 2^6): pi/2 in three pieces, two of 47 bits (truncated) and
+// RN of the rest (MPFR, tools/gen_constants/run.sh; re-derived by tests/sincos_table_test.cpp),
+// so that k * piece is exact for the first two and pi/2 is carried to about 2^-148: one
+// error-free sum fewer than cody_waite. This is the range of most arguments (and of every table
+// over a turn); reduce_half_pi evaluates it inline.
+inline constexpr double cody_waite_small_limit = 0x1p6;
+inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48,
+                                                    0x1.80dc1cd129025p-95};
+
 // x = q * pi/2 + r for finite x. Inputs already within [-pi/4, pi/4] pass through unchanged;
-// moderate ones take Cody-Waite, the rest Payne-Hanek.
+// moderate ones take Cody-Waite, the rest Payne-Hanek. The magnitude tests compare bit patterns
+// (for finite values the same order as |x|), which costs no helper calls in constant evaluation.
 template <class T>
 constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
-  const T ax = abs(x);
-  if (ax <= constants<T>::pi_4.hi) return {0u, {x, T(0)}};
-  if (ax < constants<T>::cody_waite_limit) return cody_waite(x);
+  const bits_t<T> ax = __builtin_bit_cast(bits_t<T>, x) & ~sign_mask<T>;
+  if (ax <= __builtin_bit_cast(bits_t<T>, constants<T>::pi_4.hi)) return {0u, {x, T(0)}};
+  if constexpr (std::is_same_v<T, double>) {
+    if (ax < __builtin_bit_cast(std::uint64_t, cody_waite_small_limit)) {
+      // As cody_waite with the small pieces; x - k * piece0 is exact (Sterbenz, k >= 1).
+      const double k = (x * constants<double>::two_over_pi + round_shifter<double>) - round_shifter<double>,
+                   h0 = x - k * cody_waite_small_pi_2[0], m1 = -(k * cody_waite_small_pi_2[1]), s1 = h0 + m1,
+                   b1 = s1 - h0, l = ((h0 - (s1 - b1)) + (m1 - b1)) - k * cody_waite_small_pi_2[2], s = s1 + l,
+                   b = s - s1;
+      return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s1 - (s - b)) + (l - b)}};
+    }
+  }
+  if (ax < __builtin_bit_cast(bits_t<T>, constants<T>::cody_waite_limit)) return cody_waite(x);
   return payne_hanek(x);
 }
 
