@@ -272,6 +272,21 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // reads outside the table.
 // Below |r.hi| = 2^-27 with r.lo = 0 it returns {r.hi, 1} without arithmetic, so nothing
 // underflows.
+//
+// Soft-float targets: libgcc's ARM double addition (__aeabi_dadd / __aeabi_dsub, arm/ieee754-df.S,
+// as in GCC 12's arm-none-eabi libgcc; the Cortex-M4F has no double FPU) is not correctly rounded
+// for x - y, |x| >= |y|, when the exponents differ by exactly 33 and the difference falls into the
+// binade below x's (x within 2^-32 above a power of two): it keeps only the guard bit and a
+// sticky bit of y's low word, loses the round bit and so truncates (1 - 0x1.f011d38990315p-33
+// gives 0x1.fffffffe0fee2p-1 instead of ...ee3p-1; 1.2 % of such operands). A power of two as
+// the larger operand is where the kernel meets it: cos at node 0 is 1 + (cos D - 1) and the
+// polynomial for cos D - 1 adds d^2 (c4 + ...) to c2 = -1/2. Both are written so that the
+// larger operand is 0.75 or 0.375 (no binade below to fall into) and the rest is added exactly:
+// RN(1 + c) = RN(0.75 + c) + 0.25 for -2^-17 <= c <= 0 (both round on the grid 2^-53 of
+// [0.5, 1) and the shift by 2^51 grid steps keeps ties-to-even) and RN(-0.5 + p) =
+// RN(-0.375 + p) - 0.125 for 0 <= p <= 2^-20 (grid 2^-54 of [0.25, 0.5)). Same bits as before
+// wherever addition is correctly rounded (constant evaluation, hardware double), so run time on
+// such targets equals constant evaluation again.
 constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
   using k = trig_coefficients<double>;
   // A tiny plain argument (no low word): sin x rounds to x (x^2/6 < 2^-56.5 < half the relative
@@ -294,11 +309,13 @@ constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
   const double t = __builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, r.lo) ^ sign), d = a - (u - node_shifter),
                dh = i == 0 ? d : (d + split_shifter) - split_shifter, dd = d + t, d2 = dd * dd,
                lin = (d - dh) + (t + dd * d2 * (k::s3 + d2 * (k::s5 + d2 * k::s7))),  // dl + t + sin D - D
-               cm1 = d2 * (k::c2 + d2 * (k::c4 + d2 * k::c6)),                       // cos D - 1
+               cm1 = d2 * ((-0.375 + d2 * (k::c4 + d2 * k::c6)) - 0.125),          // cos D - 1, c2 = -0.375 - 0.125
                ms = n.cos_hi * dh, hs = n.sin_hi + ms,
-               mc = n.sin_hi * dh, hc = n.cos_hi - mc;
+               mc = n.sin_hi * dh, hc = n.cos_hi - mc,
+               ct = (-mc - (hc - n.cos_hi)) + (n.cos_lo + (n.cos * cm1 - (n.sin_lo * dh + n.sin * lin)));
+  // Node 0: hc = 1 exactly and ct = cos D - 1 < 0, added as (0.75 + ct) + 0.25 (see above).
   return {__builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin))))) ^ sign),
-          hc + ((-mc - (hc - n.cos_hi)) + (n.cos_lo + (n.cos * cm1 - (n.sin_lo * dh + n.sin * lin))))};
+          i == 0 ? (0.75 + ct) + 0.25 : hc + ct};
 }
 
 template <>
