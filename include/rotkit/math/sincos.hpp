@@ -293,7 +293,7 @@ constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
   // spacing) and cos x to 1. A tiny reduced argument keeps its low word: r.hi alone would be up to
   // 0.58 ULP off (the low word and r^3/6 together can cross a rounding boundary), so it takes the
   // node k = 0 below, whose terms stay normal for every |r| >= 2^-61 that reductions produce.
-  if ((__builtin_bit_cast(std::uint64_t, r.hi) << 1) < trig_tiny_bits && r.lo == 0.0) return {r.hi, 1.0};
+  if ((__builtin_bit_cast(std::uint64_t, r.hi) << 1) < trig_tiny_bits && (__builtin_bit_cast(std::uint64_t, r.lo) << 1) == 0) return {r.hi, 1.0};
   // a + node_shifter rounds a to a multiple of 2^-7 (the ulp of 1.5 * 2^45; the sum stays in that
   // binade for a < 2^44); d + split_shifter likewise rounds d to a multiple of 2^-35. Node 0
   // (C_hi = 1, S_hi = 0) needs no split: there dh = d and dl = 0, so that nothing of a small r
