@@ -61,7 +61,7 @@ split short_split(mpfr_srcptr v) {
 
 }  // namespace
 
-TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[constants]") {
+TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[constants][REQ-ACC-6]") {
   using rotkit::detail::trig_node_count;
   using rotkit::detail::trig_nodes;
   REQUIRE(trig_node_count == 102);
@@ -92,7 +92,7 @@ TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[consta
   }
 }
 
-TEST_CASE("small-argument Cody-Waite pieces of pi/2 equal MPFR's", "[constants]") {
+TEST_CASE("small-argument Cody-Waite pieces of pi/2 equal MPFR's", "[constants][REQ-ACC-6]") {
   using rotkit::detail::cody_waite_small_limit;
   using rotkit::detail::cody_waite_small_pi_2;
   constexpr int bits = 47;
