@@ -12,9 +12,13 @@
 //   k = round(x * 2/pi) < 2^(53 - 47) for |x| below it (k * piece exact).
 #include <rotkit/math/sincos.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <random>
 #include <string>
 
 #include "catch.hpp"
@@ -112,4 +116,102 @@ TEST_CASE("small-argument Cody-Waite pieces of pi/2 equal MPFR's", "[constants][
   int e = 0;
   CHECK(std::frexp(cody_waite_small_limit, &e) == 0.5);  // a power of two
   CHECK(std::floor(cody_waite_small_limit * 0.6366197723675814) + 1.0 < std::ldexp(1.0, 53 - bits));
+}
+
+// The float reduction's constants (detail/reduce.hpp): pi/2 = p0 + p1 + p2 + p3 + rest with
+// p0 + p1 = pi/2 rounded to a multiple of 2^-24, p0 its leading 18 bits (truncated), p2 the
+// leading 18 bits of pi/2 - p0 - p1 (truncated), p3 = RN of the rest; and the Payne-Hanek
+// product's P1 = pi/2 rounded to 12 bits, P2 = RN(pi/2 - P1).
+TEST_CASE("float reduction constants equal MPFR's", "[constants][REQ-ACC-6]") {
+  using rotkit::detail::cody_waite_small_pi_2_float;
+  mp half_pi(prec), grid(prec), rest(prec), part18(18), last(24), d(prec);
+  mpfr_const_pi(half_pi, MPFR_RNDN);
+  mpfr_div_2ui(half_pi, half_pi, 1, MPFR_RNDN);
+  mpfr_mul_2ui(grid, half_pi, 24, MPFR_RNDN);
+  mpfr_rint(grid, grid, MPFR_RNDN);
+  mpfr_div_2ui(grid, grid, 24, MPFR_RNDN);  // p0 + p1
+  mpfr_set(part18, grid, MPFR_RNDZ);
+  CHECK(rotkit_test::same_bits(cody_waite_small_pi_2_float[0], mpfr_get_flt(part18, MPFR_RNDN)));
+  mpfr_sub(d, grid, part18, MPFR_RNDN);  // exact: p1 fits in a float
+  CHECK(rotkit_test::same_bits(cody_waite_small_pi_2_float[1], mpfr_get_flt(d, MPFR_RNDN)));
+  mpfr_sub(rest, half_pi, grid, MPFR_RNDN);
+  mpfr_set(part18, rest, MPFR_RNDZ);
+  CHECK(rotkit_test::same_bits(cody_waite_small_pi_2_float[2], mpfr_get_flt(part18, MPFR_RNDN)));
+  mpfr_sub(rest, rest, part18, MPFR_RNDN);
+  mpfr_set(last, rest, MPFR_RNDN);
+  CHECK(rotkit_test::same_bits(cody_waite_small_pi_2_float[3], mpfr_get_flt(last, MPFR_RNDN)));
+  // What the exactness argument needs: k < 2^6 below the limit, so k * p_i is exact for pieces
+  // of at most 18 bits; p1 a multiple of 2^-24 (so h1 stays on the 2^-24 grid).
+  for (int i = 0; i < 3; ++i) CHECK(significant_bits(static_cast<double>(cody_waite_small_pi_2_float[i])) <= 18);
+  CHECK(std::ldexp(static_cast<double>(cody_waite_small_pi_2_float[1]), 24) ==
+        std::floor(std::ldexp(static_cast<double>(cody_waite_small_pi_2_float[1]), 24)));
+  CHECK(std::floor(static_cast<double>(rotkit::detail::cody_waite_small_limit_float) * 0.6366197723675814) + 1.0 <
+        64.0);
+  mp p12(12);
+  mpfr_set(p12, half_pi, MPFR_RNDN);
+  CHECK(rotkit_test::same_bits(rotkit::detail::payne_hanek_pi_2_float[0], mpfr_get_flt(p12, MPFR_RNDN)));
+  mpfr_sub(d, half_pi, p12, MPFR_RNDN);
+  CHECK(rotkit_test::same_bits(rotkit::detail::payne_hanek_pi_2_float[1], mpfr_get_flt(d, MPFR_RNDN)));
+}
+
+// The reductions' claims about how close a float comes to a multiple of pi/2, by trying every
+// float in (pi/4, 2^6) (the double reduction, accurate to far below these distances, is the
+// reference), and the float reduction's remainder against it on the same inputs: within
+// 2^-48 |r| + 2^-60 (the bound in detail/reduce.hpp, with margin for the reference's 2^-53).
+TEST_CASE("float Cody-Waite: every float below 2^6 reduced to its documented accuracy", "[reduce][REQ-ACC-1]") {
+  double min_r = 1.0;
+  float min_x = 0.0f;
+  double worst = 0.0;
+  std::uint32_t first = 0;
+  const float start = 0x1.921fb6p-1f;  // pi/4 rounded up: the first float above pi/4
+  std::memcpy(&first, &start, sizeof first);
+  for (std::uint32_t b = first; b < 0x42800000u; ++b) {
+    float x = 0.0f;
+    std::memcpy(&x, &b, sizeof x);
+    const auto want = rotkit::detail::reduce_half_pi(static_cast<double>(x));
+    const auto got = rotkit::detail::reduce_half_pi(x);
+    const double r = want.r.hi + want.r.lo;
+    if (got.quadrant != want.quadrant) {
+      // a tie of the rounding of k: both remainders within pi/4 + 2^-17 of zero
+      REQUIRE(std::fabs(r) > 0.78);
+      continue;
+    }
+    if (std::fabs(r) < min_r) {
+      min_r = std::fabs(r);
+      min_x = x;
+    }
+    const double err = std::fabs((static_cast<double>(got.r.hi) - r) + static_cast<double>(got.r.lo));
+    worst = std::max(worst, err / (std::ldexp(std::fabs(r), -48) + 0x1p-60));
+  }
+  INFO("closest: |r| = " << hex(min_r) << " at x = " << hex(static_cast<double>(min_x)));
+  CHECK(min_r >= 0x1.99bc5bp-27);
+  CHECK(std::ldexp(min_r, 26) < 0.81);  // it is 2^-26.32, as documented
+  INFO("largest error / bound: " << worst);
+  CHECK(worst <= 1.0);
+}
+
+// payne_hanek_float (|x| >= 2^6) against the double reduction: 2^20 random float bit patterns of
+// every exponent and the floats closest to a multiple of pi/2 (x = 0x1.f37c8ap+95, |r| =
+// 2^-29.21, the closest of all floats; x = 0x1.f9cbe2p+7, 2^-27.83, the closest below 2^20),
+// within 2^-33 relative (the bound derived in detail/reduce.hpp; the reference adds 2^-53).
+TEST_CASE("float Payne-Hanek: remainders within 2^-33 relative", "[reduce][REQ-ACC-1]") {
+  std::mt19937 gen(20261214u);
+  std::uniform_int_distribution<std::uint32_t> bits(0x42800000u, 0x7f7fffffu);
+  double worst = 0.0;
+  for (int i = 0; i <= (1 << 20); ++i) {
+    const std::uint32_t b = i == 0 ? 0x6f79be45u : (i == 1 ? 0x437ce5f1u : bits(gen));  // the two first
+    float x = 0.0f;
+    std::memcpy(&x, &b, sizeof x);
+    for (const float y : {x, -x}) {
+      const auto want = rotkit::detail::reduce_half_pi(static_cast<double>(y));
+      const auto got = rotkit::detail::payne_hanek_float(y);
+      const double r = want.r.hi + want.r.lo;
+      INFO("x = " << hex(static_cast<double>(y)));
+      REQUIRE(got.quadrant == want.quadrant);
+      const double err = std::fabs((static_cast<double>(got.r.hi) - r) + static_cast<double>(got.r.lo));
+      worst = std::max(worst, err / std::fabs(r));
+    }
+  }
+  INFO("largest relative error: 2^" << std::log2(worst));
+  CHECK(worst <= 0x1p-33);
 }

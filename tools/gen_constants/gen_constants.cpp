@@ -103,6 +103,34 @@ int main() {
     mpfr_clears(rest, part, static_cast<mpfr_ptr>(nullptr));
   }
 
+  // The float reduction below 2^6 (detail/reduce.hpp): p0 + p1 = pi/2 rounded to a multiple of
+  // 2^-24, p0 its leading 18 bits, p2 the leading 18 bits of the rest, p3 = RN of what remains;
+  // and payne_hanek_float's pi/2 = P1 (12 bits) + RN(pi/2 - P1).
+  {
+    mpfr_t half, grid, rest, part, d;
+    mpfr_inits2(work, half, grid, rest, d, static_cast<mpfr_ptr>(nullptr));
+    mpfr_init2(part, 18);
+    mpfr_div_ui(half, pi, 2, MPFR_RNDN);
+    mpfr_mul_2ui(grid, half, 24, MPFR_RNDN);
+    mpfr_rint(grid, grid, MPFR_RNDN);
+    mpfr_div_2ui(grid, grid, 24, MPFR_RNDN);
+    mpfr_set(part, grid, MPFR_RNDZ);
+    std::printf("cody-waite pi/2 (float, |x| < 2^6, on the 2^-24 grid): %af", static_cast<double>(mpfr_get_flt(part, MPFR_RNDN)));
+    mpfr_sub(d, grid, part, MPFR_RNDN);
+    std::printf(" %af", static_cast<double>(mpfr_get_flt(d, MPFR_RNDN)));
+    mpfr_sub(rest, half, grid, MPFR_RNDN);
+    mpfr_set(part, rest, MPFR_RNDZ);
+    std::printf(" %af", static_cast<double>(mpfr_get_flt(part, MPFR_RNDN)));
+    mpfr_sub(rest, rest, part, MPFR_RNDN);
+    std::printf(" %af\n", static_cast<double>(mpfr_get_flt(rest, MPFR_RNDN)));
+    mpfr_set_prec(part, 12);
+    mpfr_set(part, half, MPFR_RNDN);
+    mpfr_sub(d, half, part, MPFR_RNDN);
+    std::printf("payne-hanek pi/2 (float): %af %af\n", static_cast<double>(mpfr_get_flt(part, MPFR_RNDN)),
+                static_cast<double>(mpfr_get_flt(d, MPFR_RNDN)));
+    mpfr_clears(half, grid, rest, part, d, static_cast<mpfr_ptr>(nullptr));
+  }
+
   // 2/pi as 32-bit limbs: limb j holds bits 32j+1 .. 32j+32 after the binary point.
   constexpr int limbs = 40;
   mpfr_ui_div(v, 2, pi, MPFR_RNDN);

@@ -7,7 +7,9 @@
 //   double-word, for every finite x. Payne-Hanek: x = m * 2^e is multiplied, in 32-bit integer
 //   limbs, by the window of 2/pi's bits that can still affect x*2/pi mod 4. The window is 256 bits
 //   for double (the closest a double comes to a multiple of pi/2 is about 2^-61 (J.-M. Muller,
-//   "Elementary Functions", ch. 11), so 2 + 53 + 61 + 64 guard bits are needed) and 128 for float.
+//   "Elementary Functions", ch. 11), so 2 + 53 + 61 + 64 guard bits are needed). Float has its
+//   own reductions (Cody-Waite below 2^6, a 96-bit Payne-Hanek above; both below), in float and
+//   32-bit integer operations, written for speed on a float-only FPU.
 //
 // * mod_period(x, P): x mod P for an integer period P (360 degrees, 400 gradians, 1 turn), exact
 //   for every finite x: the result is a representable number and is computed exactly in integers.
@@ -164,6 +166,111 @@ inline constexpr double cody_waite_small_limit = 0x1p6;
 inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48,
                                                     0x1.80dc1cd129025p-95};
 
+// Float, pi/4 < |x| < 2^6 (so k <= 41 < 2^6): pi/2 = p0 + p1 + p2 + p3 + (below 2^-68), where
+// p0 + p1 is pi/2 rounded to a multiple of 2^-24 (p0 its leading 18 bits, p1 the other 5), p2
+// the leading 17 bits of the rest and p3 = RN of what remains (MPFR, tools/gen_constants/run.sh;
+// re-derived by tests/sincos_table_test.cpp). Every k * p_i is exact for i <= 2 (at most 6 + 18
+// bits), and the pieces are placed so that one error-free step suffices:
+//   h0 = x - k p0       exact (Sterbenz; k = 0 leaves x),
+//   h1 = h0 - k p1      exact: x (|x| >= 1/2) and both products are multiples of 2^-24, and
+//                       |h1| < 1, so h1 has at most 24 significant bits,
+//   s = h1 - k p2       FastTwoSum, error e exact: either |h1| >= |k p2|, or |h1| < |k p2| <
+//                       2^-20.5 and the difference, a multiple of 2^-42 below 2^-19.5, is exact,
+//   l = e - k p3        rounded: |l| <= ulp(s)/2 + 2^-38.6,
+// and r = (s, l) (renormalised by FastTwoSum where needed: |s| >= 2^-26.6 > |l|). Error: at most 2^-49 |r| +
+// 2^-61.5 (the roundings of k p3 and of l, and k times the 2^-68.7 left out), while the closest a
+// float below 2^6 comes to a nonzero multiple of pi/2 is |r| = 2^-26.32 (x = 0x1.2d97c8p+2,
+// found by trying every float): r is carried to 2^-35 relative. 12 operations after k, and one
+// error-free step instead of TwoSum's six operations.
+inline constexpr float cody_waite_small_limit_float = 0x1p6f;
+inline constexpr float cody_waite_small_pi_2_float[4] = {0x1.921f8p+0f, 0x1.a8p-19f, 0x1.110bp-26f,
+                                                         0x1.184698p-44f};
+
+// Float, 2^6 <= |x| < Inf: Payne-Hanek specialised to float's 24-bit significand, in 32-bit
+// integer multiplications only (a Cortex-M4 has them in hardware; no 64-bit division, no
+// 128-bit type). |x| = m 2^e, m < 2^24, e in [-17, 104]; x * 2/pi mod 4 needs the limbs of 2/pi
+// from j0 = floor((e - 2) / 32) on (earlier limbs add multiples of 4), and four limbs (128 bits)
+// leave an error below m 2^(q - 128) <= 2^-71 quarter turns (q = e - 32 j0 in [2, 33]).
+// The fraction is kept to 64 bits (2^-64 quarter turns, truncated), and the closest a float at
+// or above 2^6 comes to a nonzero multiple of pi/2 is |r| = 2^-29.21 (x = 0x1.f37c8ap+95, by
+// trying every float with the double reduction), 2^-29.86 quarter turns: the truncation is below
+// 2^-34.1 of r, and with the conversion and the product by pi/2 below (2^-35 + 2^-36 + 2^-36 +
+// 2^-37) r is carried to 2^-33 relative: below 2^-9 ULP of r (tests/sincos_table_test.cpp).
+// The fraction is converted with 32-bit integer-to-float conversions only (hardware on a
+// float-only FPU; a 64-bit one is a library call there), and multiplied by pi/2 in double-word.
+// pi/2 = P1 + P2 for payne_hanek_float: P1 = pi/2 rounded to 12 bits, P2 = RN(pi/2 - P1) (MPFR,
+// tools/gen_constants/run.sh; re-derived by tests/sincos_table_test.cpp).
+inline constexpr float payne_hanek_pi_2_float[2] = {0x1.922p+0f, -0x1.2aeef4p-18f};
+
+constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
+  const std::uint32_t b = __builtin_bit_cast(std::uint32_t, x);
+  // |x| = m 2^e, m < 2^24: x is normal (|x| >= 2^6), e = biased exponent - 150 in [-17, 104].
+  const std::uint64_t m = (b & 0x7fffffu) | 0x800000u;
+  // W = floor(2/pi 2^(e + 94)) mod 2^96, i.e. the 96 bits b_(e-1) .. b_(e+94) of 2/pi =
+  // sum b_i 2^-i (b_i = 0 for i <= 0): then x 2/pi = m W 2^-94 + m frac(2/pi 2^(e+94)) 2^-94
+  // (mod 4), and the second term is below 2^(24-94) = 2^-70 quarter turns. Bit i of 2/pi is bit
+  // g = i + 31 of the limbs preceded by one zero limb (g counted from the top); the window
+  // starts at g0 = e + 30 in [13, 134]: limb J = g0 / 32 in [0, 4], shift sh = g0 % 32.
+  const int g0 = static_cast<int>((b >> 23) & 0xffu) - 120;
+  const int J = g0 >> 5, sh = g0 & 31;  // g0 >= 13: no negative shift
+  const auto limb = [](int j) -> std::uint64_t {  // j in [0, 8]: limb j - 1 of 2/pi, 0 before
+    return j == 0 ? 0u : std::uint64_t{two_over_pi_bits[static_cast<std::size_t>(j - 1)]};
+  };
+  const std::uint64_t u01 = (limb(J) << 32) | limb(J + 1), u23 = (limb(J + 2) << 32) | limb(J + 3),
+                      u4 = limb(J + 4) << 32;
+  // (x >> 1) >> (63 - sh) is x >> (64 - sh), defined for sh = 0 too.
+  const std::uint64_t w21 = (u01 << sh) | ((u23 >> 1) >> (63 - sh)),
+                      w0 = ((u23 << sh) | ((u4 >> 1) >> (63 - sh))) >> 32;
+  // m W mod 2^96 in three 24 x 32-bit products (each sum below 2^57): the binary point is at
+  // bit 94, so the quadrant is bits 94..95 and the fraction bits 30..93.
+  const std::uint64_t p0 = m * w0, p1 = m * (w21 & 0xffffffffu) + (p0 >> 32), p2 = m * (w21 >> 32) + (p1 >> 32);
+  const std::uint64_t top = (p2 << 32) | (p1 & 0xffffffffu);  // bits 32..95 of m W
+  unsigned quadrant = static_cast<unsigned>(top >> 62);
+  std::uint64_t f = (top << 2) | ((p0 & 0xffffffffu) >> 30);  // fraction of a quarter turn, 2^-64 units
+  // A fraction >= 1/2 is taken as the next quadrant minus (1 - fraction), so |r| <= pi/4; then
+  // a negative x mirrors the quadrant and negates r. Written with masks, not branches: both
+  // conditions are coin flips on random arguments, and mispredicted branches cost more here than
+  // the whole integer product.
+  const std::uint64_t above_half = f >> 63, above_mask = 0u - above_half;
+  const std::uint32_t x_negative = b >> 31;
+  quadrant = (quadrant + static_cast<unsigned>(above_half)) & 3u;
+  quadrant = ((quadrant ^ (0u - x_negative)) + x_negative) & 3u;
+  f = (f ^ above_mask) - above_mask;  // 2^64 - f above 1/2
+  // f > 0 for every float (|r| >= 2^-29.86 quarter turns, above); `| 1` only keeps clz defined
+  // for a zero that cannot occur, and changes nothing above bit 0 (2^-64, within the truncation).
+  const int lz = __builtin_clzll(f | 1u);
+  f <<= lz;
+  // r = f 2^(-64-lz) pi/2 as a double-word: a = the top 12 bits of f (exact), b = the next 32
+  // (rounded to float: relative 2^-24 of a term below 2^-11 of the sum, 2^-36), the rest (below
+  // 2^-44 relative) dropped; pi/2 = P1 + P2 with P1 of 12 bits, so a P1 is exact, and
+  //   r = a P1 + (a P2 + b RN(pi/2))        (FastTwoSum: the parenthesis is below 2^-10 a P1),
+  // where the parenthesis is below 2^-11 of r and rounded twice (2^-35 of r), RN(pi/2) in b's
+  // term costs 2^-25 of a 2^-11 term (2^-36) and P2's rounding 2^-42.
+  constexpr const float(&P)[2] = payne_hanek_pi_2_float;
+  const float a = static_cast<float>(static_cast<std::uint32_t>(f >> 52)) * pow2<float>(-12 - lz),
+              bb = static_cast<float>(static_cast<std::uint32_t>(f >> 20)) * pow2<float>(-44 - lz),
+              hi_r = a * P[0], lo_r = a * P[1] + bb * constants<float>::pi_2.hi, s_r = hi_r + lo_r;
+  const dword<float> r{s_r, lo_r - (s_r - hi_r)};
+  // r's sign: negative above half, negated again for negative x (a sign-bit flip of both words).
+  const std::uint32_t flip = (static_cast<std::uint32_t>(above_half) ^ x_negative) << 31;
+  return {quadrant, {__builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.hi) ^ flip),
+                     __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.lo) ^ flip)}};
+}
+
+// Float, finite x with |x| > pi/4: x = q pi/2 + r.hi + r.lo where the pair is NOT renormalised
+// below 2^6 (|r.lo| <= 2^-25 |r.hi| + 2^-38.6 <= 2^-11.9 |r.hi|, since |r.hi| >= 2^-26.6 there):
+// the float sin and cos polynomials accept such a pair (math/sincos.hpp) and save the three
+// operations; reduce_half_pi below renormalises it for every other caller.
+constexpr quadrant_reduced<float> reduce_beyond_pi_4(float x) noexcept {
+  if ((__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) < __builtin_bit_cast(std::uint32_t, cody_waite_small_limit_float)) {
+    constexpr const float(&p)[4] = cody_waite_small_pi_2_float;
+    const float k = (x * constants<float>::two_over_pi + round_shifter<float>) - round_shifter<float>,
+                h1 = (x - k * p[0]) - k * p[1], m2 = k * p[2], s = h1 - m2;
+    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (-m2 - (s - h1)) - k * p[3]}};
+  }
+  return payne_hanek_float(x);
+}
+
 // x = q * pi/2 + r for finite x. Inputs already within [-pi/4, pi/4] pass through unchanged;
 // moderate ones take Cody-Waite, the rest Payne-Hanek. The magnitude tests compare bit patterns
 // (for finite values the same order as |x|), which costs no helper calls in constant evaluation.
@@ -181,8 +288,13 @@ constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
       return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s1 - (s - b)) + (l - b)}};
     }
   }
-  if (ax < __builtin_bit_cast(bits_t<T>, constants<T>::cody_waite_limit)) return cody_waite(x);
-  return payne_hanek(x);
+  if constexpr (std::is_same_v<T, float>) {
+    const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
+    return {red.quadrant, fast_two_sum(red.r.hi, red.r.lo)};  // |r.hi| >= |r.lo|, see above
+  } else {
+    if (ax < __builtin_bit_cast(bits_t<T>, constants<T>::cody_waite_limit)) return cody_waite(x);
+    return payne_hanek(x);
+  }
 }
 
 // (b^e) mod p for p < 2^32, by square-and-multiply.

@@ -19,10 +19,13 @@
 //     below the result's ULP: the only sizeable error is the final rounding. Polynomials in d are
 //     Taylor's, to d^7 (sin d - d) and d^6 (cos d - 1): truncation below 2^-68 absolute.
 //     Measured (docs/accuracy.md): max 0.5001 ULP, 99.999 % correctly rounded or better.
-//   float: Taylor coefficients 1/n! rounded to float, up to r^11 (sin) and r^12 (cos); the
-//     truncation error is below 2^-33 on [-pi/4, pi/4]; float arithmetic only (a float-only FPU
-//     never runs software double). cos computes r^2 exactly (Dekker) so that 1 - r^2/2 loses
-//     nothing.
+//   float: float arithmetic and 32-bit integer operations only (a float-only FPU never runs
+//     software double). Reduction: below 2^6 a Cody-Waite reduction with one error-free step
+//     (pieces of pi/2 on a 2^-24 grid, detail/reduce.hpp), above it Payne-Hanek in 24 x 32-bit
+//     integer products; then Taylor coefficients 1/n! rounded to float, to r^9 (sin) and r^10
+//     (cos), whose truncation is below the coefficients' own rounding; cos forms r^2 exactly
+//     (split by a bit mask) so that 1 - r^2/2 loses nothing. Branch-light: the quadrant's sign
+//     is a sign-bit flip, and sin, cos and sincos share the entry tests and polynomials.
 //
 // Constant-evaluation cost. Clang limits constant evaluation by statements executed
 // (-fconstexpr-steps, 1,048,576 by default) and GCC by operations (-fconstexpr-ops-limit, 2^25),
@@ -218,31 +221,57 @@ constexpr T horner(const T (&c)[N], std::size_t first, T z) noexcept {
   return p;
 }
 
-// sin(r.hi + r.lo) for |r| <= pi/4 (float: this Taylor kernel; double: the table kernel below).
-// Precondition: r finite and normalised (|r.lo| <= ulp(r.hi)/2), |r| <= pi/4 plus rounding.
-template <class T>
-constexpr T sin_kernel(dword<T> r) noexcept {
-  using k = trig_coefficients<T>;
-  if (abs(r.hi) < k::tiny) return r.hi;
-  const T z = r.hi * r.hi;
-  const T v = z * r.hi;
-  const T p = horner(k::sin, 1, z);
+// Float polynomials for |r| <= pi/4 (+ 2^-17, the reductions' rounding of k): Taylor's
+// coefficients rounded to float, to r^9 for sin and r^10 for cos. The next terms, r^11/11! and
+// r^12/12!, are below 2^-28.6 and 2^-32.8 of the result, while rounding 1/6 and 1/24 to float
+// already leaves 2^-28.2 and 2^-30.5 (the maximum relative error of each polynomial with these
+// float coefficients, evaluated exactly: 2^-29.0 for sin, 2^-30.9 for cos; mpmath at 200 bits
+// on 3000 points): one more term would not make either more accurate. (trig_coefficients<float>
+// keeps the longer lists for math/tan.hpp.) Float arithmetic only.
+struct trig_poly_float {
+  static constexpr float s1 = -1.0f / 6.0f, s2 = 1.0f / 120.0f, s3 = -1.0f / 5040.0f, s4 = 1.0f / 362880.0f;
+  static constexpr float c1 = 1.0f / 24.0f, c2 = -1.0f / 720.0f, c3 = 1.0f / 40320.0f, c4 = -1.0f / 3628800.0f;
+};
+
+// sin(r.hi + r.lo), float, without the tiny-argument test of sin_kernel: for |r.hi| >= 2^-42
+// nothing here underflows, and every reduced float argument is above 2^-29.3 (detail/reduce.hpp).
+// Precondition: r finite, |r| <= pi/4 plus rounding, |r.lo| <= 2^-24 |r.hi| + 2^-38 (normalised,
+// or as reduce_beyond_pi_4 leaves it). The low word enters to first order, r.lo (1 - z/2); what
+// that leaves out, r.lo (cos r.hi - 1 + z/2) <= r.lo r.hi^4 / 24 and r.lo^2 r.hi / 2, is below
+// 2^-29 of the result for such an r.lo (the first is at most 2^-24 * 2^-6 relative, or 2^-38
+// times r.hi^3 / 24 absolute).
+constexpr float sin_poly(dword<float> r) noexcept {
+  using k = trig_poly_float;
+  const float z = r.hi * r.hi, v = z * r.hi, p = k::s2 + z * (k::s3 + z * k::s4);
   // sin(r + e) = sin r + e cos r; with cos r ~ 1 - z/2 the low word contributes e - e*z/2.
-  const T small = k::sin[0] * v + (v * (z * p) + (r.lo - T(0.5) * z * r.lo));
-  return r.hi + small;
+  return r.hi + (k::s1 * v + (v * (z * p) + (r.lo - 0.5f * z * r.lo)));
 }
 
-// cos(r.hi + r.lo) for |r| <= pi/4; same precondition.
+// cos(r.hi + r.lo), float; same precondition and the same absence of a tiny test.
+// r.hi^2 = a + b: h is r.hi with the low 12 bits of its significand cleared (a bit mask:
+// cheaper than Veltkamp's split), l = r.hi - h exact, a = h^2 exact (at most 24 significant
+// bits), b = l (h + r.hi) = 2hl + l^2 with one rounding of h + r.hi (relative 2^-24 of b, and
+// |b| <= 2^-11 a: below 2^-34 of the result). w = RN(1 - a/2) and its error (1 - w) - a/2 is
+// exact (Sterbenz: w >= 1/2), so the leading term loses nothing.
+constexpr float cos_poly(dword<float> r) noexcept {
+  using k = trig_poly_float;
+  const float h = __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.hi) & 0xfffff000u), l = r.hi - h,
+              a = h * h, b = l * (h + r.hi), z = a + b, ha = 0.5f * a, w = 1.0f - ha,
+              p = k::c1 + z * (k::c2 + z * (k::c3 + z * k::c4));
+  return w + ((((1.0f - w) - ha) - 0.5f * b) + (z * z * p - r.hi * r.lo));
+}
+
+// sin_poly and cos_poly behind the tiny-argument test: below 2^-13 sin r rounds to r.hi and cos r
+// to 1 (returned without arithmetic, so a tiny or subnormal argument raises no underflow).
+// (Float; the double specialisations below use the table kernel.)
+template <class T>
+constexpr T sin_kernel(dword<T> r) noexcept {
+  return abs(r.hi) < trig_coefficients<T>::tiny ? r.hi : sin_poly(r);
+}
+
 template <class T>
 constexpr T cos_kernel(dword<T> r) noexcept {
-  using k = trig_coefficients<T>;
-  if (abs(r.hi) < k::tiny) return T(1);
-  const dword<T> z = two_prod(r.hi, r.hi);  // r^2 exactly
-  const T hz = T(0.5) * z.hi;
-  const T w = T(1) - hz;
-  // (1 - w) - hz is the exact rounding error of w (Sterbenz: w >= 1/2).
-  const T tail = (((T(1) - w) - hz) - T(0.5) * z.lo) + (z.hi * z.hi * horner(k::cos, 0, z.hi) - r.hi * r.lo);
-  return w + tail;
+  return abs(r.hi) < trig_coefficients<T>::tiny ? T(1) : cos_poly(r);
 }
 
 // ---- the double table kernel ----------------------------------------------------------------
@@ -349,6 +378,43 @@ constexpr sincos_result<T> sincos_kernel(dword<T> r) noexcept {
   }
 }
 
+// ---- float entry points -------------------------------------------------------------------
+//
+// math::sin, math::cos and math::sincos of a float: the |x| <= pi/4 test first (tiny x returned
+// without arithmetic), then reduce_beyond_pi_4 and the polynomials without a second tiny test.
+// cos x = sin(x + pi/2) takes the quadrant plus one; the quadrant's sign is a sign-bit flip.
+// Both members of sincos_float equal what sin_cos_float<0> and <1> return, bit for bit.
+template <unsigned Phase>  // 0: sin, 1: cos
+constexpr float sin_cos_float(float x) noexcept {
+  const std::uint32_t ax = __builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu;
+  if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
+    if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return Phase == 0 ? x : 1.0f;
+    return Phase == 0 ? sin_poly(dword<float>{x, 0.0f}) : cos_poly(dword<float>{x, 0.0f});
+  }
+  if (ax >= 0x7f800000u) return is_nan(x) ? x : quiet_nan<float>();
+  const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
+  const unsigned q = red.quadrant + Phase;
+  const float v = (q & 1u) != 0 ? cos_poly(red.r) : sin_poly(red.r);
+  return __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, v) ^ ((q & 2u) << 30));
+}
+
+constexpr sincos_result<float> sincos_float(float x) noexcept {
+  const std::uint32_t ax = __builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu;
+  if (ax >= 0x7f800000u) {
+    const float n = is_nan(x) ? x : quiet_nan<float>();
+    return {n, n};
+  }
+  if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
+    if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return {x, 1.0f};
+    return {sin_poly(dword<float>{x, 0.0f}), cos_poly(dword<float>{x, 0.0f})};
+  }
+  const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
+  const unsigned q = red.quadrant;
+  const float s = sin_poly(red.r), c = cos_poly(red.r), so = (q & 1u) != 0 ? c : s, co = (q & 1u) != 0 ? s : c;
+  return {__builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, so) ^ ((q & 2u) << 30)),
+          __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, co) ^ (((q + 1u) & 2u) << 30))};
+}
+
 }  // namespace detail
 
 namespace math {
@@ -358,6 +424,7 @@ namespace math {
 template <class T>
 constexpr T sin(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sin takes float or double");
+  if constexpr (std::is_same_v<T, float>) return detail::sin_cos_float<0>(x);
   // Inf or NaN, as a bit test (cheaper than is_finite() in constant evaluation, see the top).
   if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) return detail::is_nan(x) ? x : detail::quiet_nan<T>();
   const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
@@ -374,6 +441,7 @@ constexpr T sin(T x) noexcept {
 template <class T>
 constexpr T cos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::cos takes float or double");
+  if constexpr (std::is_same_v<T, float>) return detail::sin_cos_float<1>(x);
   if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) return detail::is_nan(x) ? x : detail::quiet_nan<T>();
   const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
   switch (red.quadrant) {
@@ -389,6 +457,7 @@ constexpr T cos(T x) noexcept {
 template <class T>
 constexpr sincos_result<T> sincos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sincos takes float or double");
+  if constexpr (std::is_same_v<T, float>) return detail::sincos_float(x);
   if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) {
     const T n = detail::is_nan(x) ? x : detail::quiet_nan<T>();
     return {n, n};
