@@ -58,6 +58,10 @@ inline constexpr int fraction_bits = float_format<T>::digits - 1;
 template <class T>
 inline constexpr bits_t<T> sign_mask = bits_t<T>{1} << (sizeof(T) * 8 - 1);
 
+// Every bit but the sign: bits(x) & abs_mask is bits(|x|) (one constant, not ~sign_mask per use).
+template <class T>
+inline constexpr bits_t<T> abs_mask = static_cast<bits_t<T>>(~sign_mask<T>);
+
 template <class T>
 inline constexpr bits_t<T> exponent_mask =
     static_cast<bits_t<T>>(~sign_mask<T> & ~((bits_t<T>{1} << fraction_bits<T>) - 1));

@@ -166,6 +166,16 @@ inline constexpr double cody_waite_small_limit = 0x1p6;
 inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48,
                                                     0x1.80dc1cd129025p-95};
 
+// The bit patterns of reduce_half_pi's thresholds, computed once: written inside the function,
+// __builtin_bit_cast(bits_t<T>, constant) is evaluated again in every call during constant
+// evaluation (GCC evaluates the unfolded body: the cast and the member read each count towards
+// -fconstexpr-ops-limit and cost time in a table of N values).
+template <class T>
+inline constexpr bits_t<T> pi_4_bits = __builtin_bit_cast(bits_t<T>, constants<T>::pi_4.hi);
+template <class T>
+inline constexpr bits_t<T> cody_waite_limit_bits = __builtin_bit_cast(bits_t<T>, constants<T>::cody_waite_limit);
+inline constexpr std::uint64_t cody_waite_small_limit_bits = __builtin_bit_cast(std::uint64_t, cody_waite_small_limit);
+
 // Float, pi/4 < |x| < 2^6 (so k <= 41 < 2^6): pi/2 = p0 + p1 + p2 + p3 + (below 2^-68), where
 // p0 + p1 is pi/2 rounded to a multiple of 2^-24 (p0 its leading 18 bits, p1 the other 5), p2
 // the leading 17 bits of the rest and p3 = RN of what remains (MPFR, tools/gen_constants/run.sh;
@@ -188,16 +198,16 @@ inline constexpr float cody_waite_small_pi_2_float[4] = {0x1.921f8p+0f, 0x1.a8p-
 
 // Float, 2^6 <= |x| < Inf: Payne-Hanek specialised to float's 24-bit significand, in 32-bit
 // integer multiplications only (a Cortex-M4 has them in hardware; no 64-bit division, no
-// 128-bit type). |x| = m 2^e, m < 2^24, e in [-17, 104]; x * 2/pi mod 4 needs the limbs of 2/pi
-// from j0 = floor((e - 2) / 32) on (earlier limbs add multiples of 4), and four limbs (128 bits)
-// leave an error below m 2^(q - 128) <= 2^-71 quarter turns (q = e - 32 j0 in [2, 33]).
+// 128-bit type): a 96-bit window of 2/pi aligned to x's exponent, three 24 x 32-bit products,
+// the quadrant and a 64-bit fraction at fixed bit positions (derivation in the function).
 // The fraction is kept to 64 bits (2^-64 quarter turns, truncated), and the closest a float at
 // or above 2^6 comes to a nonzero multiple of pi/2 is |r| = 2^-29.21 (x = 0x1.f37c8ap+95, by
 // trying every float with the double reduction), 2^-29.86 quarter turns: the truncation is below
 // 2^-34.1 of r, and with the conversion and the product by pi/2 below (2^-35 + 2^-36 + 2^-36 +
 // 2^-37) r is carried to 2^-33 relative: below 2^-9 ULP of r (tests/sincos_table_test.cpp).
 // The fraction is converted with 32-bit integer-to-float conversions only (hardware on a
-// float-only FPU; a 64-bit one is a library call there), and multiplied by pi/2 in double-word.
+// float-only FPU; a 64-bit one is a library call there), and multiplied by pi/2 in double-word
+// through a 12-bit head.
 // pi/2 = P1 + P2 for payne_hanek_float: P1 = pi/2 rounded to 12 bits, P2 = RN(pi/2 - P1) (MPFR,
 // tools/gen_constants/run.sh; re-derived by tests/sincos_table_test.cpp).
 inline constexpr float payne_hanek_pi_2_float[2] = {0x1.922p+0f, -0x1.2aeef4p-18f};
@@ -276,10 +286,10 @@ constexpr quadrant_reduced<float> reduce_beyond_pi_4(float x) noexcept {
 // (for finite values the same order as |x|), which costs no helper calls in constant evaluation.
 template <class T>
 constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
-  const bits_t<T> ax = __builtin_bit_cast(bits_t<T>, x) & ~sign_mask<T>;
-  if (ax <= __builtin_bit_cast(bits_t<T>, constants<T>::pi_4.hi)) return {0u, {x, T(0)}};
+  const bits_t<T> ax = __builtin_bit_cast(bits_t<T>, x) & abs_mask<T>;
+  if (ax <= pi_4_bits<T>) return {0u, {x, T(0)}};
   if constexpr (std::is_same_v<T, double>) {
-    if (ax < __builtin_bit_cast(std::uint64_t, cody_waite_small_limit)) {
+    if (ax < cody_waite_small_limit_bits) {
       // As cody_waite with the small pieces; x - k * piece0 is exact (Sterbenz, k >= 1).
       const double k = (x * constants<double>::two_over_pi + round_shifter<double>) - round_shifter<double>,
                    h0 = x - k * cody_waite_small_pi_2[0], m1 = -(k * cody_waite_small_pi_2[1]), s1 = h0 + m1,
@@ -292,7 +302,7 @@ constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
     const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
     return {red.quadrant, fast_two_sum(red.r.hi, red.r.lo)};  // |r.hi| >= |r.lo|, see above
   } else {
-    if (ax < __builtin_bit_cast(bits_t<T>, constants<T>::cody_waite_limit)) return cody_waite(x);
+    if (ax < cody_waite_limit_bits<T>) return cody_waite(x);
     return payne_hanek(x);
   }
 }

@@ -463,9 +463,18 @@ constexpr sincos_result<T> sincos(T x) noexcept {
     return {n, n};
   }
   const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
-  if constexpr (std::is_same_v<T, double>) {  // sincos_kernel's body: one call less in constant evaluation
+  if constexpr (std::is_same_v<T, double>) {
+    // sincos_kernel's and rotate_quadrant's bodies written out (the same expressions, so the same
+    // bits): two calls and one aggregate copy less per value in constant evaluation (GCC: 12
+    // operations of about 500 per value, so a 65,536-entry table fits -fconstexpr-ops-limit again;
+    // Clang: 2 steps of 42). red.quadrant is already in 0 .. 3.
     const sincos_result<T> k = detail::sincos_at_node(red.r);
-    return detail::rotate_quadrant(k.sin, k.cos, red.quadrant);
+    switch (red.quadrant) {
+      case 0: return k;
+      case 1: return {k.cos, -k.sin};
+      case 2: return {-k.sin, -k.cos};
+      default: return {-k.cos, k.sin};
+    }
   } else {
     const sincos_result<T> k = detail::sincos_kernel(red.r);
     return detail::rotate_quadrant(k.sin, k.cos, red.quadrant);
