@@ -6,9 +6,12 @@
 #
 # For each N and compiler it compiles (-std=c++17 -O2 -fsyntax-only, DEFAULT constexpr limits) a
 # TU holding `constexpr std::array<sincos_result<double>, N>` of sin/cos at N evenly spaced angles
-# over a full turn in radians, and prints the wall time, or the limit that stopped it. For GCC it
-# also compiles the same table built with GCC's own constant-folded std::sin/std::cos (Clang
-# cannot fold those), and the last column gives rotkit's GCC time over the builtin's.
+# over a full turn in radians, written the way a user writes such a table (a loop over
+# math::sincos in a constexpr lambda), and prints the compiler's user CPU time (not wall time:
+# the machine is shared), or the limit that stopped it. For GCC it also compiles the same table
+# built with GCC's own constant-folded std::sin/std::cos (Clang cannot fold those). The last two
+# columns give rotkit's GCC time over the builtin's: in total, and per entry, i.e. after
+# subtracting each TU's time at N = 256 (parsing the headers, which is not a cost per entry).
 # Output: a Markdown table on stdout.
 #
 # --max bisects, for g++ and clang++-19 with rotkit, the largest N (a multiple of STEP, default
@@ -77,13 +80,25 @@ if [[ ${1:-} == --max ]]; then
   exit 0
 fi
 
+user_cpu() {  # compiler, file, output file -> the compiler's user CPU seconds; exit status of the compiler
+  # `times` in the subshell reports its children's CPU time (line 2: "user sys"), i.e. the
+  # compiler's, whatever else runs on the machine: wall time on a shared machine measures the load.
+  local res
+  res=$("$1" -std=c++17 -O2 -fsyntax-only -I"$inc" "$2" >"$3" 2>&1; rc=$?; times; exit $rc)  # not `times | ...`: a pipe's subshell has no children
+  local rc=$?
+  res=${res##*$'\n'}
+  local u=${res%% *}
+  local m=${u%%m*} sec=${u#*m}
+  echo "$m * 60 + ${sec%s}" | bc
+  return $rc
+}
+
 measure() {  # compiler, file -> "seconds" or "limit: ..."
-  local start end out
-  start=$(date +%s.%N)
-  if out=$("$1" -std=c++17 -O2 -fsyntax-only -I"$inc" "$2" 2>&1); then
-    end=$(date +%s.%N)
-    printf '%.2f s' "$(echo "$end - $start" | bc)"
+  local secs out
+  if secs=$(user_cpu "$1" "$2" "$tmp/out"); then
+    printf '%.2f s' "$secs"
   else
+    out=$(cat "$tmp/out")
     if grep -q "constexpr-ops-limit\|constexpr evaluation operation count exceeds" <<<"$out"; then echo "exceeds -fconstexpr-ops-limit"
     elif grep -q "constexpr-steps\|maximum number of steps\|constexpr evaluation hit maximum step limit" <<<"$out"; then echo "exceeds -fconstexpr-steps"
     elif grep -q "constexpr-loop-limit" <<<"$out"; then echo "exceeds -fconstexpr-loop-limit"
@@ -91,15 +106,27 @@ measure() {  # compiler, file -> "seconds" or "limit: ..."
   fi
 }
 
-echo "| N | g++ $(g++ -dumpversion) rotkit | clang++-19 rotkit | g++ builtin std::sin/cos | g++ rotkit / builtin |"
-echo "| ---: | ---: | ---: | ---: | ---: |"
+gen 256 rotkit >"$tmp/r256.cpp"
+gen 256 builtin >"$tmp/b256.cpp"
+g0=$(measure g++ "$tmp/r256.cpp")
+b0=$(measure g++ "$tmp/b256.cpp")
+echo "| N | g++ $(g++ -dumpversion) rotkit | clang++-19 rotkit | g++ builtin std::sin/cos | g++ rotkit / builtin | per entry (above N = 256) |"
+echo "| ---: | ---: | ---: | ---: | ---: | ---: |"
+echo "| 256 | $g0 | – | $b0 | – | – |"
 for n in "${sizes[@]}"; do
   gen "$n" rotkit >"$tmp/r$n.cpp"
   gen "$n" builtin >"$tmp/b$n.cpp"
   g=$(measure g++ "$tmp/r$n.cpp")
   c=$(measure clang++-19 "$tmp/r$n.cpp")
   b=$(measure g++ "$tmp/b$n.cpp")
-  ratio="–"
-  if [[ $g == *" s" && $b == *" s" ]]; then ratio=$(echo "scale=2; ${g% s} / ${b% s}" | bc); fi
-  echo "| $n | $g | $c | $b | $ratio |"
+  ratio="–" per="–"
+  if [[ $g == *" s" && $b == *" s" ]]; then
+    ratio=$(echo "scale=2; ${g% s} / ${b% s}" | bc)
+    if [[ $g0 == *" s" && $b0 == *" s" ]] && (( n > 256 )); then
+      # below about N = 4096 the builtin's difference is within the 0.01 s resolution: "–"
+      per=$(echo "d = ${b% s} - ${b0% s}; if (d >= 0.05) { scale = 2; (${g% s} - ${g0% s}) / d }" | bc)
+      [[ -n $per ]] || per="–"
+    fi
+  fi
+  echo "| $n | $g | $c | $b | $ratio | $per |"
 done
