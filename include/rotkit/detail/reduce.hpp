@@ -173,12 +173,21 @@ constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
   if (ax <= __builtin_bit_cast(bits_t<T>, constants<T>::pi_4.hi)) return {0u, {x, T(0)}};
   if constexpr (std::is_same_v<T, double>) {
     if (ax < __builtin_bit_cast(std::uint64_t, cody_waite_small_limit)) {
-      // As cody_waite with the small pieces; x - k * piece0 is exact (Sterbenz, k >= 1).
+      // As cody_waite with the small pieces; x - k * piece0 is exact (Sterbenz, k >= 1). Both sums
+      // are Dekker's FastTwoSum (s = a + b, error b - (s - a)) instead of Knuth's TwoSum, which
+      // gives the same bits here, because FastTwoSum is exact for both:
+      // * h0 + m1: h0 = x - k p0 is a multiple of 2^-53 (x >= pi/4 has ulp >= 2^-53, k p0 is a
+      //   multiple of ulp(p0) = 2^-46) and m1 = -k p1 of ulp(p1) = 2^-94, |m1| <= 41 p1 < 2^-42.
+      //   Either |h0| >= |m1| (Dekker's condition) or |h0 + m1| <= 2 |m1| < 2^-41 = 2^53 * 2^-94,
+      //   so the sum is exact: then s1 - h0 = m1 and the error is m1 - m1 = 0, also exact.
+      // * s1 + l: |l| <= ulp(s1)/2 + 41 p2 < |s1|, as |s1| ~ |r| >= 2^-62 for every double below
+      //   2^6 (none comes closer to a multiple of pi/2) while 41 p2 < 2^-89.
+      // Where FastTwoSum is exact, TwoSum's extra term a - (s - (s - a)) is exactly 0, so the
+      // results equal the TwoSum version bit for bit (checked on 16 M inputs, GCC and Clang).
       const double k = (x * constants<double>::two_over_pi + round_shifter<double>) - round_shifter<double>,
                    h0 = x - k * cody_waite_small_pi_2[0], m1 = -(k * cody_waite_small_pi_2[1]), s1 = h0 + m1,
-                   b1 = s1 - h0, l = ((h0 - (s1 - b1)) + (m1 - b1)) - k * cody_waite_small_pi_2[2], s = s1 + l,
-                   b = s - s1;
-      return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s1 - (s - b)) + (l - b)}};
+                   l = (m1 - (s1 - h0)) - k * cody_waite_small_pi_2[2], s = s1 + l;
+      return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, l - (s - s1)}};
     }
   }
   if (ax < __builtin_bit_cast(bits_t<T>, constants<T>::cody_waite_limit)) return cody_waite(x);

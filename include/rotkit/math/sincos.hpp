@@ -268,7 +268,7 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // written with few declarations and no helper calls because constant evaluation is metered per
 // statement (Clang) and per expression (GCC), see the top of the file.
 // Precondition: r finite and normalised (|r.lo| <= ulp(r.hi)/2), |r| <= pi/4 plus rounding, and
-// |r.hi| >= 2^-61 when r.lo != 0; the node index is taken modulo the table size, so no input
+// |r.hi| >= 2^-61 when r.lo != 0; the node index is clamped to the table, so no input
 // reads outside the table.
 // Below |r.hi| = 2^-27 with r.lo = 0 it returns {r.hi, 1} without arithmetic, so nothing
 // underflows.
@@ -302,10 +302,13 @@ constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
   const std::uint64_t sign = __builtin_bit_cast(std::uint64_t, r.hi) & (std::uint64_t{1} << 63);
   const double a = __builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, r.hi) ^ sign), u = a + node_shifter;
   const std::uint64_t i = __builtin_bit_cast(std::uint64_t, u) - __builtin_bit_cast(std::uint64_t, node_shifter);
-  // i = round(a * 128), the node index, taken modulo the table size so that no input (even one
-  // outside the precondition) reads past the table; the node is copied, not referenced: GCC
-  // evaluates member reads of a local object with fewer operations.
-  const trig_node n = trig_nodes[i % trig_node_count];
+  // i = round(a * 128), the node index, clamped to the table (i <= 101 for every input within the
+  // precondition, so the clamp changes nothing there, but no input outside it reads past the
+  // table). A compare-and-select, not `i % trig_node_count`: the modulo by 102 is a 64-bit
+  // multiply, shift, multiply and subtract on the path to the table loads (GCC 12 -O3, x86-64).
+  // The node is copied, not referenced: GCC evaluates member reads of a local object with fewer
+  // operations.
+  const trig_node n = trig_nodes[i < trig_node_count ? i : 0];
   const double t = __builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, r.lo) ^ sign), d = a - (u - node_shifter),
                dh = i == 0 ? d : (d + split_shifter) - split_shifter, dd = d + t, d2 = dd * dd,
                lin = (d - dh) + (t + dd * d2 * (k::s3 + d2 * (k::s5 + d2 * k::s7))),  // dl + t + sin D - D
