@@ -287,13 +287,23 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // RN(-0.375 + p) - 0.125 for 0 <= p <= 2^-20 (grid 2^-54 of [0.25, 0.5)). Same bits as before
 // wherever addition is correctly rounded (constant evaluation, hardware double), so run time on
 // such targets equals constant evaluation again.
+//
+// TinyTest = false leaves out the tiny-argument test (6 instructions per call): for callers that
+// have already returned for a tiny plain argument (math::sin, cos, sincos) and otherwise pass a
+// reduced r with |r.hi| >= 2^-62. There a tiny r with r.lo = 0 gives the same bits through node 0
+// as through the test: with a = |r.hi| < 2^-27, sin is RN(a + lin), |lin| < a^3/6 < ulp(a)/2, so a,
+// and cos is RN(0.75 + cm1) + 0.25 with |cm1| < a^2/2 < 2^-55 < ulp(0.75)/2, so 1; every term stays
+// normal (a^3 / 5040 >= 2^-199).
+template <bool TinyTest = true>
 constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
   using k = trig_coefficients<double>;
   // A tiny plain argument (no low word): sin x rounds to x (x^2/6 < 2^-56.5 < half the relative
   // spacing) and cos x to 1. A tiny reduced argument keeps its low word: r.hi alone would be up to
   // 0.58 ULP off (the low word and r^3/6 together can cross a rounding boundary), so it takes the
   // node k = 0 below, whose terms stay normal for every |r| >= 2^-61 that reductions produce.
-  if ((__builtin_bit_cast(std::uint64_t, r.hi) << 1) < trig_tiny_bits && (__builtin_bit_cast(std::uint64_t, r.lo) << 1) == 0) return {r.hi, 1.0};
+  if constexpr (TinyTest) {
+    if ((__builtin_bit_cast(std::uint64_t, r.hi) << 1) < trig_tiny_bits && (__builtin_bit_cast(std::uint64_t, r.lo) << 1) == 0) return {r.hi, 1.0};
+  }
   // a + node_shifter rounds a to a multiple of 2^-7 (the ulp of 1.5 * 2^45; the sum stays in that
   // binade for a < 2^44); d + split_shifter likewise rounds d to a multiple of 2^-35. Node 0
   // (C_hi = 1, S_hi = 0) needs no split: there dh = d and dl = 0, so that nothing of a small r
@@ -361,14 +371,29 @@ namespace math {
 template <class T>
 constexpr T sin(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sin takes float or double");
-  // Inf or NaN, as a bit test (cheaper than is_finite() in constant evaluation, see the top).
-  if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) return detail::is_nan(x) ? x : detail::quiet_nan<T>();
-  const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
-  switch (red.quadrant) {
-    case 0: return detail::sin_kernel(red.r);
-    case 1: return detail::cos_kernel(red.r);
-    case 2: return -detail::sin_kernel(red.r);
-    default: return -detail::cos_kernel(red.r);
+  if constexpr (std::is_same_v<T, double>) {
+    // |x| <= pi/4 first (no reduction; a tiny x is its own sine), then Inf/NaN: the common
+    // arguments pass one comparison fewer, and the kernel skips its tiny test (see sincos_at_node).
+    const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & ~detail::sign_mask<double>;
+    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi)) return ax < (detail::trig_tiny_bits >> 1) ? x : detail::sincos_at_node<false>({x, 0.0}).sin;
+    if (ax >= detail::exponent_mask<double>) return detail::is_nan(x) ? x : detail::quiet_nan<double>();
+    const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
+    switch (red.quadrant) {
+      case 0: return detail::sincos_at_node<false>(red.r).sin;
+      case 1: return detail::sincos_at_node<false>(red.r).cos;
+      case 2: return -detail::sincos_at_node<false>(red.r).sin;
+      default: return -detail::sincos_at_node<false>(red.r).cos;
+    }
+  } else {
+    // Inf or NaN, as a bit test (cheaper than is_finite() in constant evaluation, see the top).
+    if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) return detail::is_nan(x) ? x : detail::quiet_nan<T>();
+    const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
+    switch (red.quadrant) {
+      case 0: return detail::sin_kernel(red.r);
+      case 1: return detail::cos_kernel(red.r);
+      case 2: return -detail::sin_kernel(red.r);
+      default: return -detail::cos_kernel(red.r);
+    }
   }
 }
 
@@ -377,13 +402,26 @@ constexpr T sin(T x) noexcept {
 template <class T>
 constexpr T cos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::cos takes float or double");
-  if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) return detail::is_nan(x) ? x : detail::quiet_nan<T>();
-  const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
-  switch (red.quadrant) {
-    case 0: return detail::cos_kernel(red.r);
-    case 1: return -detail::sin_kernel(red.r);
-    case 2: return -detail::cos_kernel(red.r);
-    default: return detail::sin_kernel(red.r);
+  if constexpr (std::is_same_v<T, double>) {  // as math::sin
+    const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & ~detail::sign_mask<double>;
+    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi)) return ax < (detail::trig_tiny_bits >> 1) ? 1.0 : detail::sincos_at_node<false>({x, 0.0}).cos;
+    if (ax >= detail::exponent_mask<double>) return detail::is_nan(x) ? x : detail::quiet_nan<double>();
+    const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
+    switch (red.quadrant) {
+      case 0: return detail::sincos_at_node<false>(red.r).cos;
+      case 1: return -detail::sincos_at_node<false>(red.r).sin;
+      case 2: return -detail::sincos_at_node<false>(red.r).cos;
+      default: return detail::sincos_at_node<false>(red.r).sin;
+    }
+  } else {
+    if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) return detail::is_nan(x) ? x : detail::quiet_nan<T>();
+    const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
+    switch (red.quadrant) {
+      case 0: return detail::cos_kernel(red.r);
+      case 1: return -detail::sin_kernel(red.r);
+      case 2: return -detail::cos_kernel(red.r);
+      default: return detail::sin_kernel(red.r);
+    }
   }
 }
 
@@ -392,15 +430,22 @@ constexpr T cos(T x) noexcept {
 template <class T>
 constexpr sincos_result<T> sincos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sincos takes float or double");
-  if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) {
-    const T n = detail::is_nan(x) ? x : detail::quiet_nan<T>();
-    return {n, n};
-  }
-  const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
-  if constexpr (std::is_same_v<T, double>) {  // sincos_kernel's body: one call less in constant evaluation
-    const sincos_result<T> k = detail::sincos_at_node(red.r);
+  if constexpr (std::is_same_v<T, double>) {  // as math::sin; sincos_kernel's body: one call less in constant evaluation
+    const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & ~detail::sign_mask<double>;
+    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi)) return ax < (detail::trig_tiny_bits >> 1) ? sincos_result<double>{x, 1.0} : detail::sincos_at_node<false>({x, 0.0});
+    if (ax >= detail::exponent_mask<double>) {
+      const double n = detail::is_nan(x) ? x : detail::quiet_nan<double>();
+      return {n, n};
+    }
+    const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
+    const sincos_result<double> k = detail::sincos_at_node<false>(red.r);
     return detail::rotate_quadrant(k.sin, k.cos, red.quadrant);
   } else {
+    if ((__builtin_bit_cast(detail::bits_t<T>, x) & detail::exponent_mask<T>) == detail::exponent_mask<T>) {
+      const T n = detail::is_nan(x) ? x : detail::quiet_nan<T>();
+      return {n, n};
+    }
+    const detail::quadrant_reduced<T> red = detail::reduce_half_pi(x);
     const sincos_result<T> k = detail::sincos_kernel(red.r);
     return detail::rotate_quadrant(k.sin, k.cos, red.quadrant);
   }
