@@ -59,8 +59,11 @@ const auto f_y = inputs<float>(-10.0f, 10.0f, 7);
 ROTKIT_BENCH_PAIR(sin_double_pi, d_pi, rotkit::math::sin(x), std::sin(x))
 ROTKIT_BENCH_PAIR(cos_double_pi, d_pi, rotkit::math::cos(x), std::cos(x))
 ROTKIT_BENCH_PAIR(sin_double_1e5, d_1e5, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_double_1e5, d_1e5, rotkit::math::cos(x), std::cos(x))
 // sincos: one rotkit call yielding both, against glibc's two calls (what portable code writes).
 ROTKIT_BENCH_PAIR(sincos_double_pi, d_pi, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(sincos_double_1e5, d_1e5, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
                   std::sin(x) + std::cos(x))
 ROTKIT_BENCH_PAIR(sqrt_double, d_pos, rotkit::math::sqrt(x), std::sqrt(x))
 ROTKIT_BENCH_PAIR(sin_float_pi, f_pi, rotkit::math::sin(x), std::sin(x))

@@ -143,12 +143,23 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
   // k rounds x*2/pi to the nearest integer (adding and subtracting 1.5 * 2^(digits-1));
   // x - k*piece0 is exact (Sterbenz), each k*piece is exact.
   const T k = (x * c::two_over_pi + round_shifter<T>) - round_shifter<T>, h0 = x - k * c::cody_waite_pi_2[0],
-          m1 = -(k * c::cody_waite_pi_2[1]), s1 = h0 + m1, b1 = s1 - h0, m2 = -(k * c::cody_waite_pi_2[2]),
-          s2 = s1 + m2, b2 = s2 - s1, e12 = ((h0 - (s1 - b1)) + (m1 - b1)) + ((s1 - (s2 - b2)) + (m2 - b2));
+          m1 = -(k * c::cody_waite_pi_2[1]);
   if constexpr (n == 4) {
-    const T l = e12 - k * c::cody_waite_pi_2[3], s = s2 + l, b = s - s2;
-    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s2 - (s - b)) + (l - b)}};
+    // Double, 2^6 <= |x| < 2^20: the three sums are FastTwoSum (error b - (s - a)), which is exact
+    // for each, so the results equal Knuth's TwoSum bit for bit (TwoSum's extra term
+    // a - (s - (s - a)) is then exactly 0; checked on 16 M inputs):
+    // * h0 + m1: h0 is a multiple of ulp(x) >= 2^-46, m1 = -k p1 of 2^-65 (p1 = 0x1.0b4611a6p-34,
+    //   31 fraction bits), |m1| <= 667544 p1 < 2^-14.5. Either |h0| >= |m1| (Dekker's condition) or
+    //   |h0 + m1| < 2^-13.5 = 2^51.5 * 2^-65: the sum is exact, s1 - h0 = m1, error 0.
+    // * s1 + m2: |m2| = k p2 < 2^-49.4 on the grid 2^-96 (p2 = 0x1.3198a2ep-69); if |s1| < |m2|, s1
+    //   was exact (a multiple of 2^-65) and |s1 + m2| < 2^-48.4 = 2^47.6 * 2^-96: exact again.
+    // * s2 + l: |l| <= ulp(s1)/2 + ulp(s2)/2 + k p3 < |s2|, since |s2| ~ |r| >= 2^-60 below 2^20.
+    const T s1 = h0 + m1, m2 = -(k * c::cody_waite_pi_2[2]), s2 = s1 + m2,
+            l = ((m1 - (s1 - h0)) + (m2 - (s2 - s1))) - k * c::cody_waite_pi_2[3], s = s2 + l;
+    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, l - (s - s2)}};
   } else {
+    const T s1 = h0 + m1, b1 = s1 - h0, m2 = -(k * c::cody_waite_pi_2[2]), s2 = s1 + m2, b2 = s2 - s1,
+            e12 = ((h0 - (s1 - b1)) + (m1 - b1)) + ((s1 - (s2 - b2)) + (m2 - b2));
     const T m3 = -(k * c::cody_waite_pi_2[3]), s3 = s2 + m3, b3 = s3 - s2,
             l = (e12 + ((s2 - (s3 - b3)) + (m3 - b3))) - k * c::cody_waite_pi_2[n - 1], s = s3 + l, b = s - s3;
     return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s3 - (s - b)) + (l - b)}};
