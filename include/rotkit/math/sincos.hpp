@@ -372,11 +372,13 @@ template <class T>
 constexpr T sin(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sin takes float or double");
   if constexpr (std::is_same_v<T, double>) {
-    // |x| <= pi/4 first (no reduction; a tiny x is its own sine), then Inf/NaN: the common
-    // arguments pass one comparison fewer, and the kernel skips its tiny test (see sincos_at_node).
+    // The arguments that need no reduction, |x| <= pi/4 (a tiny x is its own sine) and Inf/NaN,
+    // in one test (one statement: Clang meters constant evaluation by statements), |x| <= pi/4
+    // first; the kernel then skips its tiny test (see sincos_at_node).
     const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & ~detail::sign_mask<double>;
-    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi)) return ax < (detail::trig_tiny_bits >> 1) ? x : detail::sincos_at_node<false>({x, 0.0}).sin;
-    if (ax >= detail::exponent_mask<double>) return detail::is_nan(x) ? x : detail::quiet_nan<double>();
+    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi) || ax >= detail::exponent_mask<double>)
+      return ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi) ? (ax < (detail::trig_tiny_bits >> 1) ? x : detail::sincos_at_node<false>({x, 0.0}).sin)
+                                                                          : ax > detail::exponent_mask<double> ? x : detail::quiet_nan<double>();
     const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
     switch (red.quadrant) {
       case 0: return detail::sincos_at_node<false>(red.r).sin;
@@ -404,8 +406,9 @@ constexpr T cos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::cos takes float or double");
   if constexpr (std::is_same_v<T, double>) {  // as math::sin
     const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & ~detail::sign_mask<double>;
-    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi)) return ax < (detail::trig_tiny_bits >> 1) ? 1.0 : detail::sincos_at_node<false>({x, 0.0}).cos;
-    if (ax >= detail::exponent_mask<double>) return detail::is_nan(x) ? x : detail::quiet_nan<double>();
+    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi) || ax >= detail::exponent_mask<double>)
+      return ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi) ? (ax < (detail::trig_tiny_bits >> 1) ? 1.0 : detail::sincos_at_node<false>({x, 0.0}).cos)
+                                                                          : ax > detail::exponent_mask<double> ? x : detail::quiet_nan<double>();
     const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
     switch (red.quadrant) {
       case 0: return detail::sincos_at_node<false>(red.r).cos;
@@ -432,11 +435,9 @@ constexpr sincos_result<T> sincos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sincos takes float or double");
   if constexpr (std::is_same_v<T, double>) {  // as math::sin; sincos_kernel's body: one call less in constant evaluation
     const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & ~detail::sign_mask<double>;
-    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi)) return ax < (detail::trig_tiny_bits >> 1) ? sincos_result<double>{x, 1.0} : detail::sincos_at_node<false>({x, 0.0});
-    if (ax >= detail::exponent_mask<double>) {
-      const double n = detail::is_nan(x) ? x : detail::quiet_nan<double>();
-      return {n, n};
-    }
+    if (ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi) || ax >= detail::exponent_mask<double>)
+      return ax <= __builtin_bit_cast(std::uint64_t, detail::constants<double>::pi_4.hi) ? (ax < (detail::trig_tiny_bits >> 1) ? sincos_result<double>{x, 1.0} : detail::sincos_at_node<false>({x, 0.0}))
+             : ax > detail::exponent_mask<double> ? sincos_result<double>{x, x} : sincos_result<double>{detail::quiet_nan<double>(), detail::quiet_nan<double>()};
     const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
     const sincos_result<double> k = detail::sincos_at_node<false>(red.r);
     return detail::rotate_quadrant(k.sin, k.cos, red.quadrant);
