@@ -92,6 +92,33 @@ TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[consta
   }
 }
 
+TEST_CASE("signed node table: the nodes of -k are those of k with the sine negated", "[constants]") {
+  using rotkit::detail::trig_node_count;
+  using rotkit::detail::trig_nodes;
+  using rotkit::detail::trig_signed_node_count;
+  using rotkit::detail::trig_signed_nodes;
+  REQUIRE(trig_signed_node_count == 2 * trig_node_count - 1);
+  for (std::size_t k = 0; k < trig_node_count; ++k) {
+    INFO("k = " << k);
+    const rotkit::detail::trig_node& p = trig_signed_nodes.v[trig_node_count - 1 + k];
+    const rotkit::detail::trig_node& m = trig_signed_nodes.v[trig_node_count - 1 - k];
+    const rotkit::detail::trig_node& n = trig_nodes[k];
+    CHECK(rotkit_test::same_bits(p.sin_hi, n.sin_hi));
+    CHECK(rotkit_test::same_bits(p.sin_lo, n.sin_lo));
+    CHECK(rotkit_test::same_bits(p.sin, n.sin));
+    CHECK(rotkit_test::same_bits(p.cos_hi, n.cos_hi));
+    CHECK(rotkit_test::same_bits(p.cos_lo, n.cos_lo));
+    CHECK(rotkit_test::same_bits(p.cos, n.cos));
+    // Node 0 appears once, with +0 sines; the others mirrored.
+    CHECK(rotkit_test::same_bits(m.sin_hi, k == 0 ? n.sin_hi : -n.sin_hi));
+    CHECK(rotkit_test::same_bits(m.sin_lo, k == 0 ? n.sin_lo : -n.sin_lo));
+    CHECK(rotkit_test::same_bits(m.sin, k == 0 ? n.sin : -n.sin));
+    CHECK(rotkit_test::same_bits(m.cos_hi, n.cos_hi));
+    CHECK(rotkit_test::same_bits(m.cos_lo, n.cos_lo));
+    CHECK(rotkit_test::same_bits(m.cos, n.cos));
+  }
+}
+
 TEST_CASE("small-argument Cody-Waite pieces of pi/2 equal MPFR's", "[constants]") {
   using rotkit::detail::cody_waite_small_limit;
   using rotkit::detail::cody_waite_small_pi_2;

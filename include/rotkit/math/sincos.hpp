@@ -200,6 +200,29 @@ inline constexpr trig_node trig_nodes[trig_node_count] = {
     {0x1.6b5ce5p-1, 0x1.6f0433d455d4ep-30, 0x1.68b5a9p-1, 0x1.75b1294cadca5p-28, 0x1.6b5ce50b7821ap-1, 0x1.68b5a92eb6253p-1},  // 101
 };
 
+// The nodes k = -101 .. 101 at index k + 101: sin x_-k = -sin x_k (every part negated),
+// cos x_-k = cos x_k. The kernel takes the node nearest the signed r.hi from it, so it needs no
+// |r|, no sign transfer to the low word and none to the sine (one bit operation and two
+// integer/floating moves each at run time); every operation on the negated values is the
+// negation of the one on the positive values (RN(-a) = -RN(a), and the 2^-35 split rounds -d to
+// -split(d): 1.5 * 2^17 is even on its grid), so the results are bit for bit those of sign
+// transfer. Built from trig_nodes once per translation unit (203 copies).
+inline constexpr std::size_t trig_signed_node_count = 2 * trig_node_count - 1;
+struct trig_signed_node_table {
+  trig_node v[trig_signed_node_count];
+};
+constexpr trig_signed_node_table make_trig_signed_nodes() noexcept {
+  trig_signed_node_table t{};
+  for (std::size_t k = 0; k < trig_node_count; ++k) {
+    const trig_node& n = trig_nodes[k];
+    t.v[trig_node_count - 1 + k] = n;
+    t.v[trig_node_count - 1 - k] = {-n.sin_hi, -n.sin_lo, n.cos_hi, n.cos_lo, -n.sin, n.cos};
+  }
+  t.v[trig_node_count - 1] = trig_nodes[0];  // node 0 once, with sin = +0
+  return t;
+}
+inline constexpr trig_signed_node_table trig_signed_nodes = make_trig_signed_nodes();
+
 template <>
 struct trig_coefficients<float> {
   // Taylor: sin r = r - r^3/3! + ..., cos r = 1 - r^2/2! + r^4/4! - ...; every n! here is exact in
@@ -247,11 +270,13 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 
 // ---- the double table kernel ----------------------------------------------------------------
 //
-// r = sign * (x_k + D), D = dh + dl + t: x_k the node nearest |r.hi|, d = |r.hi| - x_k exact
-// (Sterbenz), dh = d rounded to a multiple of 2^-35 for k >= 1 (|dh| <= 2^-8, so at most 27 bits:
+// r = x_k + D, D = dh + dl + t: x_k the node nearest r.hi (k = -101 .. 101; the nodes of negative
+// k are those of |k| with the sine negated, trig_signed_nodes), d = r.hi - x_k exact (Sterbenz),
+// dh = d rounded to a multiple of 2^-35 for k != 0 (|dh| <= 2^-8, so at most 27 bits:
 // C_hi * dh and S_hi * dh are exact, C_hi and S_hi having 26 bits) and dh = d for k = 0 (C_hi = 1,
-// S_hi = 0: exact anyway), dl = d - dh exact (|dl| <= 2^-36), t = the low word with r's sign
-// removed. The polynomials take dd = RN(d + t) (their relative
+// S_hi = 0: exact anyway), dl = d - dh exact (|dl| <= 2^-36), t = the low word. The analysis
+// below is written for k >= 0; for k < 0 every value is the negation of the one for -r (which
+// FastTwoSum's conditions do not depend on). The polynomials take dd = RN(d + t) (their relative
 // error, 2^-52, is far below what they feed). Then
 //   sin(x_k + D) = [S_hi + C_hi dh] + (S_lo + S (cos D - 1) + C_lo dh + C (dl + t + sin D - D)),
 //   cos(x_k + D) = [C_hi - S_hi dh] + (C_lo + C (cos D - 1) - S_lo dh - S (dl + t + sin D - D)),
@@ -291,7 +316,7 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // TinyTest = false leaves out the tiny-argument test (6 instructions per call): for callers that
 // have already returned for a tiny plain argument (math::sin, cos, sincos) and otherwise pass a
 // reduced r with |r.hi| >= 2^-62. There a tiny r with r.lo = 0 gives the same bits through node 0
-// as through the test: with a = |r.hi| < 2^-27, sin is RN(a + lin), |lin| < a^3/6 < ulp(a)/2, so a,
+// as through the test: with a = |r.hi| < 2^-27, sin is +-RN(a + lin), |lin| < a^3/6 < ulp(a)/2, so r.hi,
 // and cos is RN(0.75 + cm1) + 0.25 with |cm1| < a^2/2 < 2^-55 < ulp(0.75)/2, so 1; every term stays
 // normal (a^3 / 5040 >= 2^-199).
 template <bool TinyTest = true>
@@ -309,17 +334,17 @@ constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
   // (C_hi = 1, S_hi = 0) needs no split: there dh = d and dl = 0, so that nothing of a small r
   // (or of its low word) is rounded before the final sum.
   constexpr double node_shifter = 0x1.8p45, split_shifter = 0x1.8p17;
-  const std::uint64_t sign = __builtin_bit_cast(std::uint64_t, r.hi) & (std::uint64_t{1} << 63);
-  const double a = __builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, r.hi) ^ sign), u = a + node_shifter;
-  const std::uint64_t i = __builtin_bit_cast(std::uint64_t, u) - __builtin_bit_cast(std::uint64_t, node_shifter);
-  // i = round(a * 128), the node index, clamped to the table (i <= 101 for every input within the
-  // precondition, so the clamp changes nothing there, but no input outside it reads past the
-  // table). A compare-and-select, not `i % trig_node_count`: the modulo by 102 is a 64-bit
-  // multiply, shift, multiply and subtract on the path to the table loads (GCC 12 -O3, x86-64).
-  // The node is copied, not referenced: GCC evaluates member reads of a local object with fewer
-  // operations.
-  const trig_node n = trig_nodes[i < trig_node_count ? i : 0];
-  const double t = __builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, r.lo) ^ sign), d = a - (u - node_shifter),
+  // u - node_shifter = x_k (k = round(r.hi * 128), signed: u stays in the binade of the shifter),
+  // and k is the difference of the bit patterns (two's complement in the unsigned subtraction).
+  const double u = r.hi + node_shifter;
+  const std::uint64_t i = __builtin_bit_cast(std::uint64_t, u) - __builtin_bit_cast(std::uint64_t, node_shifter),
+                      j = i + (trig_node_count - 1);  // the index k + 101 (k = 0: i = 0)
+  // j <= 202 for every input within the precondition; the clamp (a compare-and-select, not a
+  // modulo: that is a 64-bit multiply, shift, multiply and subtract on the path to the loads)
+  // keeps any other input inside the table. The node is copied, not referenced: GCC evaluates
+  // member reads of a local object with fewer operations.
+  const trig_node n = trig_signed_nodes.v[j < trig_signed_node_count ? j : trig_node_count - 1];
+  const double t = r.lo, d = r.hi - (u - node_shifter),
                dh = i == 0 ? d : (d + split_shifter) - split_shifter, dd = d + t, d2 = dd * dd,
                lin = (d - dh) + (t + dd * d2 * (k::s3 + d2 * (k::s5 + d2 * k::s7))),  // dl + t + sin D - D
                cm1 = d2 * ((-0.375 + d2 * (k::c4 + d2 * k::c6)) - 0.125),          // cos D - 1, c2 = -0.375 - 0.125
@@ -327,7 +352,7 @@ constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
                mc = n.sin_hi * dh, hc = n.cos_hi - mc,
                ct = (-mc - (hc - n.cos_hi)) + (n.cos_lo + (n.cos * cm1 - (n.sin_lo * dh + n.sin * lin)));
   // Node 0: hc = 1 exactly and ct = cos D - 1 < 0, added as (0.75 + ct) + 0.25 (see above).
-  return {__builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin))))) ^ sign),
+  return {hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin)))),
           i == 0 ? (0.75 + ct) + 0.25 : hc + ct};
 }
 
