@@ -24,10 +24,15 @@ namespace detail {
 template <class T>
 inline bool hardware_sqrt(T x, T& out) noexcept {
 #if defined(__GNUC__) && (defined(__x86_64__) || (defined(__i386__) && defined(__SSE2__)))
+  // In place, on a copy of x: "sqrtsd src, dst" writes only the low lane of dst and so waits
+  // for dst's previous value; with dst = src that is x itself, not the register's last
+  // contents (an output-only operand made each call wait for an unrelated earlier result:
+  // 2.6 x glibc's time in a loop of square roots).
+  out = x;
   if constexpr (std::is_same_v<T, double>) {
-    __asm__("sqrtsd %1, %0" : "=x"(out) : "x"(x));  // NOLINT(hicpp-no-assembler): see above
+    __asm__("sqrtsd %0, %0" : "+x"(out));  // NOLINT(hicpp-no-assembler): see above
   } else {
-    __asm__("sqrtss %1, %0" : "=x"(out) : "x"(x));  // NOLINT(hicpp-no-assembler): see above
+    __asm__("sqrtss %0, %0" : "+x"(out));  // NOLINT(hicpp-no-assembler): see above
   }
   return true;
 #elif defined(__GNUC__) && defined(__ARM_FP) && !defined(__aarch64__)
