@@ -6,7 +6,8 @@
 //       -Wshadow -Wdouble-promotion -Wold-style-cast -Werror -Iinclude -Itests -pthread
 //       tools/accuracy/accuracy.cpp -o build/accuracy/accuracy -lmpfr -lgmp       (one line)
 //   build/accuracy/accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE]
-//                  [--only GROUPS] [--exhaustive-float] [--exhaustive-strict] [--exhaustive-slice K]
+//                  [--only GROUPS] [--exhaustive-float[=FUNCS]] [--exhaustive-strict]
+//                  [--exhaustive-slice K]
 //   or simply: tools/accuracy/run.sh [same options]
 //
 // Options:
@@ -21,9 +22,17 @@
 //                        tan-units (degrees/turns/gradians), asin-acos; or "inverse" for the last
 //                        three (default: all)
 //   --exhaustive-float   add rows for math::sin and math::cos over all 2^32 float bit patterns
-//   --exhaustive-strict  with --exhaustive-float: MPFR for every input (hours, see below)
+//   --exhaustive-float=FUNCS
+//                        the same for the functions FUNCS, comma-separated, from sin cos tan asin
+//                        acos atan sqrt, or all (e.g. --exhaustive-float=tan,asin,acos,atan)
+//   --exhaustive-strict  with --exhaustive-float[=FUNCS]: MPFR for every input (hours, see below);
+//                        alone it means --exhaustive-float --exhaustive-strict
 //   --exhaustive-slice K with --exhaustive-float: only K of the 256 chunks of 2^24 inputs,
 //                        evenly spaced (to time the full run: it takes about 256/K times longer)
+// Exit status: 0; 1 for a usage error; 2 if a spot check of the exhaustive mode's double reference
+// fails (nothing printed); 3 if the exhaustive mode found a rotkit result outside a function's
+// domain that is not NaN, a zero of the wrong sign, or math::sqrt differing from
+// detail::sqrt_integer (the tables are printed first).
 //
 // Method. Every reference value is MPFR's, computed with tests/mpfr_oracle.hpp at 200 bits;
 // error = |computed - exact| / ulp(exact), ulp being that of the target type in the exact
@@ -50,15 +59,27 @@
 // result is the infinity of C23 tanpi's sign (mpfr_tanu's); any other result there counts as an
 // error of +Inf. std::tan(x * k) is never infinite, so glibc's column shows inf for such rows.
 //
-// Exhaustive float mode. 2^32 inputs through MPFR would take about 4 core-hours, so by default
-// the reference is glibc's double-precision sincos() (error below 1 double ULP = 2^-29 float
+// Exhaustive float mode. 2^32 inputs through MPFR would take about 4 core-hours per function, so
+// by default the reference is glibc's double-precision function of the float input (sincos() for
+// sin and cos, tan(), asin(), acos(), atan(), sqrt(): error below 1 double ULP = 2^-29 float
 // ULP) and MPFR at 200 bits recomputes every input where that could change a decision: an
-// estimated error within 1e-6 ULP of 0.5 (correct rounding) or of the running maximum (when above
-// 1/4), or a reference within 8 double ULPs of a power of two other than 1 (the binade of the
-// ULP). Max ULP (when >= 1/4) and % CR are therefore MPFR's; the mean is within 1e-8 ULP of
-// MPFR's. One input in 4096 is also checked against MPFR to confirm the double reference's error
-// bound (reported on stderr; a violation stops the program with exit status 2).
-// --exhaustive-strict sends every input to MPFR instead.
+// estimated error within 1e-6 ULP of 0.5 (correct rounding), a reference within 8 double ULPs of
+// a power of two (the binade of the ULP; for sin and cos not at +-1, which |sin|, |cos| never
+// reach), the exact cases (x = +-0, a zero reference as acos(1) = +0, atan(+-Inf), sqrt(+Inf):
+// MPFR also checks the sign of zero results), and the maximum:
+//   * sin, cos: every input whose estimate is within 1e-6 ULP of the running maximum (when above
+//     1/4), so their max ULP (when >= 1/4) is MPFR's, and so is the worst input;
+//   * tan, asin, acos, atan, sqrt: the input of largest estimate in each chunk of 2^24 (acos near
+//     0 and atan near +-Inf have hundreds of millions of errors within 2^-30 ULP of each other,
+//     which the rule above would send to MPFR one by one). The max ULP is MPFR's error at that
+//     input, and no input's error exceeds it by more than 2^-27 ULP (twice the estimates' error).
+// % CR is MPFR's; the mean is within 1e-8 ULP of MPFR's. Inputs outside a function's domain
+// (sin/cos/tan of +-Inf, asin/acos of |x| > 1, sqrt of x < 0, NaN for all) are not measured; they
+// must give NaN (counted on stderr). sqrt is also compared, bit for bit, with detail::sqrt_integer,
+// the algorithm constant evaluation uses. One input in 4096 (of the measured finite ones) is also
+// checked against MPFR to confirm the double reference's error bound (reported on stderr; a
+// violation stops the program with exit status 2). --exhaustive-strict sends every input to MPFR
+// instead.
 #include <rotkit/trig.hpp>
 
 #include <algorithm>
@@ -245,6 +266,23 @@ struct err_stat {
       wexact = rn;
     }
   }
+  // An error that counts for the maximum only (its input is already counted in n, cr and sum).
+  void offer_max(double err, double x, double y, double got, double rn) {
+    if (!has_worst || err > max) {
+      has_worst = true;
+      max = err;
+      wx = x;
+      wy = y;
+      wgot = got;
+      wexact = rn;
+    }
+  }
+  // An input counted in n, cr and sum only (its error enters the maximum through offer_max).
+  void add_sum_only(double err, bool is_cr) {
+    ++n;
+    if (is_cr) ++cr;
+    sum += err;
+  }
   void merge(const err_stat& o) {
     n += o.n;
     cr += o.cr;
@@ -283,6 +321,7 @@ struct row {
 };
 
 std::vector<row> g_rows;
+std::vector<std::string> g_notes;  // lines printed after the tables
 
 // Histogram of double math::sin errors, bins of 0.01 ULP up to hist_max ULP plus an overflow bin.
 constexpr int hist_bins_per_ulp = 100;
@@ -630,6 +669,11 @@ void add_rows(const std::vector<acc>& res, const std::vector<std::string>& names
   }
 }
 
+// The functions of --exhaustive-float=LIST, and the groups that share one evaluation of the
+// references (sin and cos: glibc's ::sincos and mpfr_sin_cos; every other function alone).
+enum exh_id : int { exh_sin, exh_cos, exh_tan, exh_asin, exh_acos, exh_atan, exh_sqrt, exh_count };
+enum exh_group : int { grp_sincos, grp_tan, grp_asin, grp_acos, grp_atan, grp_sqrt, grp_count };
+
 struct options {
   std::uint64_t samples = 1000000;
   unsigned threads = 2;
@@ -637,6 +681,7 @@ struct options {
   std::string histogram_file;
   bool groups[group_count] = {true, true, true, true, true, true, true, true, true, true, true};
   bool exhaustive = false;
+  bool exh_sel[exh_count] = {};  // functions of the exhaustive mode (default: sin, cos)
   bool strict = false;
   std::uint64_t slice = 256;  // chunks of the exhaustive run actually done
 };
@@ -737,7 +782,81 @@ void run_random_rows(const options& o, std::chrono::steady_clock::time_point t0)
   }
 }
 
-// ---- exhaustive float sin/cos ---------------------------------------------------------------
+// ---- exhaustive float mode ------------------------------------------------------------------
+
+struct exh_info {
+  const char* key;           // name in --exhaustive-float=LIST
+  const char* row_name;      // name in the table
+  int func_order;            // sort key of the table (the random rows' numbering)
+  int group;
+  const char* domain;        // range label suffix: the inputs measured (all others must give NaN)
+  const char* slice_domain;  // the same for a slice (empty for sin/cos: their labels as before)
+};
+constexpr exh_info exh_infos[exh_count] = {
+    {"sin", "math::sin", 0, grp_sincos, " (finite)", ""},
+    {"cos", "math::cos", 1, grp_sincos, " (finite)", ""},
+    {"tan", "math::tan", 30, grp_tan, " (finite)", " (finite)"},
+    {"asin", "math::asin", 40, grp_asin, " (\\|x\\| ≤ 1)", " (\\|x\\| ≤ 1)"},
+    {"acos", "math::acos", 41, grp_acos, " (\\|x\\| ≤ 1)", " (\\|x\\| ≤ 1)"},
+    {"atan", "math::atan", 20, grp_atan, " (all but NaN)", " (all but NaN)"},
+    {"sqrt", "math::sqrt", 22, grp_sqrt, " (x ≥ 0: −0, +Inf incl.)", " (x ≥ 0: −0, +Inf incl.)"},
+};
+constexpr const char* grp_names[grp_count] = {"sin/cos", "tan", "asin", "acos", "atan", "sqrt"};
+constexpr const char* grp_reference[grp_count] = {"sincos", "tan", "asin", "acos", "atan", "sqrt"};
+constexpr const char* grp_outside[grp_count] = {"Inf/NaN", "Inf/NaN", "|x| > 1 or NaN", "|x| > 1 or NaN", "NaN",
+                                                "x < 0 or NaN"};
+// Table rows of the exhaustive mode sort after every random row of the same function and type.
+constexpr int exhaustive_range_order = 100;
+
+// The inputs whose error is measured. Outside them the exact value is NaN (sin, cos, tan of
+// +-Inf; asin, acos of |x| > 1; sqrt of x < 0; anything of NaN) and rotkit must return NaN.
+// atan(+-Inf) = +-pi/2 and sqrt(+Inf) = +Inf are measured (against MPFR); so are +-0.
+bool in_domain(int f, float x) {
+  switch (f) {
+    case exh_asin:
+    case exh_acos: return std::fabs(x) <= 1.0f;
+    case exh_atan: return !std::isnan(x);
+    case exh_sqrt: return x >= 0.0f;  // -0 >= 0 holds
+    default: return std::isfinite(x);
+  }
+}
+
+float rotkit_eval(int f, float x) {
+  switch (f) {
+    case exh_sin: return rotkit::math::sin(x);
+    case exh_cos: return rotkit::math::cos(x);
+    case exh_tan: return rotkit::math::tan(x);
+    case exh_asin: return rotkit::math::asin(x);
+    case exh_acos: return rotkit::math::acos(x);
+    case exh_atan: return rotkit::math::atan(x);
+    default: return rotkit::math::sqrt(x);
+  }
+}
+
+// glibc's float functions (sinf, ... through the std:: float overloads): the comparison column.
+float glibc_eval(int f, float x) {
+  switch (f) {
+    case exh_sin: return std::sin(x);
+    case exh_cos: return std::cos(x);
+    case exh_tan: return std::tan(x);
+    case exh_asin: return std::asin(x);
+    case exh_acos: return std::acos(x);
+    case exh_atan: return std::atan(x);
+    default: return std::sqrt(x);
+  }
+}
+
+// glibc's double functions: the reference of the non-sincos groups (below 1 double ULP, checked by
+// the spot checks; sqrt is correctly rounded by IEEE 754).
+double reference_double(int f, double x) {
+  switch (f) {
+    case exh_tan: return std::tan(x);
+    case exh_asin: return std::asin(x);
+    case exh_acos: return std::acos(x);
+    case exh_atan: return std::atan(x);
+    default: return std::sqrt(x);
+  }
+}
 
 // The float ULP at a finite double d != 0, read from d's exponent bits: 2^max(e - 23, -149) for
 // 2^e <= |d| < 2^(e+1). Sets `ambiguous` when d is within 8 double ULPs of a power of two, where
@@ -752,34 +871,66 @@ inline double float_ulp_at(double d, bool& ambiguous) {
 }
 
 struct exhaustive_chunk {
-  acc sin_a, cos_a;
-  std::uint64_t refined = 0;
-  std::uint64_t spot_checks = 0;
-  std::uint64_t spot_violations = 0;
-  double spot_max_double_ulp = 0;
-  std::uint64_t nonfinite_bad = 0;  // Inf/NaN inputs not giving NaN
+  acc a[exh_count];
+  std::uint64_t refined[grp_count] = {};          // inputs recomputed with MPFR
+  std::uint64_t spot_checks[grp_count] = {};
+  std::uint64_t spot_violations[grp_count] = {};  // double reference > 1 double ULP off
+  double spot_max_double_ulp[grp_count] = {};
+  std::uint64_t domain_bad[grp_count] = {};       // inputs outside the domain not giving NaN
+  std::uint64_t zero_sign_bad[grp_count] = {};    // rotkit zeros of the wrong sign
+  std::uint64_t sqrt_path_mismatch = 0;           // math::sqrt != detail::sqrt_integer (x > 0 finite)
 };
 
 struct exhaustive_worker {
   bool strict;
-  mp s, c;
-  double local_max[4] = {0, 0, 0, 0};  // rotkit sin, cos, glibc sin, cos (per chunk)
+  bool sel[exh_count];
+  mp ex[exh_count];  // the exact values of the current input (ex[f] for function f)
+  mp xm{64};
+  double local_max[2 * exh_count] = {};  // rotkit and glibc columns of each function (per chunk)
+  // Deferred maximum (every function but sin and cos): the input with the largest estimated error
+  // of each column in the chunk, sent to MPFR at the end of the chunk.
+  struct candidate {
+    bool has = false;
+    double est = 0;
+    float x = 0, got = 0;
+  };
+  candidate cand[2 * exh_count];
 
-  explicit exhaustive_worker(bool st) : strict(st) {}
+  exhaustive_worker(bool st, const bool (&s)[exh_count]) : strict(st) { std::copy(s, s + exh_count, sel); }
 
-  // One result r for the reference d (a double estimate of the exact value ex, computed lazily).
-  void measure(err_stat& st, double& lmax, float got, double d, float x, bool& have_exact, bool want_sin,
-               std::uint64_t& refined) {
+  void compute_exact(int g, float x) {
+    rotkit_test::set_exact(xm.get(), x);
+    switch (g) {
+      case grp_sincos: mpfr_sin_cos(ex[exh_sin], ex[exh_cos], xm, MPFR_RNDN); break;
+      case grp_tan: mpfr_tan(ex[exh_tan], xm, MPFR_RNDN); break;
+      case grp_asin: mpfr_asin(ex[exh_asin], xm, MPFR_RNDN); break;
+      case grp_acos: mpfr_acos(ex[exh_acos], xm, MPFR_RNDN); break;
+      case grp_atan: mpfr_atan(ex[exh_atan], xm, MPFR_RNDN); break;
+      default: mpfr_sqrt(ex[exh_sqrt], xm, MPFR_RNDN); break;
+    }
+  }
+
+  // One result `got` of function f at x, d the double reference (glibc's double function), the
+  // exact value computed lazily (once per input and group: have_exact). zero_sign_bad (rotkit's
+  // column only) counts zero results whose sign differs from RN(exact)'s.
+  void measure(int f, err_stat& st, double& lmax, candidate& cd, float got, double d, float x, bool& have_exact,
+               std::uint64_t* zero_sign_bad, exhaustive_chunk& ch) {
+    const int g = exh_infos[f].group;
+    const bool deferred = g != grp_sincos;
     const double xd = static_cast<double>(x);
     double est = 0;
-    bool refine = strict || x == 0.0f || !std::isfinite(got);
+    // Exact cases go to MPFR: x = 0 (sin, tan, asin, atan, sqrt of +-0 are +-0: the ULP is the
+    // subnormal one and the sign is checked), a zero reference (acos(1) = +0), infinite inputs
+    // (atan(+-Inf) = +-RN(pi/2), sqrt(+Inf) = +Inf) and non-finite results.
+    bool refine = strict || x == 0.0f || !std::isfinite(x) || !std::isfinite(got) || d == 0.0 || !std::isfinite(d);
     if (!refine) {
       bool ambiguous = false;
       double ulp = float_ulp_at(d, ambiguous);
       if (ambiguous) {
-        // Near +-1 the exact value is below 1 in magnitude (|sin x|, |cos x| < 1 for float
-        // x != 0: pi is irrational), so its binade is [1/2, 1). Elsewhere ask MPFR.
-        if (std::fabs(d) > 0.75) {
+        // sin, cos: near +-1 the exact value is below 1 in magnitude (|sin x|, |cos x| < 1 for
+        // float x != 0: pi is irrational), so its binade is [1/2, 1). No such bound holds for
+        // tan (unbounded), atan (atan x = 1 at x = tan 1), asin, acos, sqrt: ask MPFR.
+        if (g == grp_sincos && std::fabs(d) > 0.75) {
           ulp = 0x1p-24;
         } else {
           refine = true;
@@ -787,59 +938,129 @@ struct exhaustive_worker {
       }
       if (!refine) {
         est = std::fabs(static_cast<double>(got) - d) / ulp;
-        // Refine near the correct-rounding decision and for any candidate for the row's
-        // maximum (only above 1/4 ULP, so that chunks of tiny errors do not all go to MPFR).
-        refine = std::fabs(est - 0.5) < 1e-6 || est > std::max(lmax, 0.25) - 1e-6;
+        // Refine near the correct-rounding decision, and (sin, cos) for any candidate for the
+        // row's maximum (only above 1/4 ULP, so that chunks of tiny errors do not all go to MPFR).
+        // The other functions defer the maximum to the end of the chunk (see run_chunk): their
+        // errors have long runs within 1e-6 of one another or rising step by step (acos near 0
+        // and atan near +-Inf are RN(pi/2)'s 0.367 ULP plus a term below 2^-30 ULP), which this
+        // rule would send to MPFR one by one (all 2^25 acos inputs of a 2-chunk test slice).
+        refine = std::fabs(est - 0.5) < 1e-6 || (!deferred && est > std::max(lmax, 0.25) - 1e-6);
       }
     }
     if (refine) {
       if (!have_exact) {
-        rotkit_test::exact_sin_cos(s, c, x);
+        compute_exact(g, x);
         have_exact = true;
-        ++refined;
+        ++ch.refined[g];
       }
-      const ref<float> ex(want_sin ? s.get() : c.get());
-      record(st, got, ex, xd);
+      const ref<float> e(ex[f]);
+      record(st, got, e, xd);
+      if (zero_sign_bad != nullptr && e.rn() == 0.0f && !rotkit_test::same_bits(got, e.rn())) ++*zero_sign_bad;
       if (st.max > lmax) lmax = st.max;
       return;
     }
     // Not refined: est is within 2^-28 ULP of the true error and far from 0.5, so est < 0.5
-    // decides correct rounding (sin and cos of a nonzero float are irrational: no ties).
-    st.add(est, est < 0.5, xd, 0, static_cast<double>(got), 0);
+    // decides correct rounding. There are no ties: sin, cos, tan, asin, acos, atan of a nonzero
+    // float (and acos of x != 1) are transcendental (Lindemann-Weierstrass), and sqrt of a float
+    // is either a float or irrational.
+    if (!deferred) {
+      st.add(est, est < 0.5, xd, 0, static_cast<double>(got), 0);
+      return;
+    }
+    st.add_sum_only(est, est < 0.5);
+    if (!cd.has || est > cd.est) cd = candidate{true, est, x, got};
+  }
+
+  // End of a chunk, deferred functions: the input of largest estimated error of each column goes
+  // to MPFR and enters the maximum with its exact error. Every estimate is within 2^-28 ULP of
+  // its true error, so no unrefined input of the chunk has an error above that one's + 2^-27.
+  void finish_candidates(exhaustive_chunk& ch) {
+    for (int f = exh_tan; f < exh_count; ++f) {
+      for (int col = 0; col < 2; ++col) {
+        candidate& cd = cand[2 * f + col];
+        if (!cd.has) continue;
+        compute_exact(exh_infos[f].group, cd.x);
+        ++ch.refined[exh_infos[f].group];
+        const ref<float> e(ex[f]);
+        err_stat& st = col == 0 ? ch.a[f].rk : ch.a[f].gl;
+        st.offer_max(e.ulp_error(cd.got), static_cast<double>(cd.x), 0, static_cast<double>(cd.got),
+                     static_cast<double>(e.rn()));
+        cd = candidate{};
+      }
+    }
+  }
+
+  // One spot check of the double reference d of function f against MPFR (in double ULPs).
+  void spot_check(int f, float x, double d, bool have_exact, exhaustive_chunk& ch) {
+    const int g = exh_infos[f].group;
+    if (!have_exact) compute_exact(g, x);
+    const double e = rotkit_test::ulp_error(d, ex[f]);
+    ch.spot_max_double_ulp[g] = std::max(ch.spot_max_double_ulp[g], e);
+    if (!(e <= 1.0)) ++ch.spot_violations[g];
+  }
+
+  void run_sincos(std::uint64_t b, float x, exhaustive_chunk& ch) {
+    const float rs = sel[exh_sin] ? rotkit::math::sin(x) : 0.0f;
+    const float rc = sel[exh_cos] ? rotkit::math::cos(x) : 0.0f;
+    if (!std::isfinite(x)) {
+      if ((sel[exh_sin] && !std::isnan(rs)) || (sel[exh_cos] && !std::isnan(rc))) ++ch.domain_bad[grp_sincos];
+      return;
+    }
+    double ds = 0, dc = 0;
+    ::sincos(static_cast<double>(x), &ds, &dc);
+    bool have_exact = false;
+    if (sel[exh_sin])
+      measure(exh_sin, ch.a[exh_sin].rk, local_max[0], cand[0], rs, ds, x, have_exact, &ch.zero_sign_bad[grp_sincos], ch);
+    if (sel[exh_cos])
+      measure(exh_cos, ch.a[exh_cos].rk, local_max[2], cand[2], rc, dc, x, have_exact, &ch.zero_sign_bad[grp_sincos], ch);
+    if (sel[exh_sin]) measure(exh_sin, ch.a[exh_sin].gl, local_max[1], cand[1], std::sin(x), ds, x, have_exact, nullptr, ch);
+    if (sel[exh_cos]) measure(exh_cos, ch.a[exh_cos].gl, local_max[3], cand[3], std::cos(x), dc, x, have_exact, nullptr, ch);
+    if ((b & 0xfffu) == 0x5a5u && !strict) {  // spot check of the double reference
+      ++ch.spot_checks[grp_sincos];
+      compute_exact(grp_sincos, x);
+      spot_check(exh_sin, x, ds, true, ch);
+      spot_check(exh_cos, x, dc, true, ch);
+    }
+  }
+
+  void run_one(int f, std::uint64_t b, float x, exhaustive_chunk& ch) {
+    const int g = exh_infos[f].group;
+    const float r = rotkit_eval(f, x);
+    if (!in_domain(f, x)) {
+      if (!std::isnan(r)) ++ch.domain_bad[g];
+      return;
+    }
+    const double d = reference_double(f, static_cast<double>(x));
+    const std::size_t k = 2 * static_cast<std::size_t>(f);
+    bool have_exact = false;
+    measure(f, ch.a[f].rk, local_max[k], cand[k], r, d, x, have_exact, &ch.zero_sign_bad[g], ch);
+    measure(f, ch.a[f].gl, local_max[k + 1], cand[k + 1], glibc_eval(f, x), d, x, have_exact, nullptr, ch);
+    // sqrt: the run-time path is the instruction; constant evaluation uses the integer algorithm.
+    if (f == exh_sqrt && x > 0.0f && std::isfinite(x) &&
+        !rotkit_test::same_bits(r, rotkit::detail::sqrt_integer(x)))
+      ++ch.sqrt_path_mismatch;
+    if ((b & 0xfffu) == 0x5a5u && !strict && std::isfinite(x)) {
+      ++ch.spot_checks[g];
+      spot_check(f, x, d, have_exact, ch);
+    }
   }
 
   void run_chunk(std::uint64_t first, std::uint64_t count, exhaustive_chunk& ch) {
     std::fill(std::begin(local_max), std::end(local_max), 0.0);
+    const bool sincos_on = sel[exh_sin] || sel[exh_cos];
     for (std::uint64_t b = first; b < first + count; ++b) {
       const float x = from_bits<float>(b);
-      const float rs = rotkit::math::sin(x);
-      const float rc = rotkit::math::cos(x);
-      if (!std::isfinite(x)) {
-        if (!std::isnan(rs) || !std::isnan(rc)) ++ch.nonfinite_bad;
-        continue;
-      }
-      const float gs = std::sin(x);
-      const float gc = std::cos(x);
-      double ds = 0, dc = 0;
-      ::sincos(static_cast<double>(x), &ds, &dc);
-      bool have_exact = false;
-      measure(ch.sin_a.rk, local_max[0], rs, ds, x, have_exact, true, ch.refined);
-      measure(ch.cos_a.rk, local_max[1], rc, dc, x, have_exact, false, ch.refined);
-      measure(ch.sin_a.gl, local_max[2], gs, ds, x, have_exact, true, ch.refined);
-      measure(ch.cos_a.gl, local_max[3], gc, dc, x, have_exact, false, ch.refined);
-      if ((b & 0xfffu) == 0x5a5u && !strict) {  // spot check of the double reference
-        rotkit_test::exact_sin_cos(s, c, x);
-        const double es = rotkit_test::ulp_error(ds, s);
-        const double ec = rotkit_test::ulp_error(dc, c);
-        ++ch.spot_checks;
-        ch.spot_max_double_ulp = std::max({ch.spot_max_double_ulp, es, ec});
-        if (!(es <= 1.0) || !(ec <= 1.0)) ++ch.spot_violations;
-      }
+      if (sincos_on) run_sincos(b, x, ch);
+      for (int f = exh_tan; f < exh_count; ++f)
+        if (sel[f]) run_one(f, b, x, ch);
     }
+    finish_candidates(ch);
   }
 };
 
-void run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0) {
+// Returns false if some rotkit result outside the measured domain was not NaN or some zero
+// result had the wrong sign (the table is printed all the same).
+bool run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0) {
   constexpr std::uint64_t total = std::uint64_t{1} << 32;
   constexpr std::uint64_t chunk = std::uint64_t{1} << 24;
   constexpr std::uint64_t all_chunks = total / chunk;
@@ -850,12 +1071,16 @@ void run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0) 
   std::atomic<std::uint64_t> done{0};
   std::mutex print_mutex;
   const double start = elapsed_s(t0);
-  std::fprintf(stderr, "exhaustive float sin/cos: %" PRIu64 " chunks of 2^24 inputs on %u threads%s\n",
+  const std::clock_t cpu0 = std::clock();
+  std::string names;
+  for (int f = 0; f < exh_count; ++f)
+    if (o.exh_sel[f]) names += std::string(names.empty() ? "" : "/") + exh_infos[f].key;
+  std::fprintf(stderr, "exhaustive float %s: %" PRIu64 " chunks of 2^24 inputs on %u threads%s\n", names.c_str(),
                nchunks, o.threads, o.strict ? " (strict: MPFR for every input)" : "");
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < o.threads; ++t) {
     pool.emplace_back([&] {
-      exhaustive_worker w(o.strict);
+      exhaustive_worker w(o.strict, o.exh_sel);
       for (;;) {
         const std::uint64_t k = next.fetch_add(1);
         if (k >= nchunks) break;
@@ -869,32 +1094,56 @@ void run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0) 
     });
   }
   for (auto& th : pool) th.join();
-  acc sin_a, cos_a;
-  std::uint64_t refined = 0, spots = 0, violations = 0, nonfinite_bad = 0;
-  double spot_max = 0;
+  exhaustive_chunk sum;  // merged in chunk order: the result does not depend on timing
+  std::uint64_t path_mismatch = 0;
   for (const auto& ch : chunks) {
-    sin_a.merge(ch.sin_a);
-    cos_a.merge(ch.cos_a);
-    refined += ch.refined;
-    spots += ch.spot_checks;
-    violations += ch.spot_violations;
-    nonfinite_bad += ch.nonfinite_bad;
-    spot_max = std::max(spot_max, ch.spot_max_double_ulp);
+    for (int f = 0; f < exh_count; ++f) sum.a[f].merge(ch.a[f]);
+    for (int g = 0; g < grp_count; ++g) {
+      sum.refined[g] += ch.refined[g];
+      sum.spot_checks[g] += ch.spot_checks[g];
+      sum.spot_violations[g] += ch.spot_violations[g];
+      sum.domain_bad[g] += ch.domain_bad[g];
+      sum.zero_sign_bad[g] += ch.zero_sign_bad[g];
+      sum.spot_max_double_ulp[g] = std::max(sum.spot_max_double_ulp[g], ch.spot_max_double_ulp[g]);
+    }
+    path_mismatch += ch.sqrt_path_mismatch;
   }
-  std::fprintf(stderr,
-               "exhaustive done in %.0f s: %" PRIu64 " inputs recomputed with MPFR; %" PRIu64
-               " spot checks of glibc's double sincos reference, max %.3f double ULP, %" PRIu64
-               " above 1 ULP; %" PRIu64 " Inf/NaN inputs not giving NaN\n",
-               elapsed_s(t0) - start, refined, spots, spot_max, violations, nonfinite_bad);
+  std::fprintf(stderr, "exhaustive done in %.0f s wall, %.0f s CPU\n", elapsed_s(t0) - start,
+               static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC);
+  bool on[grp_count] = {};
+  for (int f = 0; f < exh_count; ++f) on[exh_infos[f].group] = on[exh_infos[f].group] || o.exh_sel[f];
+  std::uint64_t violations = 0, special_bad = 0;
+  for (int g = 0; g < grp_count; ++g) {
+    if (!on[g]) continue;
+    std::fprintf(stderr,
+                 "  %s: %" PRIu64 " inputs recomputed with MPFR; %" PRIu64
+                 " spot checks of glibc's double %s reference, max %.3f double ULP, %" PRIu64
+                 " above 1 ULP; %" PRIu64 " %s inputs not giving NaN; %" PRIu64 " zeros of the wrong sign\n",
+                 grp_names[g], sum.refined[g], sum.spot_checks[g], grp_reference[g], sum.spot_max_double_ulp[g],
+                 sum.spot_violations[g], sum.domain_bad[g], grp_outside[g], sum.zero_sign_bad[g]);
+    violations += sum.spot_violations[g];
+    special_bad += sum.domain_bad[g] + sum.zero_sign_bad[g];
+  }
+  if (o.exh_sel[exh_sqrt])
+    std::fprintf(stderr, "  sqrt: %" PRIu64 " inputs where math::sqrt and detail::sqrt_integer differ\n", path_mismatch);
   if (violations != 0) {
     std::fprintf(stderr, "error: the double reference broke its error bound; rerun with --exhaustive-strict\n");
     std::exit(2);
   }
-  const std::string label = full ? "exhaustive: all 2^32 (finite)"
-                                 : "exhaustive slice: " + std::to_string(nchunks) + "/256 of 2^32";
-  g_rows.push_back(row{0, "math::sin", "float", 10, label, false, false, sin_a});
-  g_rows.push_back(row{1, "math::cos", "float", 10, label, false, false, cos_a});
-  if (nonfinite_bad != 0) std::fprintf(stderr, "error: Inf/NaN inputs gave non-NaN results\n");
+  for (int f = 0; f < exh_count; ++f) {
+    if (!o.exh_sel[f]) continue;
+    const exh_info& in = exh_infos[f];
+    const std::string label = full ? std::string("exhaustive: all 2^32") + in.domain
+                                   : "exhaustive slice: " + std::to_string(nchunks) + "/256 of 2^32" + in.slice_domain;
+    g_rows.push_back(row{in.func_order, in.row_name, "float", exhaustive_range_order, label, false, false, sum.a[f]});
+  }
+  if (o.exh_sel[exh_sqrt]) {
+    g_notes.push_back("Exhaustive math::sqrt: the run-time result (the square-root instruction) and " +
+                      std::string("detail::sqrt_integer (the algorithm of constant evaluation) differ on ") +
+                      std::to_string(path_mismatch) + " of the finite x > 0 inputs.");
+  }
+  if (special_bad != 0) std::fprintf(stderr, "error: special values violated (results outside the domain not NaN, or zeros of the wrong sign)\n");
+  return special_bad == 0 && path_mismatch == 0;
 }
 
 // ---- output ---------------------------------------------------------------------------------
@@ -969,6 +1218,7 @@ void print_tables() {
                 "degrees/turns/gradians, every sample): %" PRIu64 " mismatches\n%s",
                 total, bad.c_str());
   }
+  for (const std::string& n : g_notes) std::printf("\n%s\n", n.c_str());
 }
 
 void write_histogram(const std::string& file) {
@@ -996,14 +1246,16 @@ void write_histogram(const std::string& file) {
 [[noreturn]] void usage() {
   std::fprintf(stderr,
                "usage: accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE] [--only GROUPS] "
-               "[--exhaustive-float] [--exhaustive-strict] [--exhaustive-slice K]\n"
+               "[--exhaustive-float[=FUNCS]] [--exhaustive-strict] [--exhaustive-slice K]\n"
                "  GROUPS: comma-separated, from trig degrees turns gradians atan atan2 sqrt hypot tan "
-               "tan-units asin-acos, or inverse (= tan,tan-units,asin-acos)\n");
+               "tan-units asin-acos, or inverse (= tan,tan-units,asin-acos)\n"
+               "  FUNCS: comma-separated, from sin cos tan asin acos atan sqrt, or all (default: sin,cos)\n");
   std::exit(1);
 }
 
 options parse(int argc, char** argv) {
   options o;
+  bool exh_list = false;  // --exhaustive-float=LIST given
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -1041,6 +1293,23 @@ options parse(int argc, char** argv) {
       }
     } else if (a == "--exhaustive-float") {
       o.exhaustive = true;
+    } else if (a.rfind("--exhaustive-float=", 0) == 0) {
+      o.exhaustive = true;
+      exh_list = true;
+      std::string list = a.substr(std::strlen("--exhaustive-float=")) + ",";
+      for (std::size_t pos = 0; pos < list.size();) {
+        const std::size_t comma = list.find(',', pos);
+        const std::string key = list.substr(pos, comma - pos);
+        pos = comma + 1;
+        bool known = false;
+        for (int f = 0; f < exh_count; ++f) {
+          if (key == exh_infos[f].key || key == "all") {
+            o.exh_sel[f] = true;
+            known = true;
+          }
+        }
+        if (!known) usage();
+      }
     } else if (a == "--exhaustive-slice") {
       o.slice = std::stoull(value());
       if (o.slice == 0) usage();
@@ -1051,6 +1320,7 @@ options parse(int argc, char** argv) {
       usage();
     }
   }
+  if (o.exhaustive && !exh_list) o.exh_sel[exh_sin] = o.exh_sel[exh_cos] = true;
   return o;
 }
 
@@ -1069,9 +1339,9 @@ int main(int argc, char** argv) {
       if (o.groups[static_cast<std::size_t>(g)]) std::fprintf(stderr, " %s %.1f;", group_names[g], g_group_cpu[g]);
     std::fprintf(stderr, "\n");
   }
-  if (o.exhaustive) run_exhaustive(o, t0);
+  const bool special_ok = !o.exhaustive || run_exhaustive(o, t0);
   print_tables();
   if (!o.histogram_file.empty()) write_histogram(o.histogram_file);
   std::fprintf(stderr, "total %.1f s\n", elapsed_s(t0));
-  return 0;
+  return special_ok ? 0 : 3;
 }

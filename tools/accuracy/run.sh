@@ -3,6 +3,8 @@
 #   tools/accuracy/run.sh                                  # default: 1e6 samples per row
 #   tools/accuracy/run.sh --samples 1e5 --histogram sin_hist.csv
 #   tools/accuracy/run.sh --samples 0 --exhaustive-float   # only the 2^32 float sin/cos rows
+#   tools/accuracy/run.sh --samples 0 --exhaustive-float=tan,asin,acos,atan   # other functions
+#     (FUNCS from sin cos tan asin acos atan sqrt, or all; --exhaustive-slice K: K/256 of it)
 # Needs libmpfr-dev (and libgmp-dev). The binary goes to build/accuracy/ (ignored by git).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
