@@ -7,7 +7,7 @@
 //       tools/accuracy/accuracy.cpp -o build/accuracy/accuracy -lmpfr -lgmp       (one line)
 //   build/accuracy/accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE]
 //                  [--only GROUPS] [--exhaustive-float[=FUNCS]] [--exhaustive-strict]
-//                  [--exhaustive-slice K]
+//                  [--exhaustive-slice K] [--exhaustive-chunks A:B]
 //   or simply: tools/accuracy/run.sh [same options]
 //
 // Options:
@@ -29,6 +29,9 @@
 //                        alone it means --exhaustive-float --exhaustive-strict
 //   --exhaustive-slice K with --exhaustive-float: only K of the 256 chunks of 2^24 inputs,
 //                        evenly spaced (to time the full run: it takes about 256/K times longer)
+//   --exhaustive-chunks A:B with --exhaustive-float: only chunks A to B - 1 (0 <= A < B <= 256;
+//                        chunk k holds the bit patterns k * 2^24 to (k + 1) * 2^24 - 1, e.g. 63
+//                        is [0.5, 2)), to compare a region with --exhaustive-strict cheaply
 // Exit status: 0; 1 for a usage error; 2 if a spot check of the exhaustive mode's double reference
 // fails (nothing printed); 3 if the exhaustive mode found a rotkit result outside a function's
 // domain that is not NaN, a zero of the wrong sign, or math::sqrt differing from
@@ -684,6 +687,7 @@ struct options {
   bool exh_sel[exh_count] = {};  // functions of the exhaustive mode (default: sin, cos)
   bool strict = false;
   std::uint64_t slice = 256;  // chunks of the exhaustive run actually done
+  std::uint64_t chunk_lo = 0, chunk_hi = 0;  // --exhaustive-chunks A:B (chunk_hi = 0: not given)
 };
 
 double elapsed_s(std::chrono::steady_clock::time_point t0) {
@@ -1064,8 +1068,13 @@ bool run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0) 
   constexpr std::uint64_t total = std::uint64_t{1} << 32;
   constexpr std::uint64_t chunk = std::uint64_t{1} << 24;
   constexpr std::uint64_t all_chunks = total / chunk;
-  const std::uint64_t nchunks = std::min(o.slice, all_chunks);
+  const bool range = o.chunk_hi != 0;
+  const std::uint64_t nchunks = range ? o.chunk_hi - o.chunk_lo : std::min(o.slice, all_chunks);
   const bool full = nchunks == all_chunks;
+  // The first bit pattern of the k-th chunk run.
+  const auto chunk_start = [&](std::uint64_t k) {
+    return (range ? o.chunk_lo + k : k * all_chunks / nchunks) * chunk;
+  };
   std::vector<exhaustive_chunk> chunks(nchunks);
   std::atomic<std::uint64_t> next{0};
   std::atomic<std::uint64_t> done{0};
@@ -1084,7 +1093,7 @@ bool run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0) 
       for (;;) {
         const std::uint64_t k = next.fetch_add(1);
         if (k >= nchunks) break;
-        w.run_chunk(k * all_chunks / nchunks * chunk, chunk, chunks[k]);
+        w.run_chunk(chunk_start(k), chunk, chunks[k]);
         const std::uint64_t d = done.fetch_add(1) + 1;
         const std::lock_guard<std::mutex> lock(print_mutex);
         const double el = elapsed_s(t0) - start;
@@ -1134,7 +1143,9 @@ bool run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0) 
     if (!o.exh_sel[f]) continue;
     const exh_info& in = exh_infos[f];
     const std::string label = full ? std::string("exhaustive: all 2^32") + in.domain
-                                   : "exhaustive slice: " + std::to_string(nchunks) + "/256 of 2^32" + in.slice_domain;
+        : range ? "exhaustive chunks " + std::to_string(o.chunk_lo) + "–" + std::to_string(o.chunk_hi - 1) + " of 256" +
+                      in.slice_domain
+                : "exhaustive slice: " + std::to_string(nchunks) + "/256 of 2^32" + in.slice_domain;
     g_rows.push_back(row{in.func_order, in.row_name, "float", exhaustive_range_order, label, false, false, sum.a[f]});
   }
   if (o.exh_sel[exh_sqrt]) {
@@ -1246,7 +1257,8 @@ void write_histogram(const std::string& file) {
 [[noreturn]] void usage() {
   std::fprintf(stderr,
                "usage: accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE] [--only GROUPS] "
-               "[--exhaustive-float[=FUNCS]] [--exhaustive-strict] [--exhaustive-slice K]\n"
+               "[--exhaustive-float[=FUNCS]] [--exhaustive-strict] [--exhaustive-slice K] "
+               "[--exhaustive-chunks A:B]\n"
                "  GROUPS: comma-separated, from trig degrees turns gradians atan atan2 sqrt hypot tan "
                "tan-units asin-acos, or inverse (= tan,tan-units,asin-acos)\n"
                "  FUNCS: comma-separated, from sin cos tan asin acos atan sqrt, or all (default: sin,cos)\n");
@@ -1313,6 +1325,13 @@ options parse(int argc, char** argv) {
     } else if (a == "--exhaustive-slice") {
       o.slice = std::stoull(value());
       if (o.slice == 0) usage();
+    } else if (a == "--exhaustive-chunks") {
+      const std::string v = value();
+      const std::size_t colon = v.find(':');
+      if (colon == std::string::npos) usage();
+      o.chunk_lo = std::stoull(v.substr(0, colon));
+      o.chunk_hi = std::stoull(v.substr(colon + 1));
+      if (o.chunk_lo >= o.chunk_hi || o.chunk_hi > 256) usage();
     } else if (a == "--exhaustive-strict") {
       o.exhaustive = true;
       o.strict = true;

@@ -4,7 +4,8 @@
 #   tools/accuracy/run.sh --samples 1e5 --histogram sin_hist.csv
 #   tools/accuracy/run.sh --samples 0 --exhaustive-float   # only the 2^32 float sin/cos rows
 #   tools/accuracy/run.sh --samples 0 --exhaustive-float=tan,asin,acos,atan   # other functions
-#     (FUNCS from sin cos tan asin acos atan sqrt, or all; --exhaustive-slice K: K/256 of it)
+#     (FUNCS from sin cos tan asin acos atan sqrt, or all; --exhaustive-slice K: K/256 of it;
+#      --exhaustive-chunks A:B: chunks A to B-1 of the 256 only, e.g. 63:64 is [0.5, 2))
 # Needs libmpfr-dev (and libgmp-dev). The binary goes to build/accuracy/ (ignored by git).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
