@@ -69,6 +69,11 @@ ROTKIT_BENCH_PAIR(sqrt_double, d_pos, rotkit::math::sqrt(x), std::sqrt(x))
 ROTKIT_BENCH_PAIR(sin_float_pi, f_pi, rotkit::math::sin(x), std::sin(x))
 ROTKIT_BENCH_PAIR(cos_float_pi, f_pi, rotkit::math::cos(x), std::cos(x))
 ROTKIT_BENCH_PAIR(sin_float_1e5, f_1e5, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_float_1e5, f_1e5, rotkit::math::cos(x), std::cos(x))
+ROTKIT_BENCH_PAIR(sincos_float_pi, f_pi, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(sincos_float_1e5, f_1e5, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
 ROTKIT_BENCH_PAIR(sqrt_float, f_pos, rotkit::math::sqrt(x), std::sqrt(x))
 
 void rotkit_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return rotkit::math::atan2(y, x); }); }
