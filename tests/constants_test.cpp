@@ -198,8 +198,7 @@ TEST_CASE("constants: double pairs and values equal MPFR", "[constants][mpfr][RE
 TEST_CASE("constants: float pairs and values equal MPFR", "[constants][mpfr][REQ-ACC-6]") { check_all<float>(); }
 
 TEST_CASE("constants: Cody-Waite pieces of pi/2 and their limit", "[constants][mpfr][REQ-ACC-6]") {
-  check_cody_waite<double>();
-  check_cody_waite<float>();
+  check_cody_waite<double>();  // float's pieces: tests/sincos_table_test.cpp
 }
 
 TEST_CASE("constants: 40 limbs of 2/pi equal MPFR", "[constants][mpfr][REQ-ACC-6]") {

@@ -82,7 +82,7 @@ int main() {
   // Cody-Waite pieces of pi/2: the leading pieces hold `bits` significant bits each (truncated),
   // so k*piece is exact for |k| < 2^(digits - bits); the last one is RN of what is left.
   // Pass 2 is the double reduction of |x| < 2^6 (k < 2^6): 47-bit pieces, three in all.
-  for (int pass = 0; pass < 3; ++pass) {
+  for (int pass = 0; pass < 3; pass += 2) {  // (pass 1, float 12-bit pieces, is no longer used)
     const bool dbl = pass != 1;
     const int bits = pass == 0 ? 33 : (pass == 1 ? 12 : 47);
     const int pieces = pass == 0 ? 4 : (pass == 1 ? 5 : 3);

@@ -54,10 +54,7 @@ struct constants<float> {
   static constexpr dword<float> atan_half{0x1.dac67p-2f, 0x1.586ed4p-28f};   // MPFR
   static constexpr dword<float> atan_3_2{0x1.f730bep-1f, -0x1.afc12cp-26f};  // MPFR
   static constexpr float two_over_pi = 0x1.45f306p-1f;  // MPFR
-  // four pieces of 12 bits (k*piece exact for |k| < 2^12), then RN of the rest: pi/2 to ~2^-78.
-  static constexpr float cody_waite_limit = 0x1p12f;
-  static constexpr float cody_waite_pi_2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f,
-                                               0x1.1a6264p-54f};
+  // (No Cody-Waite pieces: the float reduction has its own, in detail/reduce.hpp.)
 };
 
 // Bits of 2/pi after the binary point, 32 per limb, most significant first: limb j holds bits
