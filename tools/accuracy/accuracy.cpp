@@ -260,14 +260,7 @@ struct err_stat {
     ++n;
     if (is_cr) ++cr;
     sum += err;
-    if (!has_worst || err > max) {
-      has_worst = true;
-      max = err;
-      wx = x;
-      wy = y;
-      wgot = got;
-      wexact = rn;
-    }
+    offer_max(err, x, y, got, rn);
   }
   // An error that counts for the maximum only (its input is already counted in n, cr and sum).
   void offer_max(double err, double x, double y, double got, double rn) {
