@@ -114,6 +114,7 @@ echo "| N | g++ $(g++ -dumpversion) rotkit | clang++-19 rotkit | g++ builtin std
 echo "| ---: | ---: | ---: | ---: | ---: | ---: |"
 echo "| 256 | $g0 | – | $b0 | – | – |"
 for n in "${sizes[@]}"; do
+  (( n == 256 )) && continue  # the baseline row above
   gen "$n" rotkit >"$tmp/r$n.cpp"
   gen "$n" builtin >"$tmp/b$n.cpp"
   g=$(measure g++ "$tmp/r$n.cpp")
@@ -121,11 +122,11 @@ for n in "${sizes[@]}"; do
   b=$(measure g++ "$tmp/b$n.cpp")
   ratio="–" per="–"
   if [[ $g == *" s" && $b == *" s" ]]; then
-    ratio=$(echo "scale=2; ${g% s} / ${b% s}" | bc)
+    ratio=$(printf '%.2f' "$(echo "scale=4; ${g% s} / ${b% s}" | bc)")  # bc alone prints ".68"
     if [[ $g0 == *" s" && $b0 == *" s" ]] && (( n > 256 )); then
       # below about N = 4096 the builtin's difference is within the 0.01 s resolution: "–"
-      per=$(echo "d = ${b% s} - ${b0% s}; if (d >= 0.05) { scale = 2; (${g% s} - ${g0% s}) / d }" | bc)
-      [[ -n $per ]] || per="–"
+      per=$(echo "d = ${b% s} - ${b0% s}; if (d >= 0.05) { scale = 4; (${g% s} - ${g0% s}) / d }" | bc)
+      if [[ -n $per ]]; then per=$(printf '%.2f' "$per"); else per="–"; fi
     fi
   fi
   echo "| $n | $g | $c | $b | $ratio | $per |"
