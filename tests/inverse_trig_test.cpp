@@ -43,10 +43,7 @@ using rotkit_test::hex;
 using rotkit_test::type_name;
 using rotkit_test::worst;
 
-// This file's streams: rotkit_test::rng with this file's seed.
-struct rng : rotkit_test::rng {
-  explicit rng(std::uint64_t stream) noexcept : rotkit_test::rng(seed, stream) {}
-};
+using rng = rotkit_test::seeded_rng<seed>;  // this file's streams
 
 
 

@@ -37,6 +37,12 @@ class rng {
   std::uint64_t state_;
 };
 
+// rng with a file's fixed seed: `using rng = rotkit_test::seeded_rng<seed>;` gives rng(stream).
+template <std::uint64_t Seed>
+struct seeded_rng : rng {
+  explicit seeded_rng(std::uint64_t stream) noexcept : rng(Seed, stream) {}
+};
+
 // The float (low 32 bits) or double whose bit pattern is b.
 template <class T>
 T bits_to(std::uint64_t b) noexcept {

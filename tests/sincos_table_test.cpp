@@ -23,17 +23,14 @@
 
 #include "catch.hpp"
 #include "mpfr_oracle.hpp"
+#include "sampling.hpp"
 
 namespace {
 
 using rotkit_test::mp;
 constexpr mpfr_prec_t prec = 2048;
 
-std::string hex(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
+using rotkit_test::hex;
 
 // Significant bits of a finite double (0 for 0).
 int significant_bits(double v) {
@@ -96,6 +93,20 @@ TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[consta
   }
 }
 
+namespace {
+
+// The six stored numbers of a node, bit for bit.
+void check_same_node(const rotkit::detail::trig_node& got, const rotkit::detail::trig_node& want) {
+  CHECK(rotkit_test::same_bits(got.sin_hi, want.sin_hi));
+  CHECK(rotkit_test::same_bits(got.sin_lo, want.sin_lo));
+  CHECK(rotkit_test::same_bits(got.sin, want.sin));
+  CHECK(rotkit_test::same_bits(got.cos_hi, want.cos_hi));
+  CHECK(rotkit_test::same_bits(got.cos_lo, want.cos_lo));
+  CHECK(rotkit_test::same_bits(got.cos, want.cos));
+}
+
+}  // namespace
+
 TEST_CASE("signed node table: the nodes of -k are those of k with the sine negated", "[constants][REQ-ACC-6]") {
   using rotkit::detail::trig_node_count;
   using rotkit::detail::trig_nodes;
@@ -104,22 +115,12 @@ TEST_CASE("signed node table: the nodes of -k are those of k with the sine negat
   REQUIRE(trig_signed_node_count == 2 * trig_node_count - 1);
   for (std::size_t k = 0; k < trig_node_count; ++k) {
     INFO("k = " << k);
-    const rotkit::detail::trig_node& p = trig_signed_nodes.v[trig_node_count - 1 + k];
-    const rotkit::detail::trig_node& m = trig_signed_nodes.v[trig_node_count - 1 - k];
     const rotkit::detail::trig_node& n = trig_nodes[k];
-    CHECK(rotkit_test::same_bits(p.sin_hi, n.sin_hi));
-    CHECK(rotkit_test::same_bits(p.sin_lo, n.sin_lo));
-    CHECK(rotkit_test::same_bits(p.sin, n.sin));
-    CHECK(rotkit_test::same_bits(p.cos_hi, n.cos_hi));
-    CHECK(rotkit_test::same_bits(p.cos_lo, n.cos_lo));
-    CHECK(rotkit_test::same_bits(p.cos, n.cos));
+    check_same_node(trig_signed_nodes.v[trig_node_count - 1 + k], n);
     // Node 0 appears once, with +0 sines; the others mirrored.
-    CHECK(rotkit_test::same_bits(m.sin_hi, k == 0 ? n.sin_hi : -n.sin_hi));
-    CHECK(rotkit_test::same_bits(m.sin_lo, k == 0 ? n.sin_lo : -n.sin_lo));
-    CHECK(rotkit_test::same_bits(m.sin, k == 0 ? n.sin : -n.sin));
-    CHECK(rotkit_test::same_bits(m.cos_hi, n.cos_hi));
-    CHECK(rotkit_test::same_bits(m.cos_lo, n.cos_lo));
-    CHECK(rotkit_test::same_bits(m.cos, n.cos));
+    const rotkit::detail::trig_node mirrored =
+        k == 0 ? n : rotkit::detail::trig_node{-n.sin_hi, -n.sin_lo, n.cos_hi, n.cos_lo, -n.sin, n.cos};
+    check_same_node(trig_signed_nodes.v[trig_node_count - 1 - k], mirrored);
   }
 }
 

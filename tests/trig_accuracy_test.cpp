@@ -39,10 +39,7 @@ using rotkit_test::hex;
 using rotkit_test::type_name;
 using rotkit_test::worst;
 
-// This file's streams: rotkit_test::rng with this file's seed.
-struct rng : rotkit_test::rng {
-  explicit rng(std::uint64_t stream) noexcept : rotkit_test::rng(seed, stream) {}
-};
+using rng = rotkit_test::seeded_rng<seed>;  // this file's streams
 
 enum class range { eighth_turn, half_turn, e5, e22, all_finite, tiny, near_half_pi };
 constexpr range all_ranges[] = {range::eighth_turn, range::half_turn, range::e5,

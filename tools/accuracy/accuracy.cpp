@@ -104,6 +104,7 @@
 #include <vector>
 
 #include "mpfr_oracle.hpp"
+#include "sampling.hpp"
 
 namespace {
 
@@ -115,12 +116,7 @@ constexpr double k_two_pi = 6.283185307179586;  // the period of radians, for th
 // Random numbers: counter-based (sample i of stream s is a function of (seed, s, i) only), so
 // the samples do not depend on how the work is split between threads.
 
-constexpr std::uint64_t mix64(std::uint64_t z) noexcept {
-  z += 0x9e3779b97f4a7c15u;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-  return z ^ (z >> 31);
-}
+using rotkit_test::mix64;  // splitmix64's output function, tests/sampling.hpp
 
 class sample_rng {
  public:
