@@ -19,6 +19,18 @@ struct dword {
   T lo;
 };
 
+// RN(a * b + c) where the caller has proved the product a * b exact (representable in float):
+// then one rounding of a * b + c and the unfused RN(RN(a * b) + c) are the same operation, so the
+// fused instruction is taken where the target has one in hardware (x86-64 with FMA, the
+// Cortex-M4F's VFMA.F32, GCC's __FP_FAST_FMAF elsewhere) and the bits do not depend on it, nor on
+// constant evaluation, which takes the unfused form. Never used for a product that rounds.
+constexpr float fma_exact_product(float a, float b, float c) noexcept {
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__FP_FAST_FMAF)
+  if (!__builtin_is_constant_evaluated()) return __builtin_fmaf(a, b, c);
+#endif
+  return a * b + c;
+}
+
 // a + b = s + e exactly, for any finite a, b.
 template <class T>
 constexpr dword<T> two_sum(T a, T b) noexcept {

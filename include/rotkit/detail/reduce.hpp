@@ -209,7 +209,8 @@ inline constexpr float cody_waite_small_pi_2_float[4] = {0x1.921f8p+0f, 0x1.a8p-
 
 // Float, 2^6 <= |x| < Inf: Payne-Hanek specialised to float's 24-bit significand, in 32-bit
 // integer multiplications only (a Cortex-M4 has them in hardware; no 64-bit division, no
-// 128-bit type): a 96-bit window of 2/pi aligned to x's exponent, three 24 x 32-bit products,
+// 128-bit type): a 96-bit window of 2/pi aligned to x's exponent, two products (64 and 32 bits
+// of the window by the 24-bit significand, mod 2^64),
 // the quadrant and a 64-bit fraction at fixed bit positions (derivation in the function).
 // The fraction is kept to 64 bits (2^-64 quarter turns, truncated), and the closest a float at
 // or above 2^6 comes to a nonzero multiple of pi/2 is |r| = 2^-29.21 (x = 0x1.f37c8ap+95, by
@@ -223,29 +224,40 @@ inline constexpr float cody_waite_small_pi_2_float[4] = {0x1.921f8p+0f, 0x1.a8p-
 // tools/gen_constants/run.sh; re-derived by tests/sincos_table_test.cpp).
 inline constexpr float payne_hanek_pi_2_float[2] = {0x1.922p+0f, -0x1.2aeef4p-18f};
 
-constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
+// two_over_pi_bits as 64-bit words at 32-bit steps after one zero limb: word j holds limbs j - 1
+// and j (limb -1 = 0), so that payne_hanek_float_into reads a window with two loads and no test.
+struct two_over_pi_words_t {
+  std::uint64_t v[7];
+};
+inline constexpr two_over_pi_words_t two_over_pi_words = [] {
+  two_over_pi_words_t w{};
+  for (std::size_t j = 0; j < 7; ++j)
+    w.v[j] = (j == 0 ? 0u : std::uint64_t{two_over_pi_bits[j - 1]} << 32) | two_over_pi_bits[j];
+  return w;
+}();
+
+// Returns the quadrant and stores r (see payne_hanek_float below).
+constexpr unsigned payne_hanek_float_into(float x, dword<float>& r) noexcept {
   const std::uint32_t b = __builtin_bit_cast(std::uint32_t, x);
   // |x| = m 2^e, m < 2^24: x is normal (|x| >= 2^6), e = biased exponent - 150 in [-17, 104].
   const std::uint64_t m = (b & 0x7fffffu) | 0x800000u;
   // W = floor(2/pi 2^(e + 94)) mod 2^96, i.e. the 96 bits b_(e-1) .. b_(e+94) of 2/pi =
   // sum b_i 2^-i (b_i = 0 for i <= 0): then x 2/pi = m W 2^-94 + m frac(2/pi 2^(e+94)) 2^-94
   // (mod 4), and the second term is below 2^(24-94) = 2^-70 quarter turns. Bit i of 2/pi is bit
-  // g = i + 31 of the limbs preceded by one zero limb (g counted from the top); the window
-  // starts at g0 = e + 30 in [13, 134]: limb J = g0 / 32 in [0, 4], shift sh = g0 % 32.
+  // g = i + 31 of the 32-bit limbs preceded by one zero limb (g counted from the top); the window
+  // starts at g0 = e + 30 in [13, 134]: word J = g0 / 32 in [0, 4] of two_over_pi_words, shift
+  // sh = g0 % 32. W = w21 2^32 + w0: w21 the 64 bits from g0 (across words J and J + 2), w0 the
+  // 32 after them (inside word J + 2, since sh <= 31).
   const int g0 = static_cast<int>((b >> 23) & 0xffu) - 120;
   const int J = g0 >> 5, sh = g0 & 31;  // g0 >= 13: no negative shift
-  const auto limb = [](int j) -> std::uint64_t {  // j in [0, 8]: limb j - 1 of 2/pi, 0 before
-    return j == 0 ? 0u : std::uint64_t{two_over_pi_bits[static_cast<std::size_t>(j - 1)]};
-  };
-  const std::uint64_t u01 = (limb(J) << 32) | limb(J + 1), u23 = (limb(J + 2) << 32) | limb(J + 3),
-                      u4 = limb(J + 4) << 32;
+  const std::uint64_t u01 = two_over_pi_words.v[J], u23 = two_over_pi_words.v[J + 2];
   // (x >> 1) >> (63 - sh) is x >> (64 - sh), defined for sh = 0 too.
-  const std::uint64_t w21 = (u01 << sh) | ((u23 >> 1) >> (63 - sh)),
-                      w0 = ((u23 << sh) | ((u4 >> 1) >> (63 - sh))) >> 32;
-  // m W mod 2^96 in three 24 x 32-bit products (each sum below 2^57): the binary point is at
-  // bit 94, so the quadrant is bits 94..95 and the fraction bits 30..93.
-  const std::uint64_t p0 = m * w0, p1 = m * (w21 & 0xffffffffu) + (p0 >> 32), p2 = m * (w21 >> 32) + (p1 >> 32);
-  const std::uint64_t top = (p2 << 32) | (p1 & 0xffffffffu);  // bits 32..95 of m W
+  const std::uint64_t w21 = (u01 << sh) | ((u23 >> 1) >> (63 - sh)), w0 = (u23 << sh) >> 32;
+  // m W mod 2^96 = (m w21 mod 2^64) 2^32 + m w0: the binary point is at bit 94, so the quadrant
+  // is bits 94..95 and the fraction bits 30..93. Bits 32..95 are m w21 + (m w0 >> 32) mod 2^64
+  // (m w0 < 2^56; on a 32-bit core m w21 mod 2^64 is one 32 x 32 -> 64 product and one
+  // multiply-accumulate, as m < 2^24).
+  const std::uint64_t p0 = m * w0, top = m * w21 + (p0 >> 32);  // bits 32..95 of m W
   unsigned quadrant = static_cast<unsigned>(top >> 62);
   std::uint64_t f = (top << 2) | ((p0 & 0xffffffffu) >> 30);  // fraction of a quarter turn, 2^-64 units
   // A fraction >= 1/2 is taken as the next quadrant minus (1 - fraction), so |r| <= pi/4; then
@@ -267,27 +279,44 @@ constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
   //   r = a P1 + (a P2 + b RN(pi/2))        (FastTwoSum: the parenthesis is below 2^-10 a P1),
   // where the parenthesis is below 2^-11 of r and rounded twice (2^-35 of r), RN(pi/2) in b's
   // term costs 2^-25 of a 2^-11 term (2^-36) and P2's rounding 2^-42.
+  // r's sign (negative above half, negated again for negative x) goes into the two scale
+  // factors, powers of two built from bits: every later step is a correctly rounded operation on
+  // negated operands, so this gives exactly the negation of the positive result, and r is not
+  // moved through integer registers after the arithmetic.
   constexpr const float(&P)[2] = payne_hanek_pi_2_float;
-  const float a = static_cast<float>(static_cast<std::uint32_t>(f >> 52)) * pow2<float>(-12 - lz),
-              bb = static_cast<float>(static_cast<std::uint32_t>(f >> 20)) * pow2<float>(-44 - lz),
-              hi_r = a * P[0], lo_r = a * P[1] + bb * constants<float>::pi_2.hi, s_r = hi_r + lo_r;
-  const dword<float> r{s_r, lo_r - (s_r - hi_r)};
-  // r's sign: negative above half, negated again for negative x (a sign-bit flip of both words).
-  const std::uint32_t flip = (static_cast<std::uint32_t>(above_half) ^ x_negative) << 31;
-  return {quadrant, {__builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.hi) ^ flip),
-                     __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.lo) ^ flip)}};
+  const std::uint32_t flip = (static_cast<std::uint32_t>(above_half) ^ x_negative) << 31,
+                      scale_a = (static_cast<std::uint32_t>(127 - 12 - lz) << 23) | flip,  // +-2^(-12-lz)
+                      scale_b = (static_cast<std::uint32_t>(127 - 44 - lz) << 23) | flip;  // +-2^(-44-lz)
+  const float a = static_cast<float>(static_cast<std::uint32_t>(f >> 52)) * __builtin_bit_cast(float, scale_a),
+              bb = static_cast<float>(static_cast<std::uint32_t>(f >> 20)) * __builtin_bit_cast(float, scale_b),
+              lo_r = a * P[1] + bb * constants<float>::pi_2.hi, s_r = fma_exact_product(a, P[0], lo_r);
+  r = {s_r, lo_r - fma_exact_product(-a, P[0], s_r)};  // a P[0] is exact (12 x 12 bits)
+  return quadrant;
+}
+
+// payne_hanek_float_into as a quadrant_reduced, for callers that want one value. Always inlined
+// (as is reduce_beyond_pi_4): a {unsigned, float, float} returned from a call that is not inlined
+// goes through the stack on x86-64 (its first eightbyte mixes an integer and a float), and at -O2,
+// where GCC does not inline these, the store-forwarding stalls made sin and cos of floats above
+// 2^6 cost 2.2 x as much (measured: 26.6 ns against 12.0 ns per call); the result of
+// payne_hanek_float_into comes back in a register and two plain stores, each loaded back whole.
+[[gnu::always_inline]] constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
+  dword<float> r{0.0f, 0.0f};
+  const unsigned quadrant = payne_hanek_float_into(x, r);
+  return {quadrant, r};
 }
 
 // Float, finite x with |x| > pi/4: x = q pi/2 + r.hi + r.lo where the pair is NOT renormalised
 // below 2^6 (|r.lo| <= 2^-25 |r.hi| + 2^-38.6 <= 2^-11.9 |r.hi|, since |r.hi| >= 2^-26.6 there):
 // the float sin and cos polynomials accept such a pair (math/sincos.hpp) and save the three
 // operations; reduce_half_pi below renormalises it for every other caller.
-constexpr quadrant_reduced<float> reduce_beyond_pi_4(float x) noexcept {
+[[gnu::always_inline]] constexpr quadrant_reduced<float> reduce_beyond_pi_4(float x) noexcept {
   if ((__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) < __builtin_bit_cast(std::uint32_t, cody_waite_small_limit_float)) {
     constexpr const float(&p)[4] = cody_waite_small_pi_2_float;
-    const float k = (x * constants<float>::two_over_pi + round_shifter<float>) - round_shifter<float>,
-                h1 = (x - k * p[0]) - k * p[1], m2 = k * p[2], s = h1 - m2;
-    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (-m2 - (s - h1)) - k * p[3]}};
+    // The products by the first three pieces are exact (above), so each sum may be fused.
+    const float k = (x * constants<float>::two_over_pi + round_shifter<float>) - round_shifter<float>, nk = -k,
+                h1 = fma_exact_product(nk, p[1], fma_exact_product(nk, p[0], x)), s = fma_exact_product(nk, p[2], h1);
+    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, fma_exact_product(nk, p[2], -(s - h1)) - k * p[3]}};
   }
   return payne_hanek_float(x);
 }

@@ -21,11 +21,13 @@
 //     Measured (docs/accuracy.md): max 0.5001 ULP, 99.999 % correctly rounded or better.
 //   float: float arithmetic and 32-bit integer operations only (a float-only FPU never runs
 //     software double). Reduction: below 2^6 a Cody-Waite reduction with one error-free step
-//     (pieces of pi/2 on a 2^-24 grid, detail/reduce.hpp), above it Payne-Hanek in 24 x 32-bit
+//     (pieces of pi/2 on a 2^-24 grid, detail/reduce.hpp), above it Payne-Hanek in 64-bit
 //     integer products; then Taylor coefficients 1/n! rounded to float, to r^9 (sin) and r^10
 //     (cos), whose truncation is below the coefficients' own rounding; cos forms r^2 exactly
 //     (split by a bit mask) so that 1 - r^2/2 loses nothing. Branch-light: the quadrant's sign
-//     is a sign-bit flip, and sin, cos and sincos share the entry tests and polynomials.
+//     is a product by +-1, and sin, cos and sincos share the entry tests and polynomials. Sums
+//     after exact products are fused where the target has FMA (detail::fma_exact_product), which
+//     changes no bit.
 //
 // Constant-evaluation cost. Clang limits constant evaluation by statements executed
 // (-fconstexpr-steps, 1,048,576 by default) and GCC by operations (-fconstexpr-ops-limit, 2^25),
@@ -279,9 +281,29 @@ constexpr float sin_poly(dword<float> r) noexcept {
 constexpr float cos_poly(dword<float> r) noexcept {
   using k = trig_poly_float;
   const float h = __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.hi) & 0xfffff000u), l = r.hi - h,
-              a = h * h, b = l * (h + r.hi), z = a + b, ha = 0.5f * a, w = 1.0f - ha,
+              a = h * h, b = l * (h + r.hi), z = a + b, w = fma_exact_product(-0.5f, a, 1.0f),
               p = k::c1 + z * (k::c2 + z * (k::c3 + z * k::c4));
-  return w + ((((1.0f - w) - ha) - 0.5f * b) + (z * z * p - r.hi * r.lo));
+  // (1 - w) - a/2 and its difference with b/2: products by 1/2 are exact (a and b are normal).
+  return w + (fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)) + (z * z * p - r.hi * r.lo));
+}
+
+// sin_poly and cos_poly of a plain float (r.lo = 0), for 2^-13 <= |x| <= pi/4: the same
+// expressions without the low word's terms, and the same bits. With r.lo = 0 those terms are
+// +-0 (sin: 0 - (0.5 z) * 0 = +0, z being positive; cos: x * 0), and adding a zero to a nonzero
+// value changes nothing: v (z p) is at least 2^-39 * 2^-33 and z z p at least 2^-52 * 2^-22 in
+// magnitude, both normal, for |x| >= 2^-13.
+constexpr float sin_poly(float x) noexcept {
+  using k = trig_poly_float;
+  const float z = x * x, v = z * x, p = k::s2 + z * (k::s3 + z * k::s4);
+  return x + (k::s1 * v + v * (z * p));
+}
+
+constexpr float cos_poly(float x) noexcept {
+  using k = trig_poly_float;
+  const float h = __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, x) & 0xfffff000u), l = x - h,
+              a = h * h, b = l * (h + x), z = a + b, w = fma_exact_product(-0.5f, a, 1.0f),
+              p = k::c1 + z * (k::c2 + z * (k::c3 + z * k::c4));
+  return w + (fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)) + z * z * p);
 }
 
 // sin_poly and cos_poly behind the tiny-argument test: below 2^-13 sin r rounds to r.hi and cos r
@@ -427,13 +449,16 @@ constexpr float sin_cos_float(float x) noexcept {
   const std::uint32_t ax = __builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu;
   if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
     if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return Phase == 0 ? x : 1.0f;
-    return Phase == 0 ? sin_poly(dword<float>{x, 0.0f}) : cos_poly(dword<float>{x, 0.0f});
+    return Phase == 0 ? sin_poly(x) : cos_poly(x);
   }
   if (ax >= 0x7f800000u) return is_nan(x) ? x : quiet_nan<float>();
   const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
   const unsigned q = red.quadrant + Phase;
   const float v = (q & 1u) != 0 ? cos_poly(red.r) : sin_poly(red.r);
-  return __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, v) ^ ((q & 2u) << 30));
+  // The quadrant's sign as a product by +-1 (exact, so the same bits as flipping the sign bit):
+  // the factor is made from q while the polynomial runs, and the product stays in the floating
+  // registers, where a sign-bit flip would move v to an integer register and back (x86-64).
+  return v * __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30));
 }
 
 constexpr sincos_result<float> sincos_float(float x) noexcept {
@@ -444,13 +469,13 @@ constexpr sincos_result<float> sincos_float(float x) noexcept {
   }
   if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
     if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return {x, 1.0f};
-    return {sin_poly(dword<float>{x, 0.0f}), cos_poly(dword<float>{x, 0.0f})};
+    return {sin_poly(x), cos_poly(x)};
   }
   const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
   const unsigned q = red.quadrant;
   const float s = sin_poly(red.r), c = cos_poly(red.r), so = (q & 1u) != 0 ? c : s, co = (q & 1u) != 0 ? s : c;
-  return {__builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, so) ^ ((q & 2u) << 30)),
-          __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, co) ^ (((q + 1u) & 2u) << 30))};
+  return {so * __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30)),
+          co * __builtin_bit_cast(float, 0x3f800000u | (((q + 1u) & 2u) << 30))};
 }
 
 }  // namespace detail
