@@ -13,7 +13,9 @@
 // rotkit_fw_inject_mismatch (defined in inject_off.cpp / inject_on.cpp, another translation unit,
 // so it is not folded) flips one bit of one run-time result: the negative control image must
 // then report exactly one mismatch and exit with status 1 (test fw.qemu.negative_control).
-// covers: REQ-DET-6, REQ-FW-7
+// The Cortex-M4F has VFMA.F32, so the target's run time takes the fused exact products of the
+// float kernels (detail::fma_exact_product) while both constant evaluations take the unfused ones.
+// covers: REQ-DET-6, REQ-DET-8, REQ-FW-7
 #include <array>
 #include <cstddef>
 #include <cstdint>

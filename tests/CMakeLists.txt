@@ -90,6 +90,17 @@ add_subdirectory(codegen)
 # Object checks: constexpr tables land in .rodata with no run-time initialiser (GCC and Clang).
 add_subdirectory(objects)
 
+# The float kernels fuse exact products where the target has FMA (detail::fma_exact_product). On
+# x86-64 this executable is built with -mfma, so that its run time takes the fused path, and it
+# compares that with constant evaluation (skipped, exit status 77, on a CPU without FMA).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_executable(rotkit_fma_determinism fma/fma_determinism.cpp)
+  target_link_libraries(rotkit_fma_determinism PRIVATE rotkit::rotkit rotkit_warnings)
+  target_compile_options(rotkit_fma_determinism PRIVATE -mfma)
+  add_test(NAME unit.fma_determinism COMMAND rotkit_fma_determinism)
+  set_tests_properties(unit.fma_determinism PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+endif()
+
 # The requirements trace (tools/trace.sh): trace.check and its negative controls.
 add_subdirectory(trace)
 
