@@ -5,6 +5,14 @@
 // Each benchmark evaluates the function on a fixed array of 4096 inputs (so the loop is bound by
 // the function, not by memory), and reports items/s; docs/performance.md gives rotkit/glibc time
 // ratios computed from these. Inputs: uniform in the stated range, fixed seed.
+//
+// The same 4096 inputs in the same order, pass after pass, let the CPU's branch predictors learn
+// every data-dependent branch of both libraries (quadrant, range and polynomial tests): a best
+// case that angles from a sensor or a simulation do not give. The *_fresh benchmarks take 2^20
+// inputs instead (4 MB of floats, 8 MB of doubles, read in order, which the prefetchers keep up
+// with at these rates), too many to learn: there every such branch is as unpredictable as the
+// data. Measured on this machine (docs/performance.md), glibc's float sinf takes 2 ns per call on
+// the 4096 inputs and 8 ns on the 2^20.
 #include <rotkit/rotkit.hpp>
 
 #include <benchmark/benchmark.h>
@@ -17,10 +25,10 @@
 namespace {
 
 template <class T>
-std::vector<T> inputs(T lo, T hi, unsigned seed = 42) {
+std::vector<T> inputs(T lo, T hi, unsigned seed = 42, std::size_t n = 4096) {
   std::mt19937_64 gen(seed);
   std::uniform_real_distribution<T> d(lo, hi);
-  std::vector<T> v(4096);
+  std::vector<T> v(n);
   for (auto& x : v) x = d(gen);
   return v;
 }
@@ -49,6 +57,11 @@ const auto f_pi = inputs<float>(-3.14159f, 3.14159f);
 const auto f_1e5 = inputs<float>(-1e5f, 1e5f);
 const auto f_pos = inputs<float>(0.0f, 1e3f);
 const auto f_y = inputs<float>(-10.0f, 10.0f, 7);
+constexpr std::size_t fresh = std::size_t{1} << 20;
+const auto d_pi_fresh = inputs<double>(-3.14159, 3.14159, 42, fresh);
+const auto d_1e5_fresh = inputs<double>(-1e5, 1e5, 42, fresh);
+const auto f_pi_fresh = inputs<float>(-3.14159f, 3.14159f, 42, fresh);
+const auto f_1e5_fresh = inputs<float>(-1e5f, 1e5f, 42, fresh);
 
 #define ROTKIT_BENCH_PAIR(name, data, rotkit_call, std_call)                         \
   void rotkit_##name(benchmark::State& s) { run(s, data, [](auto x) { return rotkit_call; }); } \
@@ -75,6 +88,24 @@ ROTKIT_BENCH_PAIR(sincos_float_pi, f_pi, [](auto sc) { return sc.sin + sc.cos; }
 ROTKIT_BENCH_PAIR(sincos_float_1e5, f_1e5, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
                   std::sin(x) + std::cos(x))
 ROTKIT_BENCH_PAIR(sqrt_float, f_pos, rotkit::math::sqrt(x), std::sqrt(x))
+
+// Fresh inputs (see the top of the file).
+ROTKIT_BENCH_PAIR(sin_double_pi_fresh, d_pi_fresh, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_double_pi_fresh, d_pi_fresh, rotkit::math::cos(x), std::cos(x))
+ROTKIT_BENCH_PAIR(sincos_double_pi_fresh, d_pi_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(sin_double_1e5_fresh, d_1e5_fresh, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_double_1e5_fresh, d_1e5_fresh, rotkit::math::cos(x), std::cos(x))
+ROTKIT_BENCH_PAIR(sincos_double_1e5_fresh, d_1e5_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(sin_float_pi_fresh, f_pi_fresh, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_float_pi_fresh, f_pi_fresh, rotkit::math::cos(x), std::cos(x))
+ROTKIT_BENCH_PAIR(sincos_float_pi_fresh, f_pi_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(sin_float_1e5_fresh, f_1e5_fresh, rotkit::math::sin(x), std::sin(x))
+ROTKIT_BENCH_PAIR(cos_float_1e5_fresh, f_1e5_fresh, rotkit::math::cos(x), std::cos(x))
+ROTKIT_BENCH_PAIR(sincos_float_1e5_fresh, f_1e5_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+                  std::sin(x) + std::cos(x))
 
 void rotkit_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return rotkit::math::atan2(y, x); }); }
 void glibc_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return std::atan2(y, x); }); }
