@@ -38,8 +38,12 @@ target_include_directories(rotkit INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 if(ROTKIT_NO_FP_CONTRACT)
+  # ROTKIT_FP_CONTRACT_OFF tells include/rotkit/config.hpp that the flag is there: on a target
+  # with FMA instructions it refuses to compile without it (no macro reveals the flag itself).
   target_compile_options(rotkit INTERFACE
     $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
+  target_compile_definitions(rotkit INTERFACE
+    $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:ROTKIT_FP_CONTRACT_OFF>)
 endif()
 
 if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS OR ROTKIT_BUILD_TOOLS

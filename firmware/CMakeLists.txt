@@ -63,7 +63,7 @@ set(_object_check "${_src}/../tests/objects/object_check.cmake")
 # writes a depfile so that a change to any rotkit header rebuilds it.
 set(_host_exe "${CMAKE_CURRENT_BINARY_DIR}/rotkit_fw_expected")
 add_custom_command(OUTPUT "${_host_exe}"
-  COMMAND "${ROTKIT_HOST_CXX_PATH}" -std=c++${CMAKE_CXX_STANDARD} -O2 ${ROTKIT_FW_WARNINGS} -ffp-contract=off
+  COMMAND "${ROTKIT_HOST_CXX_PATH}" -std=c++${CMAKE_CXX_STANDARD} -O2 ${ROTKIT_FW_WARNINGS} -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF
           "-I${_rotkit_include}" "-I${_src}" -MD -MT "${_host_exe}" -MF "${_host_exe}.d"
           -o "${_host_exe}" "${_src}/gen_expected.cpp"
   DEPENDS "${_src}/gen_expected.cpp" "${_src}/cases.hpp"
@@ -156,7 +156,7 @@ set_tests_properties(${_fw_tests} PROPERTIES LABELS firmware)
 
 # ---- code size (docs/embedded.md), on demand ----
 separate_arguments(_size_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
-list(APPEND _size_flags -std=c++${CMAKE_CXX_STANDARD} ${ROTKIT_FW_WARNINGS} -ffp-contract=off -DNDEBUG "-I${_rotkit_include}")
+list(APPEND _size_flags -std=c++${CMAKE_CXX_STANDARD} ${ROTKIT_FW_WARNINGS} -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF -DNDEBUG "-I${_rotkit_include}")
 list(JOIN _size_flags "|" _size_flags)  # one argument; code_size.cmake splits it again
 add_custom_target(rotkit_fw_code_size
   COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}" "-DSIZE=${CMAKE_SIZE}" "-DNM=${CMAKE_NM}"

@@ -4,7 +4,9 @@
 // rotkit's guarantees (exact quarter turns, ULP bounds, the same bits at compile time and at run
 // time) assume IEEE-754 binary32/binary64 arithmetic with round-to-nearest-even, no excess
 // precision (FLT_EVAL_METHOD == 0) and no contraction of a*b+c into a fused multiply-add inside
-// rotkit's kernels (the CMake target adds -ffp-contract=off; see docs/conventions.md).
+// rotkit's kernels (the CMake target adds -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF; on a target
+// with FMA instructions a build without ROTKIT_FP_CONTRACT_OFF is refused, below; see
+// docs/conventions.md).
 #ifndef ROTKIT_CONFIG_HPP
 #define ROTKIT_CONFIG_HPP
 
@@ -17,6 +19,18 @@
 
 #if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(ROTKIT_ALLOW_EXCESS_PRECISION)
 #error "rotkit: FLT_EVAL_METHOD != 0 (e.g. x87 code, -mfpmath=387): intermediate results would carry excess precision and rotkit's error-free transformations would break. Use SSE2/VFP arithmetic (FLT_EVAL_METHOD == 0), or define ROTKIT_ALLOW_EXCESS_PRECISION."
+#endif
+
+// No contraction. GCC contracts a*b+c into a fused multiply-add by default (-ffp-contract=fast),
+// Clang within an expression (-ffp-contract=on), wherever the target has the instruction, and no
+// predefined macro tells a header which mode is in force. On such a target (x86-64 with -mfma or
+// -march=haswell and later, AArch64, the Cortex-M4F, ...) the build must therefore state that it
+// compiles with -ffp-contract=off, by defining ROTKIT_FP_CONTRACT_OFF; the CMake target
+// rotkit::rotkit adds both. (rotkit's own fused operations, detail::fma_exact_product, are
+// explicit calls that no flag changes.)
+#if (defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)) && \
+    !defined(ROTKIT_FP_CONTRACT_OFF) && !defined(ROTKIT_ALLOW_FP_CONTRACT)
+#error "rotkit: this target has fused multiply-add instructions, and GCC and Clang contract a*b+c into them by default, which changes rotkit's run-time results: they would no longer equal constant evaluation, and their error bounds were not measured. Compile with -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF (the CMake target rotkit::rotkit adds both), or define ROTKIT_ALLOW_FP_CONTRACT to accept unverified results."
 #endif
 
 static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<double>::is_iec559,

@@ -25,6 +25,11 @@ get_target_property(_options rotkit::rotkit INTERFACE_COMPILE_OPTIONS)
 if(ROTKIT_EXPECT_NO_FP_CONTRACT AND NOT _options MATCHES "-ffp-contract=off")
   message(FATAL_ERROR "rotkit::rotkit does not carry -ffp-contract=off: ${_options}")
 endif()
+# ... and the definition that tells config.hpp the flag is there (required on FMA targets).
+get_target_property(_definitions rotkit::rotkit INTERFACE_COMPILE_DEFINITIONS)
+if(ROTKIT_EXPECT_NO_FP_CONTRACT AND NOT _definitions MATCHES "ROTKIT_FP_CONTRACT_OFF")
+  message(FATAL_ERROR "rotkit::rotkit does not carry ROTKIT_FP_CONTRACT_OFF: ${_definitions}")
+endif()
 
 add_executable(rotkit_consumer main.cpp)
 target_link_libraries(rotkit_consumer PRIVATE rotkit::rotkit)

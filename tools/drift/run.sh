@@ -7,7 +7,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out="${ROTKIT_DRIFT_BUILD_DIR:-${root}/build/drift}"
 mkdir -p "${out}"
-g++ -std=c++17 -O2 -ffp-contract=off \
+g++ -std=c++17 -O2 -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF \
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion \
   -Wold-style-cast -Werror \
   -I"${root}/include" "${root}/tools/drift/drift.cpp" -o "${out}/drift"
