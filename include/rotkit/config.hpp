@@ -33,6 +33,15 @@
 #error "rotkit: this target has fused multiply-add instructions, and GCC and Clang contract a*b+c into them by default, which changes rotkit's run-time results: they would no longer equal constant evaluation, and their error bounds were not measured. Compile with -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF (the CMake target rotkit::rotkit adds both), or define ROTKIT_ALLOW_FP_CONTRACT to accept unverified results."
 #endif
 
+// ROTKIT_DETAIL_INLINE_KERNEL: forces inlining of a kernel whose callers rely on it for speed
+// (see detail::sincos_at_node), except when optimising for size (-Os defines
+// __OPTIMIZE_SIZE__), where one shared copy is what the build asks for. Internal.
+#if defined(__OPTIMIZE_SIZE__)
+#define ROTKIT_DETAIL_INLINE_KERNEL
+#else
+#define ROTKIT_DETAIL_INLINE_KERNEL [[gnu::always_inline]]
+#endif
+
 static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<double>::is_iec559,
               "rotkit: float and double must be IEEE-754 binary32 and binary64");
 static_assert(std::numeric_limits<float>::radix == 2 && std::numeric_limits<float>::digits == 24 &&

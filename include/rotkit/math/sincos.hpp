@@ -370,8 +370,13 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // as through the test: with a = |r.hi| < 2^-27, sin is +-RN(a + lin), |lin| < a^3/6 < ulp(a)/2, so r.hi,
 // and cos is RN(0.75 + cm1) + 0.25 with |cm1| < a^2/2 < 2^-55 < ulp(0.75)/2, so 1; every term stays
 // normal (a^3 / 5040 >= 2^-199).
+//
+// Inlined by force (ROTKIT_DETAIL_INLINE_KERNEL) except at -Os: math::sin and math::cos take one
+// half of it in each quadrant's case, and only inlining lets the compiler drop the other half.
+// GCC stopped inlining it once the benchmark binary had more call sites, and double sin took
+// 10.4 ns per call instead of 8.9 (the sincos rows did not move).
 template <bool TinyTest = true>
-constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
+ROTKIT_DETAIL_INLINE_KERNEL constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
   using k = trig_coefficients<double>;
   // A tiny plain argument (no low word): sin x rounds to x (x^2/6 < 2^-56.5 < half the relative
   // spacing) and cos x to 1. A tiny reduced argument keeps its low word: r.hi alone would be up to
