@@ -145,7 +145,7 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
   // k rounds x*2/pi to the nearest integer (adding and subtracting 1.5 * 2^(digits-1));
   // x - k*piece0 is exact (Sterbenz), each k*piece is exact.
   const T k = (x * c::two_over_pi + round_shifter<T>) - round_shifter<T>, h0 = x - k * c::cody_waite_pi_2[0],
-          m1 = -(k * c::cody_waite_pi_2[1]);
+          m1 = k * -c::cody_waite_pi_2[1];  // = -(k p1) bit for bit (symmetric rounding)
   if constexpr (n == 4) {
     // Double, 2^6 <= |x| < 2^20: the three sums are FastTwoSum (error b - (s - a)), which is exact
     // for each, so the results equal Knuth's TwoSum bit for bit (TwoSum's extra term
@@ -156,7 +156,7 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
     // * s1 + m2: |m2| = k p2 < 2^-49.4 on the grid 2^-96 (p2 = 0x1.3198a2ep-69); if |s1| < |m2|, s1
     //   was exact (a multiple of 2^-65) and |s1 + m2| < 2^-48.4 = 2^47.6 * 2^-96: exact again.
     // * s2 + l: |l| <= ulp(s1)/2 + ulp(s2)/2 + k p3 < |s2|, since |s2| ~ |r| >= 2^-60 below 2^20.
-    const T s1 = h0 + m1, m2 = -(k * c::cody_waite_pi_2[2]), s2 = s1 + m2,
+    const T s1 = h0 + m1, m2 = k * -c::cody_waite_pi_2[2], s2 = s1 + m2,
             l = ((m1 - (s1 - h0)) + (m2 - (s2 - s1))) - k * c::cody_waite_pi_2[3], s = s2 + l;
     return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, l - (s - s2)}};
   } else {
@@ -176,6 +176,10 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
 inline constexpr double cody_waite_small_limit = 0x1p6;
 inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48,
                                                     0x1.80dc1cd129025p-95};
+// -cody_waite_small_pi_2[1]: k * (-p1) = -(k * p1) bit for bit (rounding to nearest is symmetric;
+// the product is exact anyway), one negation fewer per reduction at run time and in constant
+// evaluation.
+inline constexpr double cody_waite_small_neg_pi_2_1 = -cody_waite_small_pi_2[1];
 
 // The bit patterns of reduce_half_pi's thresholds, computed once: written inside the function,
 // __builtin_bit_cast(bits_t<T>, constant) is evaluated again in every call during constant
@@ -313,7 +317,7 @@ constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
       // Where FastTwoSum is exact, TwoSum's extra term a - (s - (s - a)) is exactly 0, so the
       // results equal the TwoSum version bit for bit (checked on 16 M inputs, GCC and Clang).
       const double k = (x * constants<double>::two_over_pi + round_shifter<double>) - round_shifter<double>,
-                   h0 = x - k * cody_waite_small_pi_2[0], m1 = -(k * cody_waite_small_pi_2[1]), s1 = h0 + m1,
+                   h0 = x - k * cody_waite_small_pi_2[0], m1 = k * cody_waite_small_neg_pi_2_1, s1 = h0 + m1,
                    l = (m1 - (s1 - h0)) - k * cody_waite_small_pi_2[2], s = s1 + l;
       return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, l - (s - s1)}};
     }
