@@ -20,6 +20,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "catch.hpp"
 #include "mpfr_oracle.hpp"
@@ -144,6 +145,43 @@ TEST_CASE("small-argument Cody-Waite pieces of pi/2 equal MPFR's", "[constants][
   int e = 0;
   CHECK(std::frexp(cody_waite_small_limit, &e) == 0.5);  // a power of two
   CHECK(std::floor(cody_waite_small_limit * 0.6366197723675814) + 1.0 < std::ldexp(1.0, 53 - bits));
+}
+
+// math::sin/cos/sincos<double> reduce pi/4 < |x| < 2^6 inside the kernel function
+// (detail::sincos_core, a copy of reduce_half_pi's Cody-Waite branch for that range, so that a
+// table over a turn makes one call per value). Its results must equal, bit for bit, those of the
+// separate steps: reduce_half_pi, the dword kernel, the quadrant rotation. 2^20 random x of
+// either sign in (pi/4, 2^6), the doubles within 8 ULP of each multiple q pi/2 (q = 1 .. 40, where
+// r is smallest and the low word matters most) and the ends of the range.
+TEST_CASE("double sin/cos/sincos: the kernel's own Cody-Waite branch equals reduce_half_pi, bit for bit", "[reduce][REQ-ACC-1]") {
+  using namespace rotkit::detail;
+  std::vector<double> xs = {std::nextafter(0.78539816339744830962, 1.0), std::nextafter(64.0, 0.0)};
+  rotkit_test::seeded_rng<0x5c0de5u> g(1);
+  for (int i = 0; i < (1 << 20); ++i) {
+    const double x = 0.78539816339744830962 + g.unit() * (64.0 - 0.78539816339744830962);
+    xs.push_back((i & 1) != 0 ? -x : x);
+  }
+  for (int q = 1; q <= 40; ++q) {
+    double x = q * 1.5707963267948966;
+    for (int i = 0; i < 8; ++i) x = std::nextafter(x, 0.0);
+    for (int i = 0; i < 17; ++i, x = std::nextafter(x, 100.0)) {
+      if (x > 0.78539816339744830962 && x < 64.0) {
+        xs.push_back(x);
+        xs.push_back(-x);
+      }
+    }
+  }
+  std::size_t mismatches = 0;
+  for (const double x : xs) {
+    const quadrant_reduced<double> red = reduce_half_pi(x);
+    const rotkit::sincos_result<double> k = sincos_kernel(red.r), want = rotate_quadrant(k.sin, k.cos, red.quadrant),
+                                        got = rotkit::math::sincos(x);
+    const bool same = rotkit_test::same_bits(got.sin, want.sin) && rotkit_test::same_bits(got.cos, want.cos) &&
+                      rotkit_test::same_bits(rotkit::math::sin(x), want.sin) && rotkit_test::same_bits(rotkit::math::cos(x), want.cos);
+    if (!same && mismatches++ < 5) UNSCOPED_INFO("x = " << hex(x));
+  }
+  INFO(xs.size() << " inputs");
+  CHECK(mismatches == 0);
 }
 
 // The float reduction's constants (detail/reduce.hpp): pi/2 = p0 + p1 + p2 + p3 + rest with

@@ -211,6 +211,11 @@ inline constexpr trig_node trig_nodes[trig_node_count] = {
 // -split(d): 1.5 * 2^17 is even on its grid), so the results are bit for bit those of sign
 // transfer. Built from trig_nodes once per translation unit (203 copies).
 inline constexpr std::size_t trig_signed_node_count = 2 * trig_node_count - 1;
+// The kernel's shifters (see sincos_core, which writes them as literals tied to these):
+// a + trig_node_shifter rounds a to a multiple of 2^-7, d + trig_split_shifter d to one of 2^-35.
+inline constexpr double trig_node_shifter = 0x1.8p45, trig_split_shifter = 0x1.8p17;
+// bits(u) - trig_node_index_bias = bits(u) - bits(trig_node_shifter) + 101: the table index k + 101.
+inline constexpr std::uint64_t trig_node_index_bias = __builtin_bit_cast(std::uint64_t, trig_node_shifter) - (trig_node_count - 1);
 struct trig_signed_node_table {
   trig_node v[trig_signed_node_count];
 };
@@ -316,11 +321,16 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // result), and the result rounded once. Error bound: 0.5 ULP + about 2^-16 ULP (the rounding of
 // cos D - 1, about 2^-17 with relative error 2^-52, times S) + the table's 2^-80 relative.
 //
-// One function returns both, so that math::sin, math::cos and math::sincos evaluate the same
-// expressions (sincos equals sin and cos bit for bit); at run time the compiler drops the unused
-// half after inlining (in constant evaluation a lone sin costs as much as a sincos). It is
-// written with few declarations and no helper calls because constant evaluation is metered per
-// statement (Clang) and per expression (GCC), see the top of the file.
+// One function computes both, so that math::sin, math::cos and math::sincos evaluate the same
+// expressions (sincos equals sin and cos bit for bit); Out = 0 (sin) and 1 (cos) return only the
+// half that is asked for, so at run time the other one is not computed (in constant evaluation a
+// lone sin still costs nearly as much as a sincos). It is written with few declarations and few
+// calls because constant evaluation is metered per statement (Clang) and per expression (GCC),
+// see the top of the file; a call costs GCC about as much as four floating-point additions, and
+// each parameter more.
+//
+// Plain = false: (rh, rl) is a reduced argument r = r.hi + r.lo of quadrant 0 (the dword kernels
+// sin_kernel, cos_kernel, sincos_kernel).
 // Precondition: r finite and normalised (|r.lo| <= ulp(r.hi)/2), |r| <= pi/4 plus rounding, and
 // |r.hi| >= 2^-61 when r.lo != 0; the node index is clamped to the table, so no input
 // reads outside the table.
@@ -342,57 +352,140 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // wherever addition is correctly rounded (constant evaluation, hardware double), so run time on
 // such targets equals constant evaluation again.
 //
-// TinyTest = false leaves out the tiny-argument test (6 instructions per call): for callers that
-// have already returned for a tiny plain argument (math::sin, cos, sincos) and otherwise pass a
-// reduced r with |r.hi| >= 2^-62. There a tiny r with r.lo = 0 gives the same bits through node 0
-// as through the test: with a = |r.hi| < 2^-27, sin is +-RN(a + lin), |lin| < a^3/6 < ulp(a)/2, so r.hi,
-// and cos is RN(0.75 + cm1) + 0.25 with |cm1| < a^2/2 < 2^-55 < ulp(0.75)/2, so 1; every term stays
-// normal (a^3 / 5040 >= 2^-199).
-template <bool TinyTest = true>
-constexpr sincos_result<double> sincos_at_node(dword<double> r) noexcept {
-  using k = trig_coefficients<double>;
-  // A tiny plain argument (no low word): sin x rounds to x (x^2/6 < 2^-56.5 < half the relative
-  // spacing) and cos x to 1. A tiny reduced argument keeps its low word: r.hi alone would be up to
-  // 0.58 ULP off (the low word and r^3/6 together can cross a rounding boundary), so it takes the
-  // node k = 0 below, whose terms stay normal for every |r| >= 2^-61 that reductions produce.
-  if constexpr (TinyTest) {
-    if ((__builtin_bit_cast(std::uint64_t, r.hi) << 1) < trig_tiny_bits && (__builtin_bit_cast(std::uint64_t, r.lo) << 1) == 0) return {r.hi, 1.0};
+//
+// Plain = true: rh = x is the plain argument (rl = 0; math::sin, cos, sincos), reduced here:
+// |x| <= pi/4 is r itself (a tiny x returns {x, 1} first), pi/4 < |x| < 2^6 takes reduce_half_pi's
+// Cody-Waite branch for that range written out (the same expressions, so the same r and quadrant;
+// tests/sincos_table_test.cpp compares the two), larger x cody_waite or payne_hanek as in
+// reduce_half_pi, and the result is rotated by the quadrant q: sin and cos of r + q pi/2. One
+// function instead of math::sincos -> reduce_half_pi -> kernel: a table over a turn makes one
+// call per value instead of three. The reduced r then skips the tiny-argument test: every reduced
+// |r.hi| is at least 2^-62, and a tiny r with r.lo = 0 (only |x| <= pi/4, which returned before)
+// would give the same bits through node 0 anyway: with a = |r.hi| < 2^-27, sin is +-RN(a + lin),
+// |lin| < a^3/6 < ulp(a)/2, so r.hi, and cos is RN(0.75 + cm1) + 0.25 with |cm1| < a^2/2 < 2^-55 <
+// ulp(0.75)/2, so 1; every term stays normal (a^3 / 5040 >= 2^-199).
+//
+// The cosine's FastTwoSum error term enters as ct = R - (mc + (hc - C_hi)) instead of
+// (-mc - (hc - C_hi)) + R: RN(-a - b) = -RN(a + b) and R + (-F) = R - F, so the same bits with one
+// negation fewer.
+// What sincos_core returns: Out = 0 sin, 1 cos (a double), 2 both (a sincos_result<double>).
+template <int Out>
+using sincos_out_t = std::conditional_t<Out == 2, sincos_result<double>, double>;
+
+template <int Out>
+constexpr sincos_out_t<Out> sincos_pick(double s, double c) noexcept {
+  if constexpr (Out == 0) {
+    return s;
+  } else if constexpr (Out == 1) {
+    return c;
+  } else {
+    return {s, c};
   }
-  // a + node_shifter rounds a to a multiple of 2^-7 (the ulp of 1.5 * 2^45; the sum stays in that
-  // binade for a < 2^44); d + split_shifter likewise rounds d to a multiple of 2^-35. Node 0
+}
+
+// sincos_core writes its constants as literals instead of naming them: GCC's constant
+// evaluation reads a namespace-scope or static member constant anew at every use (and
+// `trig_node_count - 1` is a read and a subtraction), and the 25 such reads per value were 7 %
+// of the compile time of a table (cc1plus instructions, docs/performance.md). Each literal is
+// tied to the constant it stands for, bit for bit, here.
+constexpr bool same_bits_as(double literal, double named) noexcept {
+  return __builtin_bit_cast(std::uint64_t, literal) == __builtin_bit_cast(std::uint64_t, named);
+}
+static_assert(same_bits_as(0x1.45f306dc9c883p-1, constants<double>::two_over_pi) && same_bits_as(0x1.8p52, round_shifter<double>) &&
+                  same_bits_as(0x1.921fb54442dp+0, cody_waite_small_pi_2[0]) &&
+                  same_bits_as(-0x1.8469898cc514p-48, cody_waite_small_neg_pi_2_1) &&
+                  same_bits_as(0x1.80dc1cd129025p-95, cody_waite_small_pi_2[2]),
+              "sincos_core: the Cody-Waite literals are reduce_half_pi's constants");
+static_assert(same_bits_as(-0x1.5555555555555p-3, trig_coefficients<double>::s3) &&
+                  same_bits_as(0x1.1111111111111p-7, trig_coefficients<double>::s5) &&
+                  same_bits_as(-0x1.a01a01a01a01ap-13, trig_coefficients<double>::s7) &&
+                  same_bits_as(0x1.5555555555555p-5, trig_coefficients<double>::c4) &&
+                  same_bits_as(-0x1.6c16c16c16c17p-10, trig_coefficients<double>::c6) &&
+                  same_bits_as(0x1.8p45, trig_node_shifter) && same_bits_as(0x1.8p17, trig_split_shifter),
+              "sincos_core: the kernel literals are trig_coefficients<double>'s and the shifters");
+static_assert(0x7fffffffffffffffu == abs_mask<double> && 0x3fe921fb54442d18u == pi_4_bits<double> &&
+                  0x3e40000000000000u == (trig_tiny_bits >> 1) && 0x4050000000000000u == cody_waite_small_limit_bits &&
+                  0x42c7ffffffffff9bu == trig_node_index_bias && 203u == trig_signed_node_count && 101u == trig_node_count - 1,
+              "sincos_core: the bit-pattern and index literals are the named thresholds");
+
+template <bool Plain, int Out>
+constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
+  unsigned q = 0;
+  if constexpr (Plain) {
+    // rh = x, rl = 0. |x| <= pi/4 goes to the kernel as it is (a tiny x is its own sine); below
+    // 2^6 x is reduced here by reduce_half_pi's Cody-Waite branch (the same expressions, so the
+    // same r and quadrant); above, by cody_waite or payne_hanek as in reduce_half_pi. The
+    // thresholds' bit patterns are constants (detail/reduce.hpp), not casts evaluated per call.
+    const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, rh) & 0x7fffffffffffffffu;
+    if (ax <= 0x3fe921fb54442d18u) {
+      if (ax < 0x3e40000000000000u) return sincos_pick<Out>(rh, 1.0);
+    } else if (ax < 0x4050000000000000u) {  // below 2^6: reduce_half_pi's branch for it, see there
+      const double kq = (rh * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52,
+                   h0 = rh - kq * 0x1.921fb54442dp+0, m1 = kq * -0x1.8469898cc514p-48, s1 = h0 + m1,
+                   l = (m1 - (s1 - h0)) - kq * 0x1.80dc1cd129025p-95, s = s1 + l;
+      q = static_cast<unsigned>(static_cast<std::int32_t>(kq) & 3), rl = l - (s - s1), rh = s;
+    } else if (ax < exponent_mask<double>) {
+      const quadrant_reduced<double> red = ax < cody_waite_limit_bits<double> ? cody_waite(rh) : payne_hanek(rh);
+      q = red.quadrant, rl = red.r.lo, rh = red.r.hi;
+    } else {  // sin and cos of NaN are that NaN, of +-Inf a quiet NaN
+      return ax > exponent_mask<double> ? sincos_pick<Out>(rh, rh) : sincos_pick<Out>(quiet_nan<double>(), quiet_nan<double>());
+    }
+  } else {
+    // A tiny plain argument (no low word): sin x rounds to x (x^2/6 < 2^-56.5 < half the relative
+    // spacing) and cos x to 1. A tiny reduced argument keeps its low word: rh alone would be up to
+    // 0.58 ULP off (the low word and r^3/6 together can cross a rounding boundary), so it takes the
+    // node k = 0 below, whose terms stay normal for every |r| >= 2^-61 that reductions produce.
+    if ((__builtin_bit_cast(std::uint64_t, rh) << 1) < trig_tiny_bits && (__builtin_bit_cast(std::uint64_t, rl) << 1) == 0) return sincos_pick<Out>(rh, 1.0);
+  }
+  // a + 0x1.8p45 (trig_node_shifter) rounds a to a multiple of 2^-7 (the ulp of 1.5 * 2^45; the
+  // sum stays in that binade for a < 2^44); d + 0x1.8p17 (trig_split_shifter) likewise rounds d
+  // to a multiple of 2^-35. Node 0
   // (C_hi = 1, S_hi = 0) needs no split: there dh = d and dl = 0, so that nothing of a small r
   // (or of its low word) is rounded before the final sum.
-  constexpr double node_shifter = 0x1.8p45, split_shifter = 0x1.8p17;
-  // u - node_shifter = x_k (k = round(r.hi * 128), signed: u stays in the binade of the shifter),
-  // and k is the difference of the bit patterns (two's complement in the unsigned subtraction).
-  const double u = r.hi + node_shifter;
-  const std::uint64_t i = __builtin_bit_cast(std::uint64_t, u) - __builtin_bit_cast(std::uint64_t, node_shifter),
-                      j = i + (trig_node_count - 1);  // the index k + 101 (k = 0: i = 0)
+  // u - 0x1.8p45 = x_k (k = round(rh * 128), signed: u stays in the binade of the shifter),
+  // and the index j = k + 101 is the difference of the bit patterns (two's complement in the
+  // unsigned subtraction) plus 101, one subtraction of trig_node_index_bias.
+  const double u = rh + 0x1.8p45;
+  const std::uint64_t j = __builtin_bit_cast(std::uint64_t, u) - 0x42c7ffffffffff9bu;
   // j <= 202 for every input within the precondition; the clamp (a compare-and-select, not a
   // modulo: that is a 64-bit multiply, shift, multiply and subtract on the path to the loads)
   // keeps any other input inside the table. The node is copied, not referenced: GCC evaluates
   // member reads of a local object with fewer operations.
-  const trig_node n = trig_signed_nodes.v[j < trig_signed_node_count ? j : trig_node_count - 1];
-  const double t = r.lo, d = r.hi - (u - node_shifter),
-               dh = i == 0 ? d : (d + split_shifter) - split_shifter, dd = d + t, d2 = dd * dd,
-               lin = (d - dh) + (t + dd * d2 * (k::s3 + d2 * (k::s5 + d2 * k::s7))),  // dl + t + sin D - D
-               cm1 = d2 * ((-0.375 + d2 * (k::c4 + d2 * k::c6)) - 0.125),          // cos D - 1, c2 = -0.375 - 0.125
+  const trig_node n = trig_signed_nodes.v[j < 203u ? j : 101u];
+  const double d = rh - (u - 0x1.8p45),
+               dh = j == 101u ? d : (d + 0x1.8p17) - 0x1.8p17, dd = d + rl, d2 = dd * dd,
+               lin = (d - dh) + (rl + dd * d2 * (-0x1.5555555555555p-3 + d2 * (0x1.1111111111111p-7 + d2 * -0x1.a01a01a01a01ap-13))),  // dl + t + sin D - D
+               cm1 = d2 * ((-0.375 + d2 * (0x1.5555555555555p-5 + d2 * -0x1.6c16c16c16c17p-10)) - 0.125),          // cos D - 1, c2 = -0.375 - 0.125
                ms = n.cos_hi * dh, hs = n.sin_hi + ms,
                mc = n.sin_hi * dh, hc = n.cos_hi - mc,
-               ct = (-mc - (hc - n.cos_hi)) + (n.cos_lo + (n.cos * cm1 - (n.sin_lo * dh + n.sin * lin)));
-  // Node 0: hc = 1 exactly and ct = cos D - 1 < 0, added as (0.75 + ct) + 0.25 (see above).
-  return {hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin)))),
-          i == 0 ? (0.75 + ct) + 0.25 : hc + ct};
+               ct = (n.cos_lo + (n.cos * cm1 - (n.sin_lo * dh + n.sin * lin))) - (mc + (hc - n.cos_hi));
+  if constexpr (Out == 2) {
+    const double sn = hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin)))),
+                 cs = j == 101u ? (0.75 + ct) + 0.25 : hc + ct;  // node 0: hc = 1, ct < 0 (see above)
+    switch (q) {  // rotate_quadrant written out
+      case 0: return {sn, cs};
+      case 1: return {cs, -sn};
+      case 2: return {-sn, -cs};
+      default: return {-cs, sn};
+    }
+  } else {
+    // cos(r + q pi/2) = sin(r + (q + 1) pi/2). Only the half that is returned is evaluated (the
+    // same expressions as above, so the same bits as sincos).
+    const unsigned p = q + Out;
+    const double v = (p & 1u) != 0 ? (j == 101u ? (0.75 + ct) + 0.25 : hc + ct)
+                                    : hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin))));
+    return (p & 2u) != 0 ? -v : v;
+  }
 }
 
 template <>
 constexpr double sin_kernel<double>(dword<double> r) noexcept {
-  return sincos_at_node(r).sin;
+  return sincos_core<false, 0>(r.hi, r.lo);
 }
 
 template <>
 constexpr double cos_kernel<double>(dword<double> r) noexcept {
-  return sincos_at_node(r).cos;
+  return sincos_core<false, 1>(r.hi, r.lo);
 }
 
 template <class T>
@@ -410,7 +503,7 @@ constexpr sincos_result<T> rotate_quadrant(T s, T c, unsigned quadrant) noexcept
 template <class T>
 constexpr sincos_result<T> sincos_kernel(dword<T> r) noexcept {
   if constexpr (std::is_same_v<T, double>) {
-    return sincos_at_node(r);
+    return sincos_core<false, 2>(r.hi, r.lo);
   } else {
     return {sin_kernel(r), cos_kernel(r)};
   }
@@ -463,21 +556,7 @@ template <class T>
 constexpr T sin(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sin takes float or double");
   if constexpr (std::is_same_v<T, double>) {
-    // The arguments that need no reduction, |x| <= pi/4 (a tiny x is its own sine) and Inf/NaN,
-    // in one test (one statement: Clang meters constant evaluation by statements), |x| <= pi/4
-    // first; the kernel then skips its tiny test (see sincos_at_node). The thresholds' bit
-    // patterns are constants (detail/reduce.hpp), not casts evaluated in every call.
-    const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & detail::abs_mask<double>;
-    if (ax <= detail::pi_4_bits<double> || ax >= detail::exponent_mask<double>)
-      return ax <= detail::pi_4_bits<double> ? (ax < (detail::trig_tiny_bits >> 1) ? x : detail::sincos_at_node<false>({x, 0.0}).sin)
-                                             : ax > detail::exponent_mask<double> ? x : detail::quiet_nan<double>();
-    const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
-    switch (red.quadrant) {
-      case 0: return detail::sincos_at_node<false>(red.r).sin;
-      case 1: return detail::sincos_at_node<false>(red.r).cos;
-      case 2: return -detail::sincos_at_node<false>(red.r).sin;
-      default: return -detail::sincos_at_node<false>(red.r).cos;
-    }
+    return detail::sincos_core<true, 0>(x, 0.0);
   } else {
     return detail::sin_cos_float<0>(x);
   }
@@ -488,18 +567,8 @@ constexpr T sin(T x) noexcept {
 template <class T>
 constexpr T cos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::cos takes float or double");
-  if constexpr (std::is_same_v<T, double>) {  // as math::sin
-    const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & detail::abs_mask<double>;
-    if (ax <= detail::pi_4_bits<double> || ax >= detail::exponent_mask<double>)
-      return ax <= detail::pi_4_bits<double> ? (ax < (detail::trig_tiny_bits >> 1) ? 1.0 : detail::sincos_at_node<false>({x, 0.0}).cos)
-                                             : ax > detail::exponent_mask<double> ? x : detail::quiet_nan<double>();
-    const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
-    switch (red.quadrant) {
-      case 0: return detail::sincos_at_node<false>(red.r).cos;
-      case 1: return -detail::sincos_at_node<false>(red.r).sin;
-      case 2: return -detail::sincos_at_node<false>(red.r).cos;
-      default: return detail::sincos_at_node<false>(red.r).sin;
-    }
+  if constexpr (std::is_same_v<T, double>) {
+    return detail::sincos_core<true, 1>(x, 0.0);
   } else {
     return detail::sin_cos_float<1>(x);
   }
@@ -510,21 +579,8 @@ constexpr T cos(T x) noexcept {
 template <class T>
 constexpr sincos_result<T> sincos(T x) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: math::sincos takes float or double");
-  if constexpr (std::is_same_v<T, double>) {  // as math::sin
-    const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, x) & detail::abs_mask<double>;
-    if (ax <= detail::pi_4_bits<double> || ax >= detail::exponent_mask<double>)
-      return ax <= detail::pi_4_bits<double> ? (ax < (detail::trig_tiny_bits >> 1) ? sincos_result<double>{x, 1.0} : detail::sincos_at_node<false>({x, 0.0}))
-             : ax > detail::exponent_mask<double> ? sincos_result<double>{x, x} : sincos_result<double>{detail::quiet_nan<double>(), detail::quiet_nan<double>()};
-    const detail::quadrant_reduced<double> red = detail::reduce_half_pi(x);
-    // sincos_kernel's and rotate_quadrant's bodies written out (the same expressions, so the same
-    // bits): two calls and one aggregate copy less per value in constant evaluation.
-    const sincos_result<double> k = detail::sincos_at_node<false>(red.r);
-    switch (red.quadrant) {
-      case 0: return k;
-      case 1: return {k.cos, -k.sin};
-      case 2: return {-k.sin, -k.cos};
-      default: return {-k.cos, k.sin};
-    }
+  if constexpr (std::is_same_v<T, double>) {
+    return detail::sincos_core<true, 2>(x, 0.0);
   } else {
     return detail::sincos_float(x);
   }
