@@ -172,7 +172,9 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
 // RN of the rest (MPFR, tools/gen_constants/run.sh; re-derived by tests/sincos_table_test.cpp),
 // so that k * piece is exact for the first two and pi/2 is carried to about 2^-148: one
 // error-free sum fewer than cody_waite. This is the range of most arguments (and of every table
-// over a turn); reduce_half_pi evaluates it inline.
+// over a turn); reduce_half_pi evaluates it inline, and math::sin/cos/sincos<double> evaluate the
+// same expressions inside their kernel (detail::sincos_core in math/sincos.hpp, compared with
+// reduce_half_pi bit for bit by tests/sincos_table_test.cpp): a change here must be made there too.
 inline constexpr double cody_waite_small_limit = 0x1p6;
 inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48,
                                                     0x1.80dc1cd129025p-95};

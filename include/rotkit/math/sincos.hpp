@@ -31,8 +31,9 @@
 // (-fconstexpr-steps, 1,048,576 by default) and GCC by operations (-fconstexpr-ops-limit, 2^25),
 // and a table of sincos values is one constant evaluation. The double path is therefore written
 // with few statements (several declarators per declaration, no loops, bit tests instead of
-// helper calls) and few operations (GCC: about 405 per sincos over a turn, Clang: about 33
-// steps); docs/performance.md gives the largest tables that fit.
+// helper calls, one call per value) and few operations (a table over a turn costs GCC about 371
+// operations and Clang 36.7 steps per entry, the table's loop included); docs/performance.md
+// gives the largest tables that fit.
 //
 // Accuracy (measured against MPFR, see docs/accuracy.md and tests/trig_accuracy_test.cpp): below
 // 1 ULP for every finite input in both types. Special values: sin(+-0) = +-0, cos(+-0) = 1,
