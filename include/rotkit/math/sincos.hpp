@@ -369,6 +369,7 @@ constexpr T cos_kernel(dword<T> r) noexcept {
 // The cosine's FastTwoSum error term enters as ct = R - (mc + (hc - C_hi)) instead of
 // (-mc - (hc - C_hi)) + R: RN(-a - b) = -RN(a + b) and R + (-F) = R - F, so the same bits with one
 // negation fewer.
+
 // What sincos_core returns: Out = 0 sin, 1 cos (a double), 2 both (a sincos_result<double>).
 template <int Out>
 using sincos_out_t = std::conditional_t<Out == 2, sincos_result<double>, double>;
@@ -416,7 +417,8 @@ constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
     // rh = x, rl = 0. |x| <= pi/4 goes to the kernel as it is (a tiny x is its own sine); below
     // 2^6 x is reduced here by reduce_half_pi's Cody-Waite branch (the same expressions, so the
     // same r and quadrant); above, by cody_waite or payne_hanek as in reduce_half_pi. The
-    // thresholds' bit patterns are constants (detail/reduce.hpp), not casts evaluated per call.
+    // thresholds are bit-pattern literals (|x| <= pi/4, 2^-27, 2^6; checked above), so no cast of
+    // a constant is evaluated per call.
     const std::uint64_t ax = __builtin_bit_cast(std::uint64_t, rh) & 0x7fffffffffffffffu;
     if (ax <= 0x3fe921fb54442d18u) {
       if (ax < 0x3e40000000000000u) return sincos_pick<Out>(rh, 1.0);
