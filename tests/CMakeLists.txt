@@ -97,8 +97,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   add_executable(rotkit_fma_determinism fma/fma_determinism.cpp)
   target_link_libraries(rotkit_fma_determinism PRIVATE rotkit::rotkit rotkit_warnings)
   target_compile_options(rotkit_fma_determinism PRIVATE -mfma)
-  add_test(NAME unit.fma_determinism COMMAND rotkit_fma_determinism)
-  set_tests_properties(unit.fma_determinism PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+  # Not labelled unit: the coverage build (tools/analysis.sh) builds rotkit_tests only.
+  add_test(NAME fma.determinism COMMAND rotkit_fma_determinism)
+  set_tests_properties(fma.determinism PROPERTIES LABELS fma SKIP_RETURN_CODE 77)
 endif()
 
 # The requirements trace (tools/trace.sh): trace.check and its negative controls.
