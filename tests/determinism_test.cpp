@@ -11,25 +11,18 @@
 #include <cstring>
 
 #include "catch.hpp"
+#include "mix64.hpp"
 
 namespace {
 
 constexpr std::size_t table_size = 2048;
 
-// splitmix64: a constexpr-friendly generator, so the inputs are the same at compile and run time.
-constexpr std::uint64_t splitmix(std::uint64_t& s) noexcept {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15u);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-  return z ^ (z >> 31);
-}
-
 enum class range { pi, big, bits, degrees };
 
 template <class T>
 constexpr T input(range r, std::size_t i) noexcept {
-  std::uint64_t s = 0x1234u + i * 7919u + static_cast<std::uint64_t>(r) * 104729u;
-  const std::uint64_t u = splitmix(s);
+  // splitmix64's output function: constexpr, so the inputs are the same at compile and run time.
+  const std::uint64_t u = rotkit_test::mix64(0x1234u + i * 7919u + static_cast<std::uint64_t>(r) * 104729u);
   const T unit = static_cast<T>(u >> 11) * static_cast<T>(0x1p-53);  // [0, 1)
   switch (r) {
     case range::pi: return (unit * T(2) - T(1)) * T(3.14159265);

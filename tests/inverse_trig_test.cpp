@@ -416,19 +416,12 @@ void check_tan_exact_angles() {
 
 constexpr std::size_t table_size = 512;
 
-constexpr std::uint64_t splitmix(std::uint64_t s) noexcept {
-  std::uint64_t z = s + 0x9e3779b97f4a7c15u;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-  return z ^ (z >> 31);
-}
-
 enum class det { tan_rad, tan_bits, tan_deg, asin_acos };
 
 // The i-th input of table d, the same at compile time and at run time.
 template <class T>
 constexpr T det_input(det d, std::size_t i) noexcept {
-  const std::uint64_t u = splitmix(0xabcdu + 7919u * i + 104729u * static_cast<std::uint64_t>(d));
+  const std::uint64_t u = rotkit_test::mix64(0xabcdu + 7919u * i + 104729u * static_cast<std::uint64_t>(d));
   const T unit = static_cast<T>(u >> 11) * static_cast<T>(0x1p-53);  // [0, 1)
   switch (d) {
     case det::tan_rad: return (unit * T(2) - T(1)) * T(1e5);

@@ -10,17 +10,10 @@
 #include <string>
 #include <type_traits>
 
+#include "mix64.hpp"
 #include "mpfr_oracle.hpp"
 
 namespace rotkit_test {
-
-// splitmix64's output function (Steele, Lea, Flood 2014; its published constants).
-constexpr std::uint64_t mix64(std::uint64_t z) noexcept {
-  z += 0x9e3779b97f4a7c15u;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-  return z ^ (z >> 31);
-}
 
 // One independent stream per (seed, stream) pair.
 class rng {

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "../mix64.hpp"
+
 #if !defined(__FMA__)
 #error "fma_determinism.cpp must be compiled with FMA enabled (-mfma)"
 #endif
@@ -21,19 +23,12 @@ namespace {
 
 constexpr std::size_t table_size = 2048;
 
-constexpr std::uint64_t splitmix(std::uint64_t s) noexcept {
-  std::uint64_t z = s + 0x9e3779b97f4a7c15u;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-  return z ^ (z >> 31);
-}
-
 // Four ranges: within pi/4 and the Cody-Waite reduction below 2^6 ([-64, 64]), the Payne-Hanek
 // reduction ([-1e5, 1e5] and every exponent), and every finite bit pattern class.
 enum class range { small, medium, big, bits };
 
 constexpr float input(range r, std::size_t i) noexcept {
-  const std::uint64_t u = splitmix(0x5eedu + i * 7919u + static_cast<std::uint64_t>(r) * 104729u);
+  const std::uint64_t u = rotkit_test::mix64(0x5eedu + i * 7919u + static_cast<std::uint64_t>(r) * 104729u);
   const float unit = static_cast<float>(static_cast<std::uint32_t>(u >> 40)) * 0x1p-24f;  // [0, 1)
   switch (r) {
     case range::small: return (unit * 2.0f - 1.0f) * 64.0f;
