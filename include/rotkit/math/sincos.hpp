@@ -434,7 +434,9 @@ static_assert(0x7fffffffffffffffu == abs_mask<double> && 0x3fe921fb54442d18u == 
 
 template <bool Plain, int Out>
 constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
-  unsigned q = 0;
+  // The quadrant, set by the reductions of the Plain branch (0 otherwise; the Plain = false
+  // instantiation never changes it, hence the NOLINT).
+  unsigned q = 0;  // NOLINT(misc-const-correctness)
   if constexpr (Plain) {
     // rh = x, rl = 0. |x| <= pi/4 goes to the kernel as it is (a tiny x is its own sine); below
     // 2^6 x is reduced here by reduce_half_pi's Cody-Waite branch (the same expressions, so the
