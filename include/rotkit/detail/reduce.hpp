@@ -300,13 +300,8 @@ constexpr unsigned payne_hanek_float_into(float x, dword<float>& r) noexcept {
   return quadrant;
 }
 
-// payne_hanek_float_into as a quadrant_reduced, for callers that want one value. Always inlined
-// (as is reduce_beyond_pi_4): a {unsigned, float, float} returned from a call that is not inlined
-// goes through the stack on x86-64 (its first eightbyte mixes an integer and a float), and at -O2,
-// where GCC does not inline these, the store-forwarding stalls made sin and cos of floats above
-// 2^6 cost 2.2 x as much (measured: 26.6 ns against 12.0 ns per call); the result of
-// payne_hanek_float_into comes back in a register and two plain stores, each loaded back whole.
-[[gnu::always_inline]] constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
+// payne_hanek_float_into as a quadrant_reduced (the tests' form).
+constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
   dword<float> r{0.0f, 0.0f};
   const unsigned quadrant = payne_hanek_float_into(x, r);
   return {quadrant, r};
@@ -316,15 +311,22 @@ constexpr unsigned payne_hanek_float_into(float x, dword<float>& r) noexcept {
 // below 2^6 (|r.lo| <= 2^-25 |r.hi| + 2^-38.6 <= 2^-11.9 |r.hi|, since |r.hi| >= 2^-26.6 there):
 // the float sin and cos polynomials accept such a pair (math/sincos.hpp) and save the three
 // operations; reduce_half_pi below renormalises it for every other caller.
-[[gnu::always_inline]] constexpr quadrant_reduced<float> reduce_beyond_pi_4(float x) noexcept {
+// Returns q mod 4 and stores r, as payne_hanek_float_into does: a quadrant_reduced<float>
+// ({unsigned, float, float}) returned from a call that is not inlined goes through the stack on
+// x86-64 (its first eightbyte mixes an integer and a float), and at -O2, where GCC did not inline
+// these, the store-forwarding stalls made sin and cos of floats above 2^6 cost 2.4 x as much
+// (measured: 29.6 ns against 12.2 ns per call). The quadrant comes back in a register, r in two
+// plain stores, each loaded back whole.
+constexpr unsigned reduce_beyond_pi_4(float x, dword<float>& r) noexcept {
   if ((__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) < __builtin_bit_cast(std::uint32_t, cody_waite_small_limit_float)) {
     constexpr const float(&p)[4] = cody_waite_small_pi_2_float;
     // The products by the first three pieces are exact (above), so each sum may be fused.
     const float k = (x * constants<float>::two_over_pi + round_shifter<float>) - round_shifter<float>, nk = -k,
                 h1 = fma_exact_product(nk, p[1], fma_exact_product(nk, p[0], x)), s = fma_exact_product(nk, p[2], h1);
-    return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, fma_exact_product(nk, p[2], -(s - h1)) - k * p[3]}};
+    r = {s, fma_exact_product(nk, p[2], -(s - h1)) - k * p[3]};
+    return static_cast<unsigned>(static_cast<std::int32_t>(k) & 3);
   }
-  return payne_hanek_float(x);
+  return payne_hanek_float_into(x, r);
 }
 
 // x = q * pi/2 + r for finite x. Inputs already within [-pi/4, pi/4] pass through unchanged;
@@ -354,8 +356,9 @@ constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
     }
   }
   if constexpr (std::is_same_v<T, float>) {
-    const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
-    return {red.quadrant, fast_two_sum(red.r.hi, red.r.lo)};  // |r.hi| >= |r.lo|, see above
+    dword<float> r{0.0f, 0.0f};
+    const unsigned quadrant = reduce_beyond_pi_4(x, r);
+    return {quadrant, fast_two_sum(r.hi, r.lo)};  // |r.hi| >= |r.lo|, see above
   } else {
     if (ax < cody_waite_limit_bits<T>) return cody_waite(x);
     return payne_hanek(x);

@@ -550,9 +550,9 @@ constexpr float sin_cos_float(float x) noexcept {
     return Phase == 0 ? sin_poly(x) : cos_poly(x);
   }
   if (ax >= 0x7f800000u) return is_nan(x) ? x : quiet_nan<float>();
-  const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
-  const unsigned q = red.quadrant + Phase;
-  const float v = (q & 1u) != 0 ? cos_poly(red.r) : sin_poly(red.r);
+  dword<float> r{0.0f, 0.0f};
+  const unsigned q = reduce_beyond_pi_4(x, r) + Phase;
+  const float v = (q & 1u) != 0 ? cos_poly(r) : sin_poly(r);
   // The quadrant's sign as a product by +-1 (exact, so the same bits as flipping the sign bit):
   // the factor is made from q while the polynomial runs, and the product stays in the floating
   // registers, where a sign-bit flip would move v to an integer register and back (x86-64).
@@ -569,9 +569,9 @@ constexpr sincos_result<float> sincos_float(float x) noexcept {
     if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return {x, 1.0f};
     return {sin_poly(x), cos_poly(x)};
   }
-  const quadrant_reduced<float> red = reduce_beyond_pi_4(x);
-  const unsigned q = red.quadrant;
-  const float s = sin_poly(red.r), c = cos_poly(red.r), so = (q & 1u) != 0 ? c : s, co = (q & 1u) != 0 ? s : c;
+  dword<float> r{0.0f, 0.0f};
+  const unsigned q = reduce_beyond_pi_4(x, r);
+  const float s = sin_poly(r), c = cos_poly(r), so = (q & 1u) != 0 ? c : s, co = (q & 1u) != 0 ? s : c;
   return {so * __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30)),
           co * __builtin_bit_cast(float, 0x3f800000u | (((q + 1u) & 2u) << 30))};
 }
