@@ -89,23 +89,16 @@ ROTKIT_BENCH_PAIR(sincos_float_1e5, f_1e5, [](auto sc) { return sc.sin + sc.cos;
                   std::sin(x) + std::cos(x))
 ROTKIT_BENCH_PAIR(sqrt_float, f_pos, rotkit::math::sqrt(x), std::sqrt(x))
 
-// Fresh inputs (see the top of the file).
-ROTKIT_BENCH_PAIR(sin_double_pi_fresh, d_pi_fresh, rotkit::math::sin(x), std::sin(x))
-ROTKIT_BENCH_PAIR(cos_double_pi_fresh, d_pi_fresh, rotkit::math::cos(x), std::cos(x))
-ROTKIT_BENCH_PAIR(sincos_double_pi_fresh, d_pi_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
-ROTKIT_BENCH_PAIR(sin_double_1e5_fresh, d_1e5_fresh, rotkit::math::sin(x), std::sin(x))
-ROTKIT_BENCH_PAIR(cos_double_1e5_fresh, d_1e5_fresh, rotkit::math::cos(x), std::cos(x))
-ROTKIT_BENCH_PAIR(sincos_double_1e5_fresh, d_1e5_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
-ROTKIT_BENCH_PAIR(sin_float_pi_fresh, f_pi_fresh, rotkit::math::sin(x), std::sin(x))
-ROTKIT_BENCH_PAIR(cos_float_pi_fresh, f_pi_fresh, rotkit::math::cos(x), std::cos(x))
-ROTKIT_BENCH_PAIR(sincos_float_pi_fresh, f_pi_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
-ROTKIT_BENCH_PAIR(sin_float_1e5_fresh, f_1e5_fresh, rotkit::math::sin(x), std::sin(x))
-ROTKIT_BENCH_PAIR(cos_float_1e5_fresh, f_1e5_fresh, rotkit::math::cos(x), std::cos(x))
-ROTKIT_BENCH_PAIR(sincos_float_1e5_fresh, f_1e5_fresh, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
+// Fresh inputs (see the top of the file): sin, cos and sincos of each set.
+#define ROTKIT_BENCH_TRIG(suffix, data)                                                        \
+  ROTKIT_BENCH_PAIR(sin_##suffix, data, rotkit::math::sin(x), std::sin(x))                     \
+  ROTKIT_BENCH_PAIR(cos_##suffix, data, rotkit::math::cos(x), std::cos(x))                     \
+  ROTKIT_BENCH_PAIR(sincos_##suffix, data, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)), \
+                    std::sin(x) + std::cos(x))
+ROTKIT_BENCH_TRIG(double_pi_fresh, d_pi_fresh)
+ROTKIT_BENCH_TRIG(double_1e5_fresh, d_1e5_fresh)
+ROTKIT_BENCH_TRIG(float_pi_fresh, f_pi_fresh)
+ROTKIT_BENCH_TRIG(float_1e5_fresh, f_1e5_fresh)
 
 void rotkit_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return rotkit::math::atan2(y, x); }); }
 void glibc_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return std::atan2(y, x); }); }
