@@ -271,45 +271,43 @@ struct trig_poly_float {
 // that leaves out, r.lo (cos r.hi - 1 + z/2) <= r.lo r.hi^4 / 24 and r.lo^2 r.hi / 2, is below
 // 2^-29 of the result for such an r.lo (the first is at most 2^-24 * 2^-6 relative, or 2^-38
 // times r.hi^3 / 24 absolute).
+//
+// LowWord = false (sin_poly and cos_poly of a plain float, r.lo = 0, 2^-13 <= |r.hi| <= pi/4):
+// the same expressions without the low word's terms, and the same bits. With r.lo = 0 those
+// terms are +-0 (sin: 0 - (0.5 z) * 0 = +0, z being positive; cos: r.hi * 0), and adding a zero
+// to a nonzero value changes nothing: v (z p) is at least 2^-39 * 2^-33 and z z p at least
+// 2^-52 * 2^-22 in magnitude, both normal, for |r.hi| >= 2^-13.
+template <bool LowWord = true>
 constexpr float sin_poly(dword<float> r) noexcept {
   using k = trig_poly_float;
-  const float z = r.hi * r.hi, v = z * r.hi, p = k::s2 + z * (k::s3 + z * k::s4);
+  const float z = r.hi * r.hi, v = z * r.hi, p = k::s2 + z * (k::s3 + z * k::s4), t = v * (z * p);
   // sin(r + e) = sin r + e cos r; with cos r ~ 1 - z/2 the low word contributes e - e*z/2.
-  return r.hi + (k::s1 * v + (v * (z * p) + (r.lo - 0.5f * z * r.lo)));
+  if constexpr (LowWord) {
+    return r.hi + (k::s1 * v + (t + (r.lo - 0.5f * z * r.lo)));
+  } else {
+    return r.hi + (k::s1 * v + t);
+  }
 }
 
-// cos(r.hi + r.lo), float; same precondition and the same absence of a tiny test.
-// r.hi^2 = a + b: h is r.hi with the low 12 bits of its significand cleared (a bit mask:
+// cos(r.hi + r.lo), float; same precondition, the same absence of a tiny test and the same
+// LowWord. r.hi^2 = a + b: h is r.hi with the low 12 bits of its significand cleared (a bit mask:
 // cheaper than Veltkamp's split), l = r.hi - h exact, a = h^2 exact (at most 24 significant
 // bits), b = l (h + r.hi) = 2hl + l^2 with one rounding of h + r.hi (relative 2^-24 of b, and
 // |b| <= 2^-11 a: below 2^-34 of the result). w = RN(1 - a/2) and its error (1 - w) - a/2 is
 // exact (Sterbenz: w >= 1/2), so the leading term loses nothing.
+template <bool LowWord = true>
 constexpr float cos_poly(dword<float> r) noexcept {
   using k = trig_poly_float;
   const float h = __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.hi) & 0xfffff000u), l = r.hi - h,
               a = h * h, b = l * (h + r.hi), z = a + b, w = fma_exact_product(-0.5f, a, 1.0f),
-              p = k::c1 + z * (k::c2 + z * (k::c3 + z * k::c4));
-  // (1 - w) - a/2 and its difference with b/2: products by 1/2 are exact (a and b are normal).
-  return w + (fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)) + (z * z * p - r.hi * r.lo));
-}
-
-// sin_poly and cos_poly of a plain float (r.lo = 0), for 2^-13 <= |x| <= pi/4: the same
-// expressions without the low word's terms, and the same bits. With r.lo = 0 those terms are
-// +-0 (sin: 0 - (0.5 z) * 0 = +0, z being positive; cos: x * 0), and adding a zero to a nonzero
-// value changes nothing: v (z p) is at least 2^-39 * 2^-33 and z z p at least 2^-52 * 2^-22 in
-// magnitude, both normal, for |x| >= 2^-13.
-constexpr float sin_poly(float x) noexcept {
-  using k = trig_poly_float;
-  const float z = x * x, v = z * x, p = k::s2 + z * (k::s3 + z * k::s4);
-  return x + (k::s1 * v + v * (z * p));
-}
-
-constexpr float cos_poly(float x) noexcept {
-  using k = trig_poly_float;
-  const float h = __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, x) & 0xfffff000u), l = x - h,
-              a = h * h, b = l * (h + x), z = a + b, w = fma_exact_product(-0.5f, a, 1.0f),
-              p = k::c1 + z * (k::c2 + z * (k::c3 + z * k::c4));
-  return w + (fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)) + z * z * p);
+              p = k::c1 + z * (k::c2 + z * (k::c3 + z * k::c4)),
+              // (1 - w) - a/2 and its difference with b/2: products by 1/2 are exact (a and b are normal).
+              e = fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)), t = z * z * p;
+  if constexpr (LowWord) {
+    return w + (e + (t - r.hi * r.lo));
+  } else {
+    return w + (e + t);
+  }
 }
 
 // sin_poly and cos_poly behind the tiny-argument test: below 2^-13 sin r rounds to r.hi and cos r
@@ -547,7 +545,7 @@ constexpr float sin_cos_float(float x) noexcept {
   const std::uint32_t ax = __builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu;
   if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
     if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return Phase == 0 ? x : 1.0f;
-    return Phase == 0 ? sin_poly(x) : cos_poly(x);
+    return Phase == 0 ? sin_poly<false>({x, 0.0f}) : cos_poly<false>({x, 0.0f});
   }
   if (ax >= 0x7f800000u) return is_nan(x) ? x : quiet_nan<float>();
   dword<float> r{0.0f, 0.0f};
@@ -567,7 +565,7 @@ constexpr sincos_result<float> sincos_float(float x) noexcept {
   }
   if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
     if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return {x, 1.0f};
-    return {sin_poly(x), cos_poly(x)};
+    return {sin_poly<false>({x, 0.0f}), cos_poly<false>({x, 0.0f})};
   }
   dword<float> r{0.0f, 0.0f};
   const unsigned q = reduce_beyond_pi_4(x, r);
