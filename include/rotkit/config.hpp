@@ -28,8 +28,13 @@
 // compiles with -ffp-contract=off, by defining ROTKIT_FP_CONTRACT_OFF; the CMake target
 // rotkit::rotkit adds both. (rotkit's own fused operations, detail::fma_exact_product, are
 // explicit calls that no flag changes.)
-#if (defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)) && \
-    !defined(ROTKIT_FP_CONTRACT_OFF) && !defined(ROTKIT_ALLOW_FP_CONTRACT)
+// ROTKIT_DETAIL_FAST_FMAF: the target has a float fused multiply-add in hardware (used by
+// detail::fma_exact_product too). Internal.
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__FP_FAST_FMAF)
+#define ROTKIT_DETAIL_FAST_FMAF 1
+#endif
+#if (defined(ROTKIT_DETAIL_FAST_FMAF) || defined(__FP_FAST_FMA)) && !defined(ROTKIT_FP_CONTRACT_OFF) && \
+    !defined(ROTKIT_ALLOW_FP_CONTRACT)
 #error "rotkit: this target has fused multiply-add instructions, and GCC and Clang contract a*b+c into them by default, which changes rotkit's run-time results: they would no longer equal constant evaluation, and their error bounds were not measured. Compile with -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF (the CMake target rotkit::rotkit adds both), or define ROTKIT_ALLOW_FP_CONTRACT to accept unverified results."
 #endif
 

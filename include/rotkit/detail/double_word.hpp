@@ -25,7 +25,7 @@ struct dword {
 // Cortex-M4F's VFMA.F32, GCC's __FP_FAST_FMAF elsewhere) and the bits do not depend on it, nor on
 // constant evaluation, which takes the unfused form. Never used for a product that rounds.
 constexpr float fma_exact_product(float a, float b, float c) noexcept {
-#if defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__FP_FAST_FMAF)
+#if defined(ROTKIT_DETAIL_FAST_FMAF)  // config.hpp
   if (!__builtin_is_constant_evaluated()) return __builtin_fmaf(a, b, c);
 #endif
   return a * b + c;
