@@ -61,6 +61,16 @@ split short_split(mpfr_srcptr v) {
   return {mpfr_get_d(hi, MPFR_RNDN), mpfr_get_d(rest, MPFR_RNDN), mpfr_get_d(v, MPFR_RNDN)};
 }
 
+// The six stored numbers of a node, bit for bit.
+void check_same_node(const rotkit::detail::trig_node& got, const rotkit::detail::trig_node& want) {
+  CHECK(rotkit_test::same_bits(got.sin_hi, want.sin_hi));
+  CHECK(rotkit_test::same_bits(got.sin_lo, want.sin_lo));
+  CHECK(rotkit_test::same_bits(got.sin, want.sin));
+  CHECK(rotkit_test::same_bits(got.cos_hi, want.cos_hi));
+  CHECK(rotkit_test::same_bits(got.cos_lo, want.cos_lo));
+  CHECK(rotkit_test::same_bits(got.cos, want.cos));
+}
+
 }  // namespace
 
 TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[constants][REQ-ACC-6]") {
@@ -81,32 +91,13 @@ TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[consta
                 << hex(es.hi) << ", " << hex(es.lo) << ", " << hex(es.rn) << "}; cos {" << hex(n.cos_hi) << ", "
                 << hex(n.cos_lo) << ", " << hex(n.cos) << "} expected {" << hex(ec.hi) << ", " << hex(ec.lo)
                 << ", " << hex(ec.rn) << "}");
-    CHECK(rotkit_test::same_bits(n.sin_hi, es.hi));
-    CHECK(rotkit_test::same_bits(n.sin_lo, es.lo));
-    CHECK(rotkit_test::same_bits(n.sin, es.rn));
-    CHECK(rotkit_test::same_bits(n.cos_hi, ec.hi));
-    CHECK(rotkit_test::same_bits(n.cos_lo, ec.lo));
-    CHECK(rotkit_test::same_bits(n.cos, ec.rn));
+    check_same_node(n, rotkit::detail::trig_node{es.hi, es.lo, ec.hi, ec.lo, es.rn, ec.rn});
     CHECK(significant_bits(n.sin_hi) <= 26);
     CHECK(significant_bits(n.cos_hi) <= 26);
     if (k >= 1) CHECK(n.sin_hi >= 0x1p-8);
     CHECK(n.cos_hi >= 0.7);
   }
 }
-
-namespace {
-
-// The six stored numbers of a node, bit for bit.
-void check_same_node(const rotkit::detail::trig_node& got, const rotkit::detail::trig_node& want) {
-  CHECK(rotkit_test::same_bits(got.sin_hi, want.sin_hi));
-  CHECK(rotkit_test::same_bits(got.sin_lo, want.sin_lo));
-  CHECK(rotkit_test::same_bits(got.sin, want.sin));
-  CHECK(rotkit_test::same_bits(got.cos_hi, want.cos_hi));
-  CHECK(rotkit_test::same_bits(got.cos_lo, want.cos_lo));
-  CHECK(rotkit_test::same_bits(got.cos, want.cos));
-}
-
-}  // namespace
 
 TEST_CASE("signed node table: the nodes of -k are those of k with the sine negated", "[constants][REQ-ACC-6]") {
   using rotkit::detail::trig_node_count;
