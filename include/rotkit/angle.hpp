@@ -202,7 +202,7 @@ class angle {
     return *this;
   }
   constexpr angle& operator*=(T s) noexcept {
-    v_ *= s;
+    v_ = ROTKIT_MUL(v_, s);
     return *this;
   }
   constexpr angle& operator/=(T s) noexcept {
@@ -242,11 +242,11 @@ constexpr void operator-(angle<T, U1>, angle<T, U2>) noexcept {
 }
 template <class T, class U, class S, class = std::enable_if_t<detail::is_angle_scalar_v<S, T>>>
 constexpr angle<T, U> operator*(angle<T, U> a, S s) noexcept {
-  return angle<T, U>{a.value() * static_cast<T>(s)};
+  return angle<T, U>{ROTKIT_MUL(a.value(), static_cast<T>(s))};
 }
 template <class T, class U, class S, class = std::enable_if_t<detail::is_angle_scalar_v<S, T>>>
 constexpr angle<T, U> operator*(S s, angle<T, U> a) noexcept {
-  return angle<T, U>{static_cast<T>(s) * a.value()};
+  return angle<T, U>{ROTKIT_MUL(static_cast<T>(s), a.value())};
 }
 template <class T, class U, class S, class = std::enable_if_t<detail::is_angle_scalar_v<S, T>>>
 constexpr angle<T, U> operator/(angle<T, U> a, S s) noexcept {

@@ -98,14 +98,14 @@ class axis_angle {
   [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
     const sincos_result<T> sc = sincos(a_);
     const T c = sc.cos, s = sc.sin;
-    const T v = c > T(0.5) ? s * s / (T(1) + c) : T(1) - c;
+    const T v = c > T(0.5) ? s * s / (T(1) + c) : T(1) - c;  // no product here feeds a sum
     const T x = n_[0], y = n_[1], z = n_[2];
-    const T xx = x * x, yy = y * y, zz = z * z;
-    const auto diag = [v, c](T ii, T other) { return ii >= T(0.5) ? T(1) - v * other : c + v * ii; };
-    const T vxy = v * x * y, vxz = v * x * z, vyz = v * y * z;
-    return {diag(xx, yy + zz), vxy - s * z,        vxz + s * y,
-            vxy + s * z,        diag(yy, xx + zz), vyz - s * x,
-            vxz - s * y,        vyz + s * x,        diag(zz, xx + yy)};
+    const T xx = ROTKIT_MUL(x, x), yy = ROTKIT_MUL(y, y), zz = ROTKIT_MUL(z, z);
+    const auto diag = [v, c](T ii, T other) { return ii >= T(0.5) ? T(1) - ROTKIT_MUL(v, other) : c + ROTKIT_MUL(v, ii); };
+    const T vxy = ROTKIT_MUL(v * x, y), vxz = ROTKIT_MUL(v * x, z), vyz = ROTKIT_MUL(v * y, z);
+    return {diag(xx, yy + zz),          vxy - ROTKIT_MUL(s, z),     vxz + ROTKIT_MUL(s, y),
+            vxy + ROTKIT_MUL(s, z),     diag(yy, xx + zz),          vyz - ROTKIT_MUL(s, x),
+            vxz - ROTKIT_MUL(s, y),     vyz + ROTKIT_MUL(s, x),     diag(zz, xx + yy)};
   }
   [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
   [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
@@ -187,7 +187,7 @@ template <class T, class U>
 constexpr quaternion<T> quaternion_from_axis_angle(const axis_angle<T, U>& r) noexcept {
   const sincos_result<T> h = sincos(r.angle() / 2);
   const vec3<T>& n = r.axis();
-  return quaternion_access::unchecked(h.cos, h.sin * n[0], h.sin * n[1], h.sin * n[2]).canonical();
+  return quaternion_access::unchecked(h.cos, ROTKIT_MUL(h.sin, n[0]), ROTKIT_MUL(h.sin, n[1]), ROTKIT_MUL(h.sin, n[2])).canonical();
 }
 
 // The inverse map on the canonical quaternion (w >= 0): angle = 2 atan2(|v|, w) in [0, pi] and
@@ -203,8 +203,8 @@ constexpr axis_angle<T, radian> axis_angle_from_quaternion(const quaternion<T>& 
     if (abs(c) > m) m = abs(c);
   if (detail::exactly_equal(m, T(0))) return axis_angle_access::unchecked(vec3<T>{T(1), T(0), T(0)}, radians<T>{T(0)});
   const T r0 = v[0] / m, r1 = v[1] / m, r2 = v[2] / m;
-  const T n = math::sqrt((r0 * r0 + r1 * r1) + r2 * r2);  // in [1, sqrt 3]
-  const T angle = T(2) * math::atan2(m * n, q.w());
+  const T n = math::sqrt((ROTKIT_MUL(r0, r0) + ROTKIT_MUL(r1, r1)) + ROTKIT_MUL(r2, r2));  // in [1, sqrt 3]
+  const T angle = ROTKIT_MUL(T(2), math::atan2(m * n, q.w()));
   return axis_angle_access::unchecked(vec3<T>{r0 / n, r1 / n, r2 / n}, radians<T>{angle});
 }
 

@@ -69,8 +69,8 @@ class axis_rotation {
   /// p'_Axis = p_Axis exactly.
   constexpr vec3<T> operator*(const vec3<T>& p) const noexcept {
     const T u = p[plane::first], v = p[plane::second];
-    const T ru = c_ * u - s_ * v;
-    const T rv = s_ * u + c_ * v;
+    const T ru = ROTKIT_MUL(c_, u) - ROTKIT_MUL(s_, v);
+    const T rv = ROTKIT_MUL(s_, u) + ROTKIT_MUL(c_, v);
     // One initialiser for all three coordinates, not a copy of p with two coordinates
     // overwritten: GCC 12 -O3 distributed a loop of the copy-then-overwrite form into two passes
     // over the arrays (the untouched coordinate copied in a second loop), doubling the memory
@@ -80,7 +80,7 @@ class axis_rotation {
 
   /// Same-axis composition stays an axis rotation; the angles add.
   constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
-    return axis_rotation{c_ * b.c_ - s_ * b.s_, s_ * b.c_ + c_ * b.s_};
+    return axis_rotation{ROTKIT_MUL(c_, b.c_) - ROTKIT_MUL(s_, b.s_), ROTKIT_MUL(s_, b.c_) + ROTKIT_MUL(c_, b.s_)};
   }
 
   /// As a general rotation (exact: the same matrix).

@@ -43,7 +43,7 @@ constexpr T orthonormality_error(const mat<T, N, N>& m) noexcept {
     for (std::size_t j = 0; j < N; ++j) {
       T s = T(0);
       for (std::size_t k = 0; k < N; ++k)
-        s += i == j ? detail::square_unless_negligible(m(i, k)) : m(i, k) * m(j, k);
+        s += i == j ? detail::square_unless_negligible(m(i, k)) : ROTKIT_MUL(m(i, k), m(j, k));
       const T e = detail::abs(s - (i == j ? T(1) : T(0)));
       if (e > worst) worst = e;
     }
@@ -63,12 +63,12 @@ template <class T>
 constexpr T product_unless_negligible(T a, T b) noexcept {
   constexpr T r = sqrt_min<T>;
   const T aa = abs(a), ab = abs(b);
-  if (aa >= r && ab >= r) return a * b;  // >= m: normal
+  if (aa >= r && ab >= r) return ROTKIT_MUL(a, b);  // >= m: normal
   if (aa < r && ab < r) return T(0);     // < m
   constexpr int k = float_format<T>::digits - float_format<T>::min_exponent / 2;
   const T small = aa < r ? aa : ab, other = aa < r ? ab : aa;
   if ((small * pow2<T>(k)) * other < pow2<T>(float_format<T>::min_exponent + 1 + k)) return T(0);
-  return a * b;
+  return ROTKIT_MUL(a, b);
 }
 
 enum class orthonormal_verdict { non_finite, not_orthonormal, wrong_determinant, ok };
@@ -78,14 +78,14 @@ constexpr T check_product(T a, T b) noexcept {
   if constexpr (Careful) {
     return product_unless_negligible(a, b);
   } else {
-    return a * b;
+    return ROTKIT_MUL(a, b);
   }
 }
 
 template <bool Careful, class T>
 constexpr T outer_product(T a, T c) noexcept {
   if (Careful || magnitude_bits(c) < to_bits(sqrt_min<T>)) return product_unless_negligible(a, c);
-  return a * c;
+  return ROTKIT_MUL(a, c);
 }
 
 // Entries of M M^T - I within tol, and, if want_det, |det M - 1| within tol, for a matrix with

@@ -4,38 +4,47 @@
 // rotkit's guarantees (exact quarter turns, ULP bounds, the same bits at compile time and at run
 // time) assume IEEE-754 binary32/binary64 arithmetic with round-to-nearest-even, no excess
 // precision (FLT_EVAL_METHOD == 0) and no contraction of a*b+c into a fused multiply-add inside
-// rotkit's kernels (the CMake target adds -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF; on a target
-// with FMA instructions a build without ROTKIT_FP_CONTRACT_OFF is refused, below; see
-// docs/conventions.md).
+// rotkit's code, which rotkit ensures itself under every -ffp-contract mode (detail/fence.hpp).
+// What the preprocessor can see and rotkit cannot make safe is refused below with an #error.
 #ifndef ROTKIT_CONFIG_HPP
 #define ROTKIT_CONFIG_HPP
 
 #include <cfloat>
 #include <limits>
 
+#include "detail/fence.hpp"
+
 #if defined(__FAST_MATH__) && !defined(ROTKIT_ALLOW_FAST_MATH)
-#error "rotkit: -ffast-math (or -Ofast) breaks every accuracy and exactness guarantee rotkit makes (it assumes no NaN/Inf, reassociates and contracts). Compile rotkit code without it, or define ROTKIT_ALLOW_FAST_MATH to accept unverified results."
+#error "rotkit: -ffast-math (or -Ofast) breaks every accuracy and exactness guarantee rotkit makes (it assumes no NaN/Inf, drops signed zeros, reassociates). Compile rotkit code without -ffast-math, or define ROTKIT_ALLOW_FAST_MATH to accept unverified results."
+#endif
+
+// The parts of -ffast-math, one by one, where the compiler reveals them (GCC defines a macro for
+// each; Clang only for -ffinite-math-only): each breaks a documented result, so each is refused.
+// Flags no macro reveals are listed in docs/conventions.md with what they break.
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__ && !defined(ROTKIT_ALLOW_FAST_MATH)
+#error "rotkit: -ffinite-math-only (or -ffast-math) lets the compiler assume no NaN and no Inf, so rotkit's poisoned (NaN) results and non-finite checks disappear: bad input would become a wrong rotation. Compile rotkit code without it (add -fno-finite-math-only)."
+#endif
+#if defined(__NO_SIGNED_ZEROS__) && !defined(ROTKIT_ALLOW_FAST_MATH)
+#error "rotkit: -fno-signed-zeros (or -funsafe-math-optimizations) lets the compiler drop the sign of zero, which rotkit's results and its exact quarter turns define (sin(-0) = -0). Compile rotkit code without it (add -fsigned-zeros)."
+#endif
+#if defined(__ASSOCIATIVE_MATH__) && !defined(ROTKIT_ALLOW_FAST_MATH)
+#error "rotkit: -fassociative-math (or -funsafe-math-optimizations) lets the compiler reassociate sums, which destroys the error-free transformations of rotkit's kernels and their error bounds. Compile rotkit code without it (add -fno-associative-math)."
+#endif
+#if defined(__RECIPROCAL_MATH__) && !defined(ROTKIT_ALLOW_FAST_MATH)
+#error "rotkit: -freciprocal-math (or -funsafe-math-optimizations) replaces x / y by x * (1 / y), two roundings instead of one, which breaks rotkit's correctly rounded results. Compile rotkit code without it (add -fno-reciprocal-math)."
 #endif
 
 #if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(ROTKIT_ALLOW_EXCESS_PRECISION)
 #error "rotkit: FLT_EVAL_METHOD != 0 (e.g. x87 code, -mfpmath=387): intermediate results would carry excess precision and rotkit's error-free transformations would break. Use SSE2/VFP arithmetic (FLT_EVAL_METHOD == 0), or define ROTKIT_ALLOW_EXCESS_PRECISION."
 #endif
 
-// No contraction. GCC contracts a*b+c into a fused multiply-add by default (-ffp-contract=fast),
-// Clang within an expression (-ffp-contract=on), wherever the target has the instruction, and no
-// predefined macro tells a header which mode is in force. On such a target (x86-64 with -mfma or
-// -march=haswell and later, AArch64, the Cortex-M4F, ...) the build must therefore state that it
-// compiles with -ffp-contract=off, by defining ROTKIT_FP_CONTRACT_OFF; the CMake target
-// rotkit::rotkit adds both. (rotkit's own fused operations, detail::fma_exact_product, are
-// explicit calls that no flag changes.)
+// No contraction, whatever the flags. Every rotkit product that feeds an addition is written
+// detail::prod(a, b) (detail/fence.hpp), which neither GCC nor Clang fuses into a multiply-add under
+// any -ffp-contract mode, so no flag is asked of the user and none is needed.
 // ROTKIT_DETAIL_FAST_FMAF: the target has a float fused multiply-add in hardware (used by
-// detail::fma_exact_product too). Internal.
+// detail::fma_exact_product, which fuses only products it has proved exact). Internal.
 #if defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__FP_FAST_FMAF)
 #define ROTKIT_DETAIL_FAST_FMAF 1
-#endif
-#if (defined(ROTKIT_DETAIL_FAST_FMAF) || defined(__FP_FAST_FMA)) && !defined(ROTKIT_FP_CONTRACT_OFF) && \
-    !defined(ROTKIT_ALLOW_FP_CONTRACT)
-#error "rotkit: this target has fused multiply-add instructions, and GCC and Clang contract a*b+c into them by default, which changes rotkit's run-time results: they would no longer equal constant evaluation, and their error bounds were not measured. Compile with -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF (the CMake target rotkit::rotkit adds both), or define ROTKIT_ALLOW_FP_CONTRACT to accept unverified results."
 #endif
 
 static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<double>::is_iec559,

@@ -112,22 +112,22 @@ constexpr angles3<T> intrinsic_angles_from_matrix(const mat3<T>& R, std::size_t 
     const T s = T(axis_parity(i, j));
     // row i = (cos b cos c) e_i - s (cos b sin c) e_j + s (sin b) e_k
     const T rii = R(i, i), rij = R(i, j);
-    const T cb = math::sqrt(rii * rii + rij * rij);
-    r.b = atan2_pos_zero(s * R(i, k), cb);
+    const T cb = math::sqrt(ROTKIT_MUL(rii, rii) + ROTKIT_MUL(rij, rij));
+    r.b = atan2_pos_zero(ROTKIT_MUL(s, R(i, k)), cb);
     T cc = T(1), sc = T(0);
     if (cb > euler_lock_tolerance<T>) {
-      r.c = atan2_pos_zero(-s * rij, rii);
+      r.c = atan2_pos_zero(ROTKIT_MUL(-s, rij), rii);
       cc = rii / cb;
       sc = -s * rij / cb;
     }
     // column j of R R_k(-c) = cos c R e_j + s sin c R e_i = R_i(a) e_j = cos a e_j + s sin a e_k
-    r.a = atan2_pos_zero(s * cc * R(k, j) + sc * R(k, i), cc * R(j, j) + s * sc * R(j, i));
+    r.a = atan2_pos_zero(ROTKIT_MUL(s * cc, R(k, j)) + ROTKIT_MUL(sc, R(k, i)), ROTKIT_MUL(cc, R(j, j)) + ROTKIT_MUL(s * sc, R(j, i)));
   } else {  // proper Euler (i, j, i); m is the remaining axis
     const std::size_t m = remaining_axis(i, j);
     const T s = T(axis_parity(i, j));
     // row i = (cos b) e_i + (sin b sin c) e_j + s (sin b cos c) e_m
     const T rij = R(i, j), rim = R(i, m);
-    const T sb = math::sqrt(rij * rij + rim * rim);
+    const T sb = math::sqrt(ROTKIT_MUL(rij, rij) + ROTKIT_MUL(rim, rim));
     r.b = atan2_pos_zero(sb, R(i, i));
     T cc = T(1), sc = T(0);
     if (sb > euler_lock_tolerance<T>) {
@@ -136,7 +136,7 @@ constexpr angles3<T> intrinsic_angles_from_matrix(const mat3<T>& R, std::size_t 
       sc = rij / sb;
     }
     // column j of R R_i(-c) = cos c R e_j - s sin c R e_m = R_i(a) e_j = cos a e_j + s sin a e_m
-    r.a = atan2_pos_zero(s * cc * R(m, j) - sc * R(m, m), cc * R(j, j) - s * sc * R(j, m));
+    r.a = atan2_pos_zero(ROTKIT_MUL(s * cc, R(m, j)) - ROTKIT_MUL(sc, R(m, m)), ROTKIT_MUL(cc, R(j, j)) - ROTKIT_MUL(s * sc, R(j, m)));
   }
   return r;
 }

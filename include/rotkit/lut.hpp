@@ -125,7 +125,7 @@ inline constexpr taylor_coefficients taylor = make_taylor_coefficients();
 // double-word.
 constexpr dword<double> dw_series(const dword<double> (&c)[15], dword<double> z) noexcept {
   double p = c[14].hi;
-  for (int n = 13; n >= 8; --n) p = c[n].hi + z.hi * p;
+  for (int n = 13; n >= 8; --n) p = c[n].hi + ROTKIT_MUL(z.hi, p);
   dword<double> P{p, 0.0};
   for (int n = 7; n >= 0; --n) P = dw_add(c[n], mul(z, P));
   return P;
@@ -171,10 +171,10 @@ constexpr bounded sin_turns(std::int64_t m, std::int64_t d, bool precise) noexce
     const dword<double> r = reduced_radians(t);
     if (precise) {
       v = odd ? dw_cos(r) : dw_sin(r);
-      err = abs(v.hi) * 0x1p-92;
+      err = ROTKIT_MUL(abs(v.hi), 0x1p-92);
     } else {
       v.hi = odd ? cos_kernel(r) : sin_kernel(r);
-      err = abs(v.hi) * 0x1p-50;
+      err = ROTKIT_MUL(abs(v.hi), 0x1p-50);
     }
   }
   if (negate) v = dw_neg(v);
@@ -227,9 +227,9 @@ constexpr bool decide(const bounded& b, typename grid<V>::rep& out) noexcept {
   const auto c = G::round(b.v.hi);
   const double cv = G::value(c);
   const double d = (b.v.hi - cv) + b.v.lo;  // hi - cv is exact
-  const double e = b.err + abs(d) * 0x1p-52;
-  const double up = (G::value(G::next_up(c)) - cv) * 0.5;
-  const double dn = (cv - G::value(G::next_down(c))) * 0.5;
+  const double e = b.err + ROTKIT_MUL(abs(d), 0x1p-52);
+  const double up = ROTKIT_MUL(G::value(G::next_up(c)) - cv, 0.5);
+  const double dn = ROTKIT_MUL(cv - G::value(G::next_down(c)), 0.5);
   if (d + e < up && d - e > -dn) {
     out = c;
   } else if (d - e > up) {
@@ -397,7 +397,7 @@ template <class T>
 constexpr table_position<T> position(T t, std::size_t n) noexcept {
   T u = wrap_period(t, 1u);  // [-1/2, 1/2), exact
   if (u < T(0)) u += T(1);   // [0, 1]: rounded at most once (1 - tiny may give 1)
-  const T p = u * static_cast<T>(n);  // exact for power-of-two n
+  const T p = ROTKIT_MUL(u, static_cast<T>(n));  // exact for power-of-two n
   auto i = static_cast<std::size_t>(p);
   const T f = p - static_cast<T>(i);  // exact
   return {i % n, f};
@@ -508,7 +508,7 @@ constexpr T lookup_linear(const std::array<T, N>& table, turns<T> phase) noexcep
   const auto p = detail::position(phase.value(), N);
   const T y0 = table[p.i];
   const T y1 = table[(p.i + 1) % N];
-  return y0 + p.f * (y1 - y0);
+  return y0 + ROTKIT_MUL(p.f, y1 - y0);
 }
 
 /// Cubic (4-point Lagrange) interpolation through entries i-1, i, i+1, i+2.
@@ -529,7 +529,7 @@ constexpr T lookup_cubic(const std::array<T, N>& table, turns<T> phase) noexcept
   const T w0 = fp1 * fm1 * fm2 / T(2);
   const T w1 = -fp1 * f * fm2 / T(2);
   const T w2 = fp1 * f * fm1 / T(6);
-  return (wm * ym + w0 * y0) + (w1 * y1 + w2 * y2);
+  return (ROTKIT_MUL(wm, ym) + ROTKIT_MUL(w0, y0)) + (ROTKIT_MUL(w1, y1) + ROTKIT_MUL(w2, y2));
 }
 
 }  // namespace lut

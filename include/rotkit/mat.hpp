@@ -103,7 +103,7 @@ namespace detail {
 template <class T, std::size_t R, std::size_t K, std::size_t C, std::size_t... k>
 constexpr T mat_product_entry(const mat<T, R, K>& a, const mat<T, K, C>& b, std::size_t i, std::size_t j,
                               std::index_sequence<k...>) noexcept {
-  return (... + (a(i, k) * b(k, j)));
+  return (... + ROTKIT_MUL(a(i, k), b(k, j)));
 }
 template <class T, std::size_t R, std::size_t K, std::size_t C, std::size_t... e>
 constexpr mat<T, R, C> mat_product(const mat<T, R, K>& a, const mat<T, K, C>& b, std::index_sequence<e...>) noexcept {
@@ -112,7 +112,7 @@ constexpr mat<T, R, C> mat_product(const mat<T, R, K>& a, const mat<T, K, C>& b,
 // sum over k of m(i, k) v[k], in k order
 template <class T, std::size_t R, std::size_t C, std::size_t... k>
 constexpr T mat_vec_entry(const mat<T, R, C>& m, const vec<T, C>& v, std::size_t i, std::index_sequence<k...>) noexcept {
-  return (... + (m(i, k) * v[k]));
+  return (... + ROTKIT_MUL(m(i, k), v[k]));
 }
 template <class T, std::size_t R, std::size_t C, std::size_t... i>
 constexpr vec<T, R> mat_vec_product(const mat<T, R, C>& m, const vec<T, C>& v, std::index_sequence<i...>) noexcept {
@@ -150,7 +150,7 @@ constexpr mat<T, R, C> operator-(mat<T, R, C> a, const mat<T, R, C>& b) noexcept
 template <class T, std::size_t R, std::size_t C>
 constexpr mat<T, R, C> operator*(mat<T, R, C> a, T s) noexcept {
   for (std::size_t i = 0; i < R; ++i)
-    for (std::size_t j = 0; j < C; ++j) a(i, j) *= s;
+    for (std::size_t j = 0; j < C; ++j) a(i, j) = ROTKIT_MUL(a(i, j), s);
   return a;
 }
 
@@ -170,7 +170,7 @@ constexpr bool operator!=(const mat<T, R, C>& a, const mat<T, R, C>& b) noexcept
 /// det of a 2 x 2 matrix: ad - bc.
 template <class T>
 constexpr T determinant(const mat2<T>& m) noexcept {
-  return m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+  return ROTKIT_MUL(m(0, 0), m(1, 1)) - ROTKIT_MUL(m(0, 1), m(1, 0));
 }
 
 /// det of a 3 x 3 matrix: row 0 . (row 1 x row 2), the triple product.

@@ -56,8 +56,8 @@ constexpr vec<T, 4> top_eigenvector(T (&a)[4][4]) noexcept {
   for (int sweep = 0; sweep < 32; ++sweep) {
     T off = T(0), diag = T(0);
     for (std::size_t p = 0; p < 4; ++p) {
-      diag += a[p][p] * a[p][p];
-      for (std::size_t q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
+      diag += ROTKIT_MUL(a[p][p], a[p][p]);
+      for (std::size_t q = p + 1; q < 4; ++q) off += ROTKIT_MUL(a[p][q], a[p][q]);
     }
     if (!(off > eps * eps * diag * T(1e-4))) break;  // off-diagonal below rounding level (or all zero)
     for (std::size_t p = 0; p < 4; ++p)
@@ -70,23 +70,23 @@ constexpr vec<T, 4> top_eigenvector(T (&a)[4][4]) noexcept {
         if (at > huge_theta) {
           t = T(0.5) / theta;
         } else {
-          const T mag = T(1) / (at + math::sqrt(at * at + T(1)));
+          const T mag = T(1) / (at + math::sqrt(ROTKIT_MUL(at, at) + T(1)));
           t = sign_bit(theta) ? -mag : mag;
         }
-        const T c = rsqrt(t * t + T(1));
-        const T s = t * c;
-        a[p][p] -= t * apq;
-        a[q][q] += t * apq;
+        const T c = rsqrt(ROTKIT_MUL(t, t) + T(1));
+        const T s = ROTKIT_MUL(t, c);
+        a[p][p] -= ROTKIT_MUL(t, apq);
+        a[q][q] += ROTKIT_MUL(t, apq);
         a[p][q] = a[q][p] = T(0);
         for (std::size_t r = 0; r < 4; ++r) {
           if (r != p && r != q) {
             const T arp = a[r][p], arq = a[r][q];
-            a[r][p] = a[p][r] = c * arp - s * arq;
-            a[r][q] = a[q][r] = s * arp + c * arq;
+            a[r][p] = a[p][r] = ROTKIT_MUL(c, arp) - ROTKIT_MUL(s, arq);
+            a[r][q] = a[q][r] = ROTKIT_MUL(s, arp) + ROTKIT_MUL(c, arq);
           }
           const T vrp = v[r][p], vrq = v[r][q];
-          v[r][p] = c * vrp - s * vrq;
-          v[r][q] = s * vrp + c * vrq;
+          v[r][p] = ROTKIT_MUL(c, vrp) - ROTKIT_MUL(s, vrq);
+          v[r][q] = ROTKIT_MUL(s, vrp) + ROTKIT_MUL(c, vrq);
         }
       }
   }

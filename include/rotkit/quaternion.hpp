@@ -166,14 +166,14 @@ class quaternion {
   /// exact 0/+-1 matrices in float and double (static_tests/representations.cpp proves it for
   /// all 24).
   [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
-    const T n2 = (w_ * w_ + x_ * x_) + (y_ * y_ + z_ * z_);
+    const T n2 = (ROTKIT_MUL(w_, w_) + ROTKIT_MUL(x_, x_)) + (ROTKIT_MUL(y_, y_) + ROTKIT_MUL(z_, z_));
     const T s = T(2) / n2;
-    const T xx = x_ * x_, yy = y_ * y_, zz = z_ * z_;
-    const T xy = x_ * y_, xz = x_ * z_, yz = y_ * z_;
-    const T wx = w_ * x_, wy = w_ * y_, wz = w_ * z_;
-    return {T(1) - s * (yy + zz), s * (xy - wz),         s * (xz + wy),
-            s * (xy + wz),         T(1) - s * (xx + zz), s * (yz - wx),
-            s * (xz - wy),         s * (yz + wx),         T(1) - s * (xx + yy)};
+    const T xx = ROTKIT_MUL(x_, x_), yy = ROTKIT_MUL(y_, y_), zz = ROTKIT_MUL(z_, z_);
+    const T xy = ROTKIT_MUL(x_, y_), xz = ROTKIT_MUL(x_, z_), yz = ROTKIT_MUL(y_, z_);
+    const T wx = ROTKIT_MUL(w_, x_), wy = ROTKIT_MUL(w_, y_), wz = ROTKIT_MUL(w_, z_);
+    return {T(1) - ROTKIT_MUL(s, yy + zz), ROTKIT_MUL(s, xy - wz),         ROTKIT_MUL(s, xz + wy),
+            ROTKIT_MUL(s, xy + wz),         T(1) - ROTKIT_MUL(s, xx + zz), ROTKIT_MUL(s, yz - wx),
+            ROTKIT_MUL(s, xz - wy),         ROTKIT_MUL(s, yz + wx),         T(1) - ROTKIT_MUL(s, xx + yy)};
   }
   /// Row i of matrix(): axis i of the rotated frame (frame-row reading, see rotation3.hpp).
   [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
@@ -201,24 +201,30 @@ class quaternion {
     bool flip = w_ < T(0);
     if (detail::exactly_equal(w_, T(0))) flip = x_ < T(0) || (detail::exactly_equal(x_, T(0)) && (y_ < T(0) || (detail::exactly_equal(y_, T(0)) && z_ < T(0))));
     const T s = flip ? T(-1) : T(1);
-    return quaternion{s * w_ + T(0), s * x_ + T(0), s * y_ + T(0), s * z_ + T(0), unchecked_tag{}};
+    return quaternion{ROTKIT_MUL(s, w_) + T(0), ROTKIT_MUL(s, x_) + T(0), ROTKIT_MUL(s, y_) + T(0), ROTKIT_MUL(s, z_) + T(0),
+                      unchecked_tag{}};
   }
 
   /// p' = q p q*, as p + 2 (w c + u x c) with u = (x, y, z) and c = u x p (18 multiplications;
   /// assumes |q| = 1, like Eigen's and GLM's).
   constexpr vec3<T> operator*(const vec3<T>& p) const noexcept {
     const T w = w_, x = x_, y = y_, z = z_;
-    const T cx = y * p[2] - z * p[1], cy = z * p[0] - x * p[2], cz = x * p[1] - y * p[0];
-    const T vx = y * cz - z * cy, vy = z * cx - x * cz, vz = x * cy - y * cx;
-    return {p[0] + T(2) * (w * cx + vx), p[1] + T(2) * (w * cy + vy), p[2] + T(2) * (w * cz + vz)};
+    const T cx = ROTKIT_MUL(y, p[2]) - ROTKIT_MUL(z, p[1]), cy = ROTKIT_MUL(z, p[0]) - ROTKIT_MUL(x, p[2]),
+            cz = ROTKIT_MUL(x, p[1]) - ROTKIT_MUL(y, p[0]);
+    const T vx = ROTKIT_MUL(y, cz) - ROTKIT_MUL(z, cy), vy = ROTKIT_MUL(z, cx) - ROTKIT_MUL(x, cz),
+            vz = ROTKIT_MUL(x, cy) - ROTKIT_MUL(y, cx);
+    return {p[0] + ROTKIT_MUL(T(2), ROTKIT_MUL(w, cx) + vx), p[1] + ROTKIT_MUL(T(2), ROTKIT_MUL(w, cy) + vy),
+            p[2] + ROTKIT_MUL(T(2), ROTKIT_MUL(w, cz) + vz)};
   }
 
   /// Composition, the Hamilton product: (a * b) p = a (b p), and (a * b).matrix() equals
   /// a.matrix() * b.matrix() to rounding.
   constexpr quaternion operator*(const quaternion& b) const noexcept {
     const T aw = w_, ax = x_, ay = y_, az = z_, bw = b.w_, bx = b.x_, by = b.y_, bz = b.z_;
-    return quaternion{aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-                      aw * by + ay * bw + az * bx - ax * bz, aw * bz + az * bw + ax * by - ay * bx, unchecked_tag{}};
+    return quaternion{ROTKIT_MUL(aw, bw) - ROTKIT_MUL(ax, bx) - ROTKIT_MUL(ay, by) - ROTKIT_MUL(az, bz),
+                      ROTKIT_MUL(aw, bx) + ROTKIT_MUL(ax, bw) + ROTKIT_MUL(ay, bz) - ROTKIT_MUL(az, by),
+                      ROTKIT_MUL(aw, by) + ROTKIT_MUL(ay, bw) + ROTKIT_MUL(az, bx) - ROTKIT_MUL(ax, bz),
+                      ROTKIT_MUL(aw, bz) + ROTKIT_MUL(az, bw) + ROTKIT_MUL(ax, by) - ROTKIT_MUL(ay, bx), unchecked_tag{}};
   }
 
   /// Exact equality of the four components (-0 == +0; NaN is unequal to everything). q and -q
@@ -297,7 +303,7 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   // w = row[0] * h: give h the sign of row[0], so that w >= 0
   const T half = from_bits<T>(static_cast<bits_t<T>>(to_bits(T(0.5)) | (to_bits(row[0]) & sign_mask<T>)));
   const T h = half / math::sqrt(t);
-  quaternion<T> q = quaternion_access::unchecked(row[0] * h, row[1] * h, row[2] * h, row[3] * h);
+  quaternion<T> q = quaternion_access::unchecked(ROTKIT_MUL(row[0], h), ROTKIT_MUL(row[1], h), ROTKIT_MUL(row[2], h), ROTKIT_MUL(row[3], h));
   // Shepperd's formula passes the matrix's own defect on to |q|: a matrix accepted at the edge of
   // default_tolerance (orthonormality and det within 64 eps) gave |q|^2 - 1 = -67.5 eps (double),
   // found by fuzz/try_construct.cpp (reproducers in fuzz/findings/). For a matrix within a few
@@ -305,7 +311,7 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   // component), so q is kept bit for bit below 8 eps — exact quarter turns and the static tests
   // are unchanged — and renormalised above it, which restores |q|^2 = 1 to about 3 eps.
   // Either way the result satisfies the unit invariant with an eightfold margin.
-  const T n2 = (q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z());
+  const T n2 = (ROTKIT_MUL(q.w(), q.w()) + ROTKIT_MUL(q.x(), q.x())) + (ROTKIT_MUL(q.y(), q.y()) + ROTKIT_MUL(q.z(), q.z()));
   if (!(abs(n2 - T(1)) <= T(8) * std::numeric_limits<T>::epsilon())) q = q.normalized();
   return exactly_equal(row[0], T(0)) ? q.canonical() : q;  // a half turn: the first non-zero component positive
 }
@@ -358,11 +364,11 @@ constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b_in,
   const vec<T, 4> d = p - q, s = p + q;
   const T nd = math::sqrt(dot(d, d));
   const T ns = math::sqrt(dot(s, s));
-  const T omega = T(2) * math::atan2(nd, ns);  // in [0, pi/2]: the shorter arc
+  const T omega = ROTKIT_MUL(T(2), math::atan2(nd, ns));  // in [0, pi/2]: the shorter arc
   const T so = math::sin(omega);
   if (!(so > T(0))) return a;  // the same quaternion (or a NaN input: returned as is)
-  const T ca = math::sin((T(1) - t) * omega) / so;
-  const T cb = math::sin(t * omega) / so;
+  const T ca = math::sin(ROTKIT_MUL(T(1) - t, omega)) / so;
+  const T cb = math::sin(ROTKIT_MUL(t, omega)) / so;
   const vec<T, 4> r = p * ca + q * cb;
   return detail::quaternion_access::unchecked(r[0], r[1], r[2], r[3]);
 }

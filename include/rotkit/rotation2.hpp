@@ -60,12 +60,12 @@ class rotation2 {
 
   /// p' = R p: (c x - s y, s x + c y).
   constexpr vec2<T> operator*(const vec2<T>& p) const noexcept {
-    return {c_ * p[0] - s_ * p[1], s_ * p[0] + c_ * p[1]};
+    return {ROTKIT_MUL(c_, p[0]) - ROTKIT_MUL(s_, p[1]), ROTKIT_MUL(s_, p[0]) + ROTKIT_MUL(c_, p[1])};
   }
 
   /// Composition: (A * B) p = A (B p); the angles add. Same arithmetic as the matrix product.
   constexpr rotation2 operator*(const rotation2& b) const noexcept {
-    return rotation2{c_ * b.c_ - s_ * b.s_, s_ * b.c_ + c_ * b.s_};
+    return rotation2{ROTKIT_MUL(c_, b.c_) - ROTKIT_MUL(s_, b.s_), ROTKIT_MUL(s_, b.c_) + ROTKIT_MUL(c_, b.s_)};
   }
 
   /// A 3D vector cannot be rotated by a plane rotation: say so.

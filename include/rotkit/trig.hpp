@@ -43,7 +43,7 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
   else if (w >= eighth) k = 1;
   else if (w < -T(3) * eighth) k = -2;
   else if (w < -eighth) k = -1;
-  const T rem = w - static_cast<T>(k) * quarter;  // [-p/8, p/8]
+  const T rem = w - ROTKIT_MUL(static_cast<T>(k), quarter);  // [-p/8, p/8]
   const unsigned q = static_cast<unsigned>(k + 4) & 3u;
   T s = T(0);
   T c = T(1);

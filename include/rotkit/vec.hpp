@@ -54,7 +54,7 @@ struct vec : detail::vec_storage<T, N> {
     return *this;
   }
   constexpr vec& operator*=(T s) noexcept {
-    for (std::size_t i = 0; i < N; ++i) this->data_[i] *= s;
+    for (std::size_t i = 0; i < N; ++i) this->data_[i] = ROTKIT_MUL(this->data_[i], s);
     return *this;
   }
 };
@@ -101,15 +101,16 @@ constexpr bool operator!=(const vec<T, N>& a, const vec<T, N>& b) noexcept {
 /// a . b, summed in index order.
 template <class T, std::size_t N>
 constexpr T dot(const vec<T, N>& a, const vec<T, N>& b) noexcept {
-  T s = a[0] * b[0];
-  for (std::size_t i = 1; i < N; ++i) s += a[i] * b[i];
+  T s = ROTKIT_MUL(a[0], b[0]);
+  for (std::size_t i = 1; i < N; ++i) s += ROTKIT_MUL(a[i], b[i]);
   return s;
 }
 
 /// a x b (right-handed).
 template <class T>
 constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  return {ROTKIT_MUL(a[1], b[2]) - ROTKIT_MUL(a[2], b[1]), ROTKIT_MUL(a[2], b[0]) - ROTKIT_MUL(a[0], b[2]),
+          ROTKIT_MUL(a[0], b[1]) - ROTKIT_MUL(a[1], b[0])};
 }
 
 /// Euclidean length, sqrt(a . a), correctly rounded sqrt of the rounded sum.

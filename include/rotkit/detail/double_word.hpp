@@ -28,7 +28,7 @@ constexpr float fma_exact_product(float a, float b, float c) noexcept {
 #if defined(ROTKIT_DETAIL_FAST_FMAF)  // config.hpp
   if (!__builtin_is_constant_evaluated()) return __builtin_fmaf(a, b, c);
 #endif
-  return a * b + c;
+  return ROTKIT_MUL(a, b) + c;
 }
 
 // a + b = s + e exactly, for any finite a, b.
@@ -52,7 +52,7 @@ constexpr dword<T> fast_two_sum(T a, T b) noexcept {
 template <class T>
 constexpr dword<T> split(T a) noexcept {
   constexpr T factor = static_cast<T>((std::uint64_t{1} << ((float_format<T>::digits + 1) / 2)) + 1);
-  const T c = factor * a;
+  const T c = ROTKIT_MUL(factor, a);
   const T hi = c - (c - a);
   return {hi, a - hi};
 }
@@ -60,10 +60,10 @@ constexpr dword<T> split(T a) noexcept {
 // a * b = p + e exactly (Dekker), barring overflow and underflow.
 template <class T>
 constexpr dword<T> two_prod(T a, T b) noexcept {
-  const T p = a * b;
+  const T p = ROTKIT_MUL(a, b);
   const dword<T> as = split(a);
   const dword<T> bs = split(b);
-  const T e = ((as.hi * bs.hi - p) + as.hi * bs.lo + as.lo * bs.hi) + as.lo * bs.lo;
+  const T e = ((ROTKIT_MUL(as.hi, bs.hi) - p) + ROTKIT_MUL(as.hi, bs.lo) + ROTKIT_MUL(as.lo, bs.hi)) + ROTKIT_MUL(as.lo, bs.lo);
   return {p, e};
 }
 
@@ -71,7 +71,7 @@ constexpr dword<T> two_prod(T a, T b) noexcept {
 template <class T>
 constexpr dword<T> mul(dword<T> x, dword<T> c) noexcept {
   dword<T> p = two_prod(x.hi, c.hi);
-  p.lo += x.hi * c.lo + x.lo * c.hi;
+  p.lo += ROTKIT_MUL(x.hi, c.lo) + ROTKIT_MUL(x.lo, c.hi);
   return fast_two_sum(p.hi, p.lo);
 }
 
@@ -79,7 +79,7 @@ constexpr dword<T> mul(dword<T> x, dword<T> c) noexcept {
 template <class T>
 constexpr dword<T> mul(T a, dword<T> c) noexcept {
   dword<T> p = two_prod(a, c.hi);
-  p.lo += a * c.lo;
+  p.lo += ROTKIT_MUL(a, c.lo);
   return fast_two_sum(p.hi, p.lo);
 }
 
@@ -118,7 +118,7 @@ constexpr scaled<T> scale_for_products(T a) noexcept {
 
 template <class T>
 constexpr T mul_rounded(T a, dword<T> c) noexcept {
-  if (!is_finite(a) || exactly_equal(a, T(0))) return is_nan(a) ? a : a * c.hi;
+  if (!is_finite(a) || exactly_equal(a, T(0))) return is_nan(a) ? a : ROTKIT_MUL(a, c.hi);
   const scaled<T> s = scale_for_products(a);
   return scale_rounded(mul(s.value, c), s.e);
 }

@@ -151,7 +151,7 @@ constexpr T scale2(T x, int e) noexcept {
     x *= pow2<T>(lo);
     e -= lo;
   }
-  return x * pow2<T>(e);
+  return ROTKIT_MUL(x, pow2<T>(e));
 }
 
 // |x| = m * 2^e with m an integer of exactly `digits` bits (leading bit set), for finite x != 0.

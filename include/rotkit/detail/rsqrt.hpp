@@ -53,11 +53,11 @@ constexpr T rsqrt(T x) noexcept {
   using P = rsqrt_params<T>;
   T y = from_bits<T>(static_cast<B>(P::magic - (to_bits(x) >> 1)));
   const T half_x = T(0.5) * x;
-  for (int i = 0; i < P::newton_steps; ++i) y = y * (T(1.5) - half_x * y * y);
+  for (int i = 0; i < P::newton_steps; ++i) y = ROTKIT_MUL(y, T(1.5) - ROTKIT_MUL(half_x * y, y));
   const T yh = from_bits<T>(static_cast<B>(to_bits(y) & ~((B{1} << P::dropped_bits) - 1u)));
-  const dword<T> p = two_prod(x, yh * yh);  // yh * yh is exact
+  const dword<T> p = two_prod(x, ROTKIT_MUL(yh, yh));  // yh * yh is exact
   const T e = (T(1) - p.hi) - p.lo;          // 1 - x yh^2, exact to within ulp(e)
-  return yh + yh * (e * (T(0.5) + T(0.375) * e));
+  return yh + ROTKIT_MUL(yh, ROTKIT_MUL(e, T(0.5) + ROTKIT_MUL(T(0.375), e)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -103,7 +103,7 @@ constexpr T square_unless_negligible(T c) noexcept {
   using B = bits_t<T>;
   constexpr B r = to_bits(sqrt_min<T>);
   const T k = from_bits<T>(magnitude_bits(c) >= r ? to_bits(c) : B{0});
-  return k * k;
+  return ROTKIT_MUL(k, k);
 }
 
 // The components of a vector scaled by a power of two (exactly) so that the largest magnitude
@@ -153,7 +153,7 @@ constexpr scaled_status normalize_into(const T (&in)[N], T (&out)[N]) noexcept {
   T sum = square_unless_negligible(s.c[0]);
   for (std::size_t i = 1; i < N; ++i) sum += square_unless_negligible(s.c[i]);  // in [1, 4N): normal
   const T r = rsqrt(sum);
-  for (std::size_t i = 0; i < N; ++i) out[i] = s.c[i] * r;
+  for (std::size_t i = 0; i < N; ++i) out[i] = ROTKIT_MUL(s.c[i], r);
   return scaled_status::ok;
 }
 

@@ -72,7 +72,7 @@ struct asin_coefficients<float> {
 template <class T, std::size_t N>
 constexpr T asin_poly(const T (&c)[N], T t) noexcept {
   T r = c[N - 1];
-  for (std::size_t k = N - 1; k-- > 0;) r = c[k] + t * r;
+  for (std::size_t k = N - 1; k-- > 0;) r = c[k] + ROTKIT_MUL(t, r);
   return r;
 }
 
@@ -82,10 +82,10 @@ template <class T>
 constexpr dword<T> asin_kernel(dword<T> a, dword<T> t) noexcept {
   using c = asin_coefficients<T>;
   dword<T> a3 = two_prod(a.hi, t.hi);
-  a3.lo += a.hi * t.lo + a.lo * t.hi;                       // a^3
+  a3.lo += ROTKIT_MUL(a.hi, t.lo) + ROTKIT_MUL(a.lo, t.hi);                      // a^3
   dword<T> m = two_prod(a3.hi, c::p[0]);
-  m.lo += a3.lo * c::p[0];                                  // p0 a^3 (p0 ~ 1/6 is a T: exact)
-  const T tail = a3.hi * t.hi * (asin_poly(c::d, t.hi) / asin_poly(c::q, t.hi));  // a^5 D/Q
+  m.lo += ROTKIT_MUL(a3.lo, c::p[0]);                                 // p0 a^3 (p0 ~ 1/6 is a T: exact)
+  const T tail = ROTKIT_MUL(a3.hi * t.hi, asin_poly(c::d, t.hi) / asin_poly(c::q, t.hi));  // a^5 D/Q
   const dword<T> s = two_sum(a.hi, m.hi);
   const T lo = ((m.lo + tail) + a.lo) + s.lo;
   return fast_two_sum(s.hi, lo);
@@ -94,13 +94,13 @@ constexpr dword<T> asin_kernel(dword<T> a, dword<T> t) noexcept {
 // 2 asin(sqrt((1 - ax)/2)) as a double-word, for 1/2 < ax <= 1.
 template <class T>
 constexpr dword<T> twice_asin_sqrt_half(T ax) noexcept {
-  const T z = (T(1) - ax) * T(0.5);  // exact: Sterbenz, then a halving of a normal number
+  const T z = ROTKIT_MUL(T(1) - ax, T(0.5));  // exact: Sterbenz, then a halving of a normal number
   if (exactly_equal(z, T(0))) return {T(0), T(0)};
   const T s = math::sqrt(z);          // correctly rounded
   const dword<T> s2 = two_prod(s, s);
   const T ds = ((z - s2.hi) - s2.lo) / (T(2) * s);  // sqrt z = s + ds to ~u^2 (z - s2.hi exact)
   const dword<T> k = asin_kernel(fast_two_sum(s, ds), dword<T>{z, T(0)});
-  return {T(2) * k.hi, T(2) * k.lo};
+  return {ROTKIT_MUL(T(2), k.hi), ROTKIT_MUL(T(2), k.lo)};
 }
 
 }  // namespace detail

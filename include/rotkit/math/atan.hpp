@@ -57,7 +57,7 @@ constexpr dword<T> atan_positive(T t, T dt) noexcept {
   } else if (t < T(11) / T(16)) {
     base = c::atan_half;
     const T den = T(2) + t;
-    u = (T(2) * t - T(1)) / den;
+    u = (ROTKIT_MUL(T(2), t) - T(1)) / den;
     du = dt * T(5) / (den * den);
   } else if (t < T(19) / T(16)) {
     base = c::pi_4;
@@ -66,7 +66,7 @@ constexpr dword<T> atan_positive(T t, T dt) noexcept {
     du = dt * T(2) / (den * den);
   } else if (t < T(39) / T(16)) {
     base = c::atan_3_2;
-    const T den = T(1) + T(1.5) * t;
+    const T den = T(1) + ROTKIT_MUL(T(1.5), t);
     u = (t - T(1.5)) / den;
     du = dt * T(3.25) / (den * den);
   } else {
@@ -74,13 +74,13 @@ constexpr dword<T> atan_positive(T t, T dt) noexcept {
     u = -T(1) / t;
     du = dt / (t * t);
   }
-  const T z = u * u;
+  const T z = ROTKIT_MUL(u, u);
   constexpr std::size_t n = std::extent_v<decltype(k::c)>;
   T p = k::c[n - 1];
-  for (std::size_t i = n - 1; i-- > 0;) p = k::c[i] + z * p;
+  for (std::size_t i = n - 1; i-- > 0;) p = k::c[i] + ROTKIT_MUL(z, p);
   // atan(u) = u - u^3 * (c0 - c1 u^2 + ...) written as u - u*z*Q(z) with alternating signs
   // already in the coefficients.
-  const T tail = u * z * p;
+  const T tail = ROTKIT_MUL(u * z, p);
   // base + u - tail + du/(1+u^2)
   const dword<T> s = two_sum(base.hi, u);
   const T lo = ((base.lo - tail) + du / (T(1) + z)) + s.lo;

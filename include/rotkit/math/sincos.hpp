@@ -248,7 +248,7 @@ struct trig_coefficients<float> {
 template <class T, std::size_t N>
 constexpr T horner(const T (&c)[N], std::size_t first, T z) noexcept {
   T p = c[N - 1];
-  for (std::size_t i = N - 1; i-- > first;) p = c[i] + z * p;
+  for (std::size_t i = N - 1; i-- > first;) p = c[i] + ROTKIT_MUL(z, p);
   return p;
 }
 
@@ -280,12 +280,13 @@ struct trig_poly_float {
 template <bool LowWord = true>
 constexpr float sin_poly(dword<float> r) noexcept {
   using k = trig_poly_float;
-  const float z = r.hi * r.hi, v = z * r.hi, p = k::s2 + z * (k::s3 + z * k::s4), t = v * (z * p);
+  const float z = ROTKIT_MUL(r.hi, r.hi), v = ROTKIT_MUL(z, r.hi), p = k::s2 + ROTKIT_MUL(z, k::s3 + ROTKIT_MUL(z, k::s4)),
+              t = ROTKIT_MUL(v, z * p);
   // sin(r + e) = sin r + e cos r; with cos r ~ 1 - z/2 the low word contributes e - e*z/2.
   if constexpr (LowWord) {
-    return r.hi + (k::s1 * v + (t + (r.lo - 0.5f * z * r.lo)));
+    return r.hi + (ROTKIT_MUL(k::s1, v) + (t + (r.lo - ROTKIT_MUL(0.5f * z, r.lo))));
   } else {
-    return r.hi + (k::s1 * v + t);
+    return r.hi + (ROTKIT_MUL(k::s1, v) + t);
   }
 }
 
@@ -299,12 +300,12 @@ template <bool LowWord = true>
 constexpr float cos_poly(dword<float> r) noexcept {
   using k = trig_poly_float;
   const float h = __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.hi) & 0xfffff000u), l = r.hi - h,
-              a = h * h, b = l * (h + r.hi), z = a + b, w = fma_exact_product(-0.5f, a, 1.0f),
-              p = k::c1 + z * (k::c2 + z * (k::c3 + z * k::c4)),
+              a = ROTKIT_MUL(h, h), b = ROTKIT_MUL(l, h + r.hi), z = a + b, w = fma_exact_product(-0.5f, a, 1.0f),
+              p = k::c1 + ROTKIT_MUL(z, k::c2 + ROTKIT_MUL(z, k::c3 + ROTKIT_MUL(z, k::c4))),
               // (1 - w) - a/2 and its difference with b/2: products by 1/2 are exact (a and b are normal).
-              e = fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)), t = z * z * p;
+              e = fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)), t = ROTKIT_MUL(z * z, p);
   if constexpr (LowWord) {
-    return w + (e + (t - r.hi * r.lo));
+    return w + (e + (t - ROTKIT_MUL(r.hi, r.lo)));
   } else {
     return w + (e + t);
   }
@@ -445,9 +446,9 @@ constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
     if (ax <= 0x3fe921fb54442d18u) {
       if (ax < 0x3e40000000000000u) return sincos_pick<Out>(rh, 1.0);
     } else if (ax < 0x4050000000000000u) {  // below 2^6: reduce_half_pi's branch for it, see there
-      const double kq = (rh * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52,
-                   h0 = rh - kq * 0x1.921fb54442dp+0, m1 = kq * -0x1.8469898cc514p-48, s1 = h0 + m1,
-                   l = (m1 - (s1 - h0)) - kq * 0x1.80dc1cd129025p-95, s = s1 + l;
+      const double kq = (ROTKIT_MUL(rh, 0x1.45f306dc9c883p-1) + 0x1.8p52) - 0x1.8p52,
+                   h0 = rh - ROTKIT_MUL(kq, 0x1.921fb54442dp+0), m1 = ROTKIT_MUL(kq, -0x1.8469898cc514p-48), s1 = h0 + m1,
+                   l = (m1 - (s1 - h0)) - ROTKIT_MUL(kq, 0x1.80dc1cd129025p-95), s = s1 + l;
       q = static_cast<unsigned>(static_cast<std::int32_t>(kq) & 3), rl = l - (s - s1), rh = s;
     } else if (ax < exponent_mask<double>) {
       const quadrant_reduced<double> red = ax < cody_waite_limit_bits<double> ? cody_waite(rh) : payne_hanek(rh);
@@ -478,14 +479,14 @@ constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
   // member reads of a local object with fewer operations.
   const trig_node n = trig_signed_nodes.v[j < 203u ? j : 101u];
   const double d = rh - (u - 0x1.8p45),
-               dh = j == 101u ? d : (d + 0x1.8p17) - 0x1.8p17, dd = d + rl, d2 = dd * dd,
-               lin = (d - dh) + (rl + dd * d2 * (-0x1.5555555555555p-3 + d2 * (0x1.1111111111111p-7 + d2 * -0x1.a01a01a01a01ap-13))),  // dl + t + sin D - D
-               cm1 = d2 * ((-0.375 + d2 * (0x1.5555555555555p-5 + d2 * -0x1.6c16c16c16c17p-10)) - 0.125),          // cos D - 1, c2 = -0.375 - 0.125
-               ms = n.cos_hi * dh, hs = n.sin_hi + ms,
-               mc = n.sin_hi * dh, hc = n.cos_hi - mc,
-               ct = (n.cos_lo + (n.cos * cm1 - (n.sin_lo * dh + n.sin * lin))) - (mc + (hc - n.cos_hi));
+               dh = j == 101u ? d : (d + 0x1.8p17) - 0x1.8p17, dd = d + rl, d2 = ROTKIT_MUL(dd, dd),
+               lin = (d - dh) + (rl + ROTKIT_MUL(dd * d2, -0x1.5555555555555p-3 + ROTKIT_MUL(d2, 0x1.1111111111111p-7 + ROTKIT_MUL(d2, -0x1.a01a01a01a01ap-13)))),  // dl + t + sin D - D
+               cm1 = ROTKIT_MUL(d2, (-0.375 + ROTKIT_MUL(d2, 0x1.5555555555555p-5 + ROTKIT_MUL(d2, -0x1.6c16c16c16c17p-10))) - 0.125),          // cos D - 1, c2 = -0.375 - 0.125
+               ms = ROTKIT_MUL(n.cos_hi, dh), hs = n.sin_hi + ms,
+               mc = ROTKIT_MUL(n.sin_hi, dh), hc = n.cos_hi - mc,
+               ct = (n.cos_lo + (ROTKIT_MUL(n.cos, cm1) - (ROTKIT_MUL(n.sin_lo, dh) + ROTKIT_MUL(n.sin, lin)))) - (mc + (hc - n.cos_hi));
   if constexpr (Out == 2) {
-    const double sn = hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin)))),
+    const double sn = hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (ROTKIT_MUL(n.sin, cm1) + (ROTKIT_MUL(n.cos_lo, dh) + ROTKIT_MUL(n.cos, lin))))),
                  cs = j == 101u ? (0.75 + ct) + 0.25 : hc + ct;  // node 0: hc = 1, ct < 0 (see above)
     switch (q) {  // rotate_quadrant written out
       case 0: return {sn, cs};
@@ -498,7 +499,7 @@ constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
     // same expressions as above, so the same bits as sincos).
     const unsigned p = q + Out;
     const double v = (p & 1u) != 0 ? (j == 101u ? (0.75 + ct) + 0.25 : hc + ct)
-                                    : hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (n.sin * cm1 + (n.cos_lo * dh + n.cos * lin))));
+                                    : hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (ROTKIT_MUL(n.sin, cm1) + (ROTKIT_MUL(n.cos_lo, dh) + ROTKIT_MUL(n.cos, lin)))));
     return (p & 2u) != 0 ? -v : v;
   }
 }
@@ -554,7 +555,7 @@ constexpr float sin_cos_float(float x) noexcept {
   // The quadrant's sign as a product by +-1 (exact, so the same bits as flipping the sign bit):
   // the factor is made from q while the polynomial runs, and the product stays in the floating
   // registers, where a sign-bit flip would move v to an integer register and back (x86-64).
-  return v * __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30));
+  return ROTKIT_MUL(v, __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30)));
 }
 
 constexpr sincos_result<float> sincos_float(float x) noexcept {
@@ -570,8 +571,8 @@ constexpr sincos_result<float> sincos_float(float x) noexcept {
   dword<float> r{0.0f, 0.0f};
   const unsigned q = reduce_beyond_pi_4(x, r);
   const float s = sin_poly(r), c = cos_poly(r), so = (q & 1u) != 0 ? c : s, co = (q & 1u) != 0 ? s : c;
-  return {so * __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30)),
-          co * __builtin_bit_cast(float, 0x3f800000u | (((q + 1u) & 2u) << 30))};
+  return {ROTKIT_MUL(so, __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30))),
+          ROTKIT_MUL(co, __builtin_bit_cast(float, 0x3f800000u | (((q + 1u) & 2u) << 30)))};
 }
 
 }  // namespace detail

@@ -153,7 +153,7 @@ constexpr T hypot(T x, T y) noexcept {
   // sqrt(s.hi + s.lo) ~ r + (s.hi - r^2 + s.lo) / (2r), with r^2 exact.
   const T r = sqrt(s.hi);
   const detail::dword<T> r2 = detail::two_prod(r, r);
-  const T corr = ((s.hi - r2.hi) - r2.lo + s.lo) / (T(2) * r);
+  const T corr = ((s.hi - r2.hi) - r2.lo + s.lo) / (T(2) * r);  // no product feeds a sum
   return detail::scale2(r + corr, k);
 }
 

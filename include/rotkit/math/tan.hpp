@@ -92,9 +92,9 @@ constexpr dword<T> sin_dword(dword<T> r) noexcept {
   using k = trig_coefficients<T>;
   const dword<T> z = two_prod(r.hi, r.hi);  // r.hi^2 exactly
   dword<T> r3 = two_prod(z.hi, r.hi);
-  r3.lo += z.lo * r.hi + T(3) * z.hi * r.lo;  // r^3 = r.hi^3 + 3 r.hi^2 r.lo + O(r.lo^2)
+  r3.lo += ROTKIT_MUL(z.lo, r.hi) + ROTKIT_MUL(T(3) * z.hi, r.lo);  // r^3 = r.hi^3 + 3 r.hi^2 r.lo + O(r.lo^2)
   const dword<T> m = mul(r3, tan_constants<T>::s1);          // s1 r^3
-  const T tail = r3.hi * (z.hi * horner(k::sin, 1, z.hi));   // r^5 P(r^2): <= 0.0025 |r|
+  const T tail = ROTKIT_MUL(r3.hi, z.hi * horner(k::sin, 1, z.hi));   // r^5 P(r^2): <= 0.0025 |r|
   const dword<T> s = two_sum(r.hi, m.hi);
   const T lo = ((m.lo + tail) + r.lo) + s.lo;
   return fast_two_sum(s.hi, lo);
@@ -106,10 +106,10 @@ template <class T>
 constexpr dword<T> cos_dword(dword<T> r) noexcept {
   using k = trig_coefficients<T>;
   const dword<T> z = two_prod(r.hi, r.hi);
-  const T hz = T(0.5) * z.hi;
+  const T hz = ROTKIT_MUL(T(0.5), z.hi);
   const T w = T(1) - hz;
   // (1 - w) - hz is the exact rounding error of w (Sterbenz: w >= 1/2).
-  const T tail = (((T(1) - w) - hz) - T(0.5) * z.lo) + (z.hi * z.hi * horner(k::cos, 0, z.hi) - r.hi * r.lo);
+  const T tail = (((T(1) - w) - hz) - ROTKIT_MUL(T(0.5), z.lo)) + (ROTKIT_MUL(z.hi * z.hi, horner(k::cos, 0, z.hi)) - ROTKIT_MUL(r.hi, r.lo));
   return fast_two_sum(w, tail);
 }
 
@@ -119,7 +119,7 @@ template <class T>
 constexpr T div_dword(dword<T> n, dword<T> d) noexcept {
   const T q = n.hi / d.hi;
   const dword<T> p = two_prod(q, d.hi);
-  const T rem = (((n.hi - p.hi) - p.lo) + n.lo) - q * d.lo;  // n.hi - p.hi is exact (Sterbenz)
+  const T rem = (((n.hi - p.hi) - p.lo) + n.lo) - ROTKIT_MUL(q, d.lo);  // n.hi - p.hi is exact (Sterbenz)
   return q + rem / d.hi;
 }
 
@@ -135,15 +135,15 @@ constexpr T tan_kernel(dword<T> r, bool odd) noexcept {
       // correctly rounded, and no arithmetic that could underflow.
       if (exactly_equal(r.lo, T(0))) return r.hi;
       if (abs(r.hi) < tc::tiny_floor) return r.hi + r.lo;
-      return r.hi + (r.lo + r.hi * (r.hi * r.hi) * (T(1) / T(3)));
+      return r.hi + (r.lo + ROTKIT_MUL(r.hi * (r.hi * r.hi), T(1) / T(3)));
     }
     // -cot r = -(1/r - r/3 - ...): the reciprocal of r.hi + r.lo as q + q*e. Near a pole in
     // radians |r| >= 2^-61 (double) / 2^-30 (float), so 1/r cannot overflow.
     if (exactly_equal(r.hi, T(0))) return sign_bit(r.hi) ? infinity<T>() : -infinity<T>();  // unreachable from math::tan
     const T q = T(1) / r.hi;
     const dword<T> p = two_prod(q, r.hi);
-    const T e = ((T(1) - p.hi) - p.lo) - q * r.lo;  // 1 - q r, to ~u^2
-    return -(q + (q * e - r.hi * (T(1) / T(3))));
+    const T e = ((T(1) - p.hi) - p.lo) - ROTKIT_MUL(q, r.lo);  // 1 - q r, to ~u^2
+    return -(q + (ROTKIT_MUL(q, e) - ROTKIT_MUL(r.hi, T(1) / T(3))));
   }
   const dword<T> s = sin_dword(r);
   const dword<T> c = cos_dword(r);
@@ -164,7 +164,7 @@ constexpr T tan_periodic(T x, std::uint32_t period, dword<T> to_radians) noexcep
   else if (w >= eighth) k = 1;
   else if (w < -T(3) * eighth) k = -2;
   else if (w < -eighth) k = -1;
-  const T rem = w - static_cast<T>(k) * quarter;  // [-p/8, p/8], exact (Sterbenz)
+  const T rem = w - ROTKIT_MUL(static_cast<T>(k), quarter);  // [-p/8, p/8], exact (Sterbenz)
   const bool odd = (k & 1) != 0;
   if (exactly_equal(rem, T(0))) {
     // C23 tanpi: poles +Inf at +quarter (w = p/4), -Inf at -quarter (w = -p/4); zeros at whole
