@@ -4,13 +4,6 @@ project(rotkit VERSION 0.1.0 LANGUAGES CXX)
 
 include(GNUInstallDirs)
 
-# Rotkit guarantees that a rotation evaluated at compile time and the same
-# rotation evaluated at run time are bit-identical. With FP contraction the
-# compiler may fuse a*b+c into an FMA at run time (it never does so in constant
-# evaluation), which breaks that guarantee, so consumers get
-# -ffp-contract=off by default.
-option(ROTKIT_NO_FP_CONTRACT "Add -ffp-contract=off to rotkit's usage requirements" ON)
-
 # Tests, examples and install rules are only wanted when rotkit is the
 # project being built, not when it is pulled in with add_subdirectory.
 option(ROTKIT_BUILD_TESTS "Build rotkit's tests" ${PROJECT_IS_TOP_LEVEL})
@@ -37,14 +30,9 @@ target_compile_features(rotkit INTERFACE cxx_std_17)
 target_include_directories(rotkit INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-if(ROTKIT_NO_FP_CONTRACT)
-  # ROTKIT_FP_CONTRACT_OFF tells include/rotkit/config.hpp that the flag is there: on a target
-  # with FMA instructions it refuses to compile without it (no macro reveals the flag itself).
-  target_compile_options(rotkit INTERFACE
-    $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
-  target_compile_definitions(rotkit INTERFACE
-    $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:ROTKIT_FP_CONTRACT_OFF>)
-endif()
+# No compile options or definitions in the usage requirements: rotkit needs no flag (its
+# products cannot be contracted whatever -ffp-contract says, include/rotkit/detail/fence.hpp), and
+# a consumer's own code keeps the floating-point behaviour its own flags give it.
 
 if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS OR ROTKIT_BUILD_TOOLS
    OR ROTKIT_BUILD_FIRMWARE OR ROTKIT_BUILD_FUZZERS)

@@ -22,7 +22,7 @@
 // there) after one untimed warm-up pass (see run); docs/performance.md ("Representations")
 // compares the medians. All
 // code in this file, Eigen's and GLM's included, is compiled with the same flags (rotkit's target
-// adds -ffp-contract=off; Release: -O3, no -march). On a shared machine, interleave the
+// adds none; Release: -O3, no -march). On a shared machine, interleave the
 // repetitions and repeat whole runs: the memory-bound n = 10^6 loops vary by +-15 % between runs.
 #include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>

@@ -6,9 +6,8 @@
 #   ROTKIT_CXX_FAMILY  gcc or clang
 #   ROTKIT_CXX_FLAGS   the flags a user of rotkit would compile with: CMAKE_CXX_FLAGS, the
 #                      standard, the project warnings, -fno-exceptions -fno-rtti (always:
-#                      firmware users build that way), rotkit's include directory and
-#                      -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF when ROTKIT_NO_FP_CONTRACT,
-#                      then EXTRA.
+#                      firmware users build that way), rotkit's include directory (rotkit
+#                      adds no flag of its own), then EXTRA.
 # BUILD_TYPE_FLAGS adds the build type's flags (CMAKE_CXX_FLAGS_<CONFIG>, so NDEBUG and the
 # optimisation level match the build); without it the caller chooses them (e.g. per test).
 # One function, so that every script-driven test sees the same flags as the targets.
@@ -26,9 +25,6 @@ function(rotkit_write_flags_file output)
     ${ROTKIT_WARNING_FLAGS}
     ${ROTKIT_FIRMWARE_COMPILE_FLAGS}
     "-I${PROJECT_SOURCE_DIR}/include")
-  if(ROTKIT_NO_FP_CONTRACT)
-    list(APPEND _flags -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF)
-  endif()
   list(APPEND _flags ${arg_EXTRA})
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     set(_family gcc)

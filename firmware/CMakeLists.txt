@@ -59,11 +59,11 @@ set(_object_check "${_src}/../tests/objects/object_check.cmake")
 
 # ---- host side: the expected bit patterns ----
 # A plain custom command, not a target of this (cross) build: the host compiler is invoked
-# directly, with the project's warnings and -ffp-contract=off (rotkit's usage requirement), and
+# directly, with the project's warnings and no floating-point flag (rotkit needs none), and
 # writes a depfile so that a change to any rotkit header rebuilds it.
 set(_host_exe "${CMAKE_CURRENT_BINARY_DIR}/rotkit_fw_expected")
 add_custom_command(OUTPUT "${_host_exe}"
-  COMMAND "${ROTKIT_HOST_CXX_PATH}" -std=c++${CMAKE_CXX_STANDARD} -O2 ${ROTKIT_FW_WARNINGS} -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF
+  COMMAND "${ROTKIT_HOST_CXX_PATH}" -std=c++${CMAKE_CXX_STANDARD} -O2 ${ROTKIT_FW_WARNINGS}
           "-I${_rotkit_include}" "-I${_src}" -MD -MT "${_host_exe}" -MF "${_host_exe}.d"
           -o "${_host_exe}" "${_src}/gen_expected.cpp"
   DEPENDS "${_src}/gen_expected.cpp" "${_src}/cases.hpp"
@@ -82,8 +82,11 @@ add_custom_target(rotkit_fw_expected_header DEPENDS "${_gen}/expected.hpp")
 function(rotkit_fw_object_library name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;OPTIONS")
   add_library(${name} OBJECT ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE rotkit)  # include path and -ffp-contract=off
-  target_compile_options(${name} PRIVATE ${ROTKIT_FW_WARNINGS} ${arg_OPTIONS})
+  target_link_libraries(${name} PRIVATE rotkit)  # the include path: rotkit adds no flag
+  # -ffp-contract=fast: the target code is compiled with contraction explicitly on (GCC's default
+  # for the M4F, whose VFMA.F32 fuses float a*b+c), so the suite shows that rotkit's results do
+  # not depend on it (include/rotkit/detail/fence.hpp).
+  target_compile_options(${name} PRIVATE ${ROTKIT_FW_WARNINGS} -ffp-contract=fast ${arg_OPTIONS})
   target_include_directories(${name} PRIVATE "${_src}" "${_gen}")
   add_dependencies(${name} rotkit_fw_expected_header)
 endfunction()
@@ -151,12 +154,26 @@ add_test(NAME fw.objects.dynamic_init_control
           "-DCHECKS=rodata$<SEMICOLON>no_init" "-DSYMBOLS=dynamic_table" -DEXPECT=fail
           "-DREQUIRE=not \\.rodata$<SEMICOLON>_GLOBAL__sub_I_" -P "${_object_check}")
 
+# The flag matrix on the Cortex-M4F (tools/flag_matrix.sh, REQ-FW-9): tests/flag_matrix/matrix.cpp
+# cross-compiled with the option sets of the CI subset, run under QEMU.
+set(_fm_script "${_src}/../tools/flag_matrix.sh")
+execute_process(COMMAND "${_fm_script}" names ci m4f
+                OUTPUT_VARIABLE _fm_names OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+string(REPLACE "\n" ";" _fm_names "${_fm_names}")
+foreach(_fm_name IN LISTS _fm_names)
+  add_test(NAME fw.flag_matrix.${_fm_name} COMMAND "${_fm_script}" run ${_fm_name})
+  set_tests_properties(fw.flag_matrix.${_fm_name} PROPERTIES
+    ENVIRONMENT "ROTKIT_FLAG_MATRIX_DIR=${CMAKE_CURRENT_BINARY_DIR}/flag_matrix"
+    PASS_REGULAR_EXPRESSION "flag-matrix: [0-9]+ results compared"
+    FAIL_REGULAR_EXPRESSION "BUILD FAILED|[(]exit [1-9]")
+endforeach()
+
 get_property(_fw_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_fw_tests} PROPERTIES LABELS firmware)
 
 # ---- code size (docs/embedded.md), on demand ----
 separate_arguments(_size_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
-list(APPEND _size_flags -std=c++${CMAKE_CXX_STANDARD} ${ROTKIT_FW_WARNINGS} -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF -DNDEBUG "-I${_rotkit_include}")
+list(APPEND _size_flags -std=c++${CMAKE_CXX_STANDARD} ${ROTKIT_FW_WARNINGS} -DNDEBUG "-I${_rotkit_include}")
 list(JOIN _size_flags "|" _size_flags)  # one argument; code_size.cmake splits it again
 add_custom_target(rotkit_fw_code_size
   COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}" "-DSIZE=${CMAKE_SIZE}" "-DNM=${CMAKE_NM}"

@@ -27,7 +27,7 @@ JOBS="${ANALYSIS_JOBS:-2}"
 BUILD_DIR="${ANALYSIS_BUILD_DIR:-build/analysis}"
 CLANG_TIDY="${CLANG_TIDY:-clang-tidy-19}"
 # The flags of a firmware build (static_tests/CMakeLists.txt) plus rotkit's usage requirement.
-CXX_FLAGS=(-std=c++17 -Iinclude -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF -fno-exceptions -fno-rtti)
+CXX_FLAGS=(-std=c++17 -Iinclude -fno-exceptions -fno-rtti)
 
 # --- packages (the style of tools/install-deps.sh) -------------------------------------------
 ensure_packages() {

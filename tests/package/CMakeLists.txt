@@ -18,18 +18,15 @@ else()
   message(FATAL_ERROR "ROTKIT_CONSUME must be find_package or add_subdirectory, not '${ROTKIT_CONSUME}'")
 endif()
 
-# Bit-identity between compile time and run time depends on this usage
-# requirement reaching consumers, through the export as well.
-option(ROTKIT_EXPECT_NO_FP_CONTRACT "rotkit::rotkit must carry -ffp-contract=off" ON)
-get_target_property(_options rotkit::rotkit INTERFACE_COMPILE_OPTIONS)
-if(ROTKIT_EXPECT_NO_FP_CONTRACT AND NOT _options MATCHES "-ffp-contract=off")
-  message(FATAL_ERROR "rotkit::rotkit does not carry -ffp-contract=off: ${_options}")
-endif()
-# ... and the definition that tells config.hpp the flag is there (required on FMA targets).
-get_target_property(_definitions rotkit::rotkit INTERFACE_COMPILE_DEFINITIONS)
-if(ROTKIT_EXPECT_NO_FP_CONTRACT AND NOT _definitions MATCHES "ROTKIT_FP_CONTRACT_OFF")
-  message(FATAL_ERROR "rotkit::rotkit does not carry ROTKIT_FP_CONTRACT_OFF: ${_definitions}")
-endif()
+# rotkit needs no flag and imposes none: the target, installed or as a subproject, carries no
+# compile option and no definition, so the consumer's own code keeps its floating-point
+# behaviour (e.g. the contraction its own flags choose).
+foreach(_property INTERFACE_COMPILE_OPTIONS INTERFACE_COMPILE_DEFINITIONS INTERFACE_LINK_OPTIONS)
+  get_target_property(_value rotkit::rotkit ${_property})
+  if(_value)
+    message(FATAL_ERROR "rotkit::rotkit carries ${_property}: ${_value} (it must carry none)")
+  endif()
+endforeach()
 
 add_executable(rotkit_consumer main.cpp)
 target_link_libraries(rotkit_consumer PRIVATE rotkit::rotkit)

@@ -11,9 +11,25 @@ static_assert(rotkit::sin(30_deg) == 0.5 && rotkit::cos(60_deg) == 0.5);
 static_assert(R.inverse().matrix() == rotkit::transpose(R.matrix()));
 static_assert(rotkit::rotation2(90_degf) * rotkit::vec2<float>{1, 0} == rotkit::vec2<float>{0, 1});
 
+// A quarter turn about z from a quaternion, an axis-angle and Euler angles, at run time with the
+// consumer's own flags (rotkit's target adds none): exactly the matrix (0 -1 0; 1 0 0; 0 0 1).
+template <class T>
+bool exact_quarter_turns(T h, T ninety) {
+  const rotkit::mat3<T> rz{0, -1, 0, 1, 0, 0, 0, 0, 1};
+  const auto q = rotkit::quaternion<T>::from_unnormalized(h, 0, 0, h);
+  const rotkit::axis_angle<T, rotkit::degree> aa{rotkit::vec3<T>{0, 0, 1}, rotkit::degrees<T>{ninety}};
+  const rotkit::yaw_pitch_roll<T, rotkit::degree> e{rotkit::degrees<T>{ninety}, rotkit::degrees<T>{0}, rotkit::degrees<T>{0}};
+  return rotkit::rotation_cast<rotkit::rotation3<T>>(q).matrix() == rz &&
+         rotkit::rotation_cast<rotkit::rotation3<T>>(aa).matrix() == rz &&
+         rotkit::rotation_cast<rotkit::rotation3<T>>(e).matrix() == rz;
+}
+
 int main() {
   // The same rotation at run time equals the compile-time one, bit for bit.
   volatile double deg = 30.0;
   const auto r = rotkit::rot_z(rotkit::degrees<double>{deg}) * rotkit::rot_x(45_deg);
-  return r.matrix() == R.matrix() ? 0 : 1;
+  volatile float hf = 0.70710678f, nf = 90.0f;
+  volatile double hd = 0.70710678118654752, nd = 90.0;
+  const bool quarters = exact_quarter_turns<float>(hf, nf) && exact_quarter_turns<double>(hd, nd);
+  return r.matrix() == R.matrix() && quarters ? 0 : 1;
 }

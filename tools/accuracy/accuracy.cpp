@@ -2,7 +2,7 @@
 //
 // Build and run (from the repository root; run.sh does exactly this and passes its arguments on):
 //   mkdir -p build/accuracy
-//   g++ -std=c++17 -O2 -ffp-contract=off -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion
+//   g++ -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion
 //       -Wshadow -Wdouble-promotion -Wold-style-cast -Werror -Iinclude -Itests -pthread
 //       tools/accuracy/accuracy.cpp -o build/accuracy/accuracy -lmpfr -lgmp       (one line)
 //   build/accuracy/accuracy [--samples N] [--threads N] [--seed S] [--histogram FILE]

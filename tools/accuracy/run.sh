@@ -11,7 +11,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out="${root}/build/accuracy"
 mkdir -p "${out}"
-g++ -std=c++17 -O2 -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF \
+g++ -std=c++17 -O2 \
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion \
   -Wold-style-cast -Werror \
   -I"${root}/include" -I"${root}/tests" -pthread \

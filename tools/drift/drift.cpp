@@ -2,7 +2,7 @@
 // re-orthonormalisation, as rotation3 (matrix products, re-orthonormalised with
 // nearest_rotation) and as quaternion (Hamilton products, re-normalised with normalized()).
 //
-//   tools/drift/run.sh            (builds with g++ -O2 -ffp-contract=off and runs this)
+//   tools/drift/run.sh            (builds with g++ -O2 and runs this)
 //
 // Experiment A (double, exact reference): every step is the same rotation by 2^-10 degree about
 // the fixed axis (1, 2, 3)/sqrt(14), so after N steps the exact result is the rotation by

@@ -15,7 +15,7 @@ max=${1:-16384}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 compilers=(${ROTKIT_LIMITS_COMPILERS:-g++ clang++-19})  # e.g. ROTKIT_LIMITS_COMPILERS=clang++-19
-flags=(-std=c++17 -O2 -fsyntax-only -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF -I"$inc")
+flags=(-std=c++17 -O2 -fsyntax-only -I"$inc")
 
 # sin_table and cos_table of a full turn evaluate the same N/4 + 1 quarter-wave values as
 # sincos_table and fill one array instead of two: sincos is the costliest of the three, so its
@@ -79,7 +79,7 @@ for cxx in "${compilers[@]}"; do
     best=999
     for _ in 1 2 3; do
       start=$(date +%s.%N)
-      "$cxx" -std=c++17 -O2 -c -ffp-contract=off -DROTKIT_FP_CONTRACT_OFF -I"$inc" "$tmp/$f.cpp" -o "$tmp/$f.o" || exit 1
+      "$cxx" -std=c++17 -O2 -c -I"$inc" "$tmp/$f.cpp" -o "$tmp/$f.o" || exit 1
       end=$(date +%s.%N)
       best=$(echo "t = $end - $start; if (t < $best) t else $best" | bc)
       best=$(printf '%.2f' "$best")
