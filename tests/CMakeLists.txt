@@ -102,6 +102,32 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_tests_properties(fma.determinism PROPERTIES LABELS fma SKIP_RETURN_CODE 77)
 endif()
 
+# The flag matrix (tools/flag_matrix.sh, REQ-FW-9): tests/flag_matrix/matrix.cpp built with other
+# flags than this build's, by the script, one CTest test per option set of the CI subset; run in
+# the C++17 preset of each compiler (the option sets choose their own -std), not in the
+# sanitizer build.
+if(CMAKE_CXX_STANDARD EQUAL 17 AND NOT ROTKIT_SANITIZE)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set(_fm_family gcc)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(_fm_family clang)
+  endif()
+  if(DEFINED _fm_family)
+    set(_fm_script "${PROJECT_SOURCE_DIR}/tools/flag_matrix.sh")
+    execute_process(COMMAND "${_fm_script}" names ci ${_fm_family}
+                    OUTPUT_VARIABLE _fm_names OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+    string(REPLACE "\n" ";" _fm_names "${_fm_names}")
+    foreach(_fm_name IN LISTS _fm_names)
+      add_test(NAME flag_matrix.${_fm_name} COMMAND "${_fm_script}" run ${_fm_name})
+      set_tests_properties(flag_matrix.${_fm_name} PROPERTIES
+        ENVIRONMENT "ROTKIT_FLAG_MATRIX_DIR=${CMAKE_CURRENT_BINARY_DIR}/flag_matrix"
+        PASS_REGULAR_EXPRESSION "flag-matrix: [0-9]+ results compared"
+        FAIL_REGULAR_EXPRESSION "BUILD FAILED|[(]exit [1-9]"
+        LABELS flag_matrix)
+    endforeach()
+  endif()
+endif()
+
 # The requirements trace (tools/trace.sh): trace.check and its negative controls.
 add_subdirectory(trace)
 
@@ -112,8 +138,7 @@ set(_consumer_args
   --build-options
     "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
     "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
-    "-DCMAKE_CXX_STANDARD=${CMAKE_CXX_STANDARD}"
-    "-DROTKIT_EXPECT_NO_FP_CONTRACT=${ROTKIT_NO_FP_CONTRACT}")
+    "-DCMAKE_CXX_STANDARD=${CMAKE_CXX_STANDARD}")
 set(_consumer_src "${CMAKE_CURRENT_SOURCE_DIR}/package")
 set(_consumer_bin "${CMAKE_CURRENT_BINARY_DIR}/package")
 set(_prefix "${_consumer_bin}/prefix")
