@@ -2,7 +2,7 @@
 # (see tests/codegen/CMakeLists.txt), or by hand:
 #
 #   cmake -DFLAGS_FILE=<file> -DSOURCE=<file.cpp> -DOUTPUT=<file.s> [-DOPT=-O2]
-#         [-DCOMPARE=exact|mnemonics] [-DEXPECT=same|different]
+#         [-DCOMPARE=exact|mnemonics|arithmetic] [-DEXPECT=same|different]
 #         -P codegen_check.cmake
 #
 # FLAGS_FILE sets ROTKIT_CXX (compiler), ROTKIT_CXX_FAMILY (gcc|clang) and
@@ -25,7 +25,9 @@
 # COMPARE=mnemonics (default exact) compares only the sorted multiset of
 # instruction mnemonics (how many mulsd, addsd, movsd, ...): a weaker check for
 # optimisation levels at which the scheduler or register allocator may order
-# the same instructions differently. EXPECT=different (default same) inverts
+# the same instructions differently. COMPARE=arithmetic compares only the sorted
+# multiset of floating-point arithmetic mnemonics and calls: the same computation,
+# whatever register moves, loads and integer code surround it. EXPECT=different (default same) inverts
 # the verdict: every pair must differ (the negative control of this script).
 #
 # GCC is given -fno-ipa-icf, or it would fold the identical functions into one
@@ -49,8 +51,8 @@ endif()
 if(NOT DEFINED EXPECT)
   set(EXPECT same)
 endif()
-if(NOT COMPARE MATCHES "^(exact|mnemonics)$" OR NOT EXPECT MATCHES "^(same|different)$")
-  message(FATAL_ERROR "codegen_check.cmake: COMPARE must be exact or mnemonics, EXPECT same or different")
+if(NOT COMPARE MATCHES "^(exact|mnemonics|arithmetic)$" OR NOT EXPECT MATCHES "^(same|different)$")
+  message(FATAL_ERROR "codegen_check.cmake: COMPARE must be exact, mnemonics or arithmetic, EXPECT same or different")
 endif()
 
 set(ENV{LC_ALL} C)
@@ -178,6 +180,22 @@ function(mnemonics body out_var)
   set(${out_var} "${result}" PARENT_SCOPE)
 endfunction()
 
+# The floating-point arithmetic of a normalised body: the sorted multiset of its SSE/AVX and VFP
+# arithmetic mnemonics (add, sub, mul, div, sqrt, fused multiply-add, min, max; scalar or packed,
+# with or without the VEX prefix) and of its calls. Register moves, loads, stores and integer
+# instructions are left out.
+function(arithmetic body out_var)
+  set(result "")
+  foreach(line IN LISTS body)
+    if(line MATCHES "^(v?(add|sub|mul|div|sqrt|min|max)(ss|sd|ps|pd)|v?f(n?m(add|sub))[0-9]*(ss|sd|ps|pd)|v(add|sub|mul|div|sqrt|fma|fms|fnma|fnms)\\.f(32|64)|call|bl|jmp[ \t]+[_A-Za-z])")
+      string(REGEX MATCH "^[^ \t]+" m "${line}")
+      list(APPEND result "${m}")
+    endif()
+  endforeach()
+  list(SORT result)
+  set(${out_var} "${result}" PARENT_SCOPE)
+endfunction()
+
 set(failures "")
 foreach(case IN LISTS cases)
   function_body(rotkit_codegen_plain_${case} plain plain_count)
@@ -195,9 +213,12 @@ foreach(case IN LISTS cases)
   if(COMPARE STREQUAL "exact")
     set(lhs "${plain}")
     set(rhs "${framed}")
-  else()
+  elseif(COMPARE STREQUAL "mnemonics")
     mnemonics("${plain}" lhs)
     mnemonics("${framed}" rhs)
+  else()
+    arithmetic("${plain}" lhs)
+    arithmetic("${framed}" rhs)
   endif()
   if("${lhs}" STREQUAL "${rhs}")
     set(verdict "identical")

@@ -5,11 +5,18 @@
 # compiles it to assembly with the project's compiler, standard, warnings and
 # firmware flags and compares every pair.
 #
-#   codegen.frames.O2               -O2: identical instruction sequences
-#                                   (labels renamed, constants by value)
-#   codegen.frames.O1/.O3/.Os       the same multiset of instructions (GCC's
-#                                   scheduler may order them differently there)
+#   codegen.frames.O1/.O2/.O3/.Os   the same floating-point arithmetic: the same
+#                                   multiset of arithmetic instructions and calls
+#                                   (COMPARE=arithmetic). Not the same instruction
+#                                   sequence: rotkit's products pass through empty
+#                                   asm statements (include/rotkit/detail/fence.hpp),
+#                                   around which the register allocator and scheduler
+#                                   make different choices for the two bodies
+#                                   (register moves, an integer test written with
+#                                   setb or a branch).
 #   codegen.negative_control        pairs that differ must be reported as such
+#                                   (exact comparison; codegen.negative_control.arithmetic
+#                                   the same for COMPARE=arithmetic)
 #
 # Registered from tests/CMakeLists.txt with add_subdirectory(codegen).
 
@@ -35,8 +42,8 @@ function(rotkit_codegen_check name source opt compare expect)
   set_tests_properties(${name} PROPERTIES LABELS codegen)
 endfunction()
 
-rotkit_codegen_check(codegen.frames.O2 frames_codegen.cpp -O2 exact same)
-foreach(opt O1 O3 Os)
-  rotkit_codegen_check(codegen.frames.${opt} frames_codegen.cpp -${opt} mnemonics same)
+foreach(opt O1 O2 O3 Os)
+  rotkit_codegen_check(codegen.frames.${opt} frames_codegen.cpp -${opt} arithmetic same)
 endforeach()
 rotkit_codegen_check(codegen.negative_control codegen_negative_control.cpp -O2 exact different)
+rotkit_codegen_check(codegen.negative_control.arithmetic codegen_negative_control_arithmetic.cpp -O2 arithmetic different)
