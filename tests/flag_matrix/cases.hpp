@@ -70,7 +70,17 @@ struct family_info {
   std::size_t cases;
 };
 
+// ROTKIT_FLAG_MATRIX_CASE_SHIFT = k divides every family's case count by 2^k (tools/flag_matrix.sh
+// all uses 2: about 22,700 results per build instead of 90,800, a quarter of the constexpr cost).
+#if !defined(ROTKIT_FLAG_MATRIX_CASE_SHIFT)
+#define ROTKIT_FLAG_MATRIX_CASE_SHIFT 0
+#endif
+constexpr family_info full_info(family f) noexcept;
 constexpr family_info info(family f) noexcept {
+  const family_info i = full_info(f);
+  return {i.name, i.cases >> ROTKIT_FLAG_MATRIX_CASE_SHIFT};
+}
+constexpr family_info full_info(family f) noexcept {
   switch (f) {
     case family::math_f: return {"math_f", 1024};
     case family::math_d: return {"math_d", 768};
