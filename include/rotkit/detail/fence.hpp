@@ -85,11 +85,14 @@ inline T fence_at_run_time(T x) noexcept {
 // ROTKIT_FENCE(x): x, as a value the optimiser cannot fuse into the operation that uses it.
 // ROTKIT_MUL(a, b): RN(a * b), never fused with the addition or subtraction that uses it.
 // Each argument is evaluated once.
+// NOLINTBEGIN(cppcoreguidelines-macro-usage): macros, not functions, for the constant-evaluation
+// budgets (above); used by every header, so not #undef'd.
 #if defined(__GNUC__) || defined(__clang__)
 #define ROTKIT_FENCE(x) (__builtin_is_constant_evaluated() ? (x) : ::rotkit::detail::fence_at_run_time(x))
 #else
 #define ROTKIT_FENCE(x) (x)  // compilers that do not contract by default (MSVC without /fp:contract)
 #endif
 #define ROTKIT_MUL(a, b) ROTKIT_FENCE((a) * (b))
+// NOLINTEND(cppcoreguidelines-macro-usage)
 
 #endif  // ROTKIT_DETAIL_FENCE_HPP
