@@ -106,10 +106,12 @@ run_cppcheck() {
   ensure_packages "${CPPCHECK_PACKAGES[@]}"
   local tu rc=0
   tu="$(make_all_headers_tu)"
+  # --max-configs=64: more than cppcheck's default 12 preprocessor configurations exist
+  # (config.hpp's refused flags, detail/fence.hpp's targets); all are checked.
   # missingIncludeSystem: cppcheck is not given the system include paths on purpose (it would
   # analyse libstdc++ and Boost); their declarations come from its std/boost library configs.
   cppcheck --std=c++17 --language=c++ --enable=warning,performance,portability --inline-suppr \
-    --error-exitcode=1 --quiet --suppress=missingIncludeSystem -I include \
+    --error-exitcode=1 --quiet --suppress=missingIncludeSystem --max-configs=64 -I include \
     --template='{file}:{line}:{column}: {severity}: {message} [{id}]' \
     "${tu}" >"${WORK}/cppcheck.txt" 2>&1 || rc=$?
   local findings
