@@ -20,6 +20,9 @@
 #                                       the names of the CI option sets (one per line)
 #   tools/flag_matrix.sh run NAME       the CI option set NAME alone (a CTest test each)
 #   -j N (before the mode)              parallel builds (default 2)
+#   ROTKIT_FLAG_MATRIX_RESUME=1         skip an option set whose earlier output in the work
+#                                       directory (ROTKIT_FLAG_MATRIX_DIR, default build/flag_matrix)
+#                                       already shows 0 mismatches: a long run can be continued
 #
 # Each build prints one line, "<compiler> <flags>: flag-matrix: <N> results compared (...), <M>
 # mismatches", and the script ends with a summary; the exit status is 0 only if every build
@@ -51,6 +54,13 @@ if [[ -f /usr/include/boost/units/quantity.hpp ]]; then have_boost=1; fi
 build_and_run() {
   local name="$1" cxx="$2"
   shift 2
+  if [[ "${ROTKIT_FLAG_MATRIX_RESUME:-0}" == 1 && -f "$work/$name.out" &&
+        ( ! -f "$work/$name.flags" || "$(cat "$work/$name.flags" 2>/dev/null)" == "$cxx $*" ) ]] &&
+     grep -q -E '^flag-matrix: [0-9]+ results compared .*, 0 mismatches' "$work/$name.out"; then
+    echo "$cxx $*: $(grep -E '^flag-matrix: [0-9]+ results' "$work/$name.out" | tail -n 1) (earlier run)"
+    return 0
+  fi
+  echo "$cxx $*" > "$work/$name.flags"
   local exe="$work/$name" log="$work/$name.log" limits=() extra=(-DROTKIT_FLAG_MATRIX_CASE_SHIFT="${ROTKIT_FLAG_MATRIX_SHIFT:-0}")
   case "$cxx" in
     clang*) limits=(-fconstexpr-steps=100000000) ;;
@@ -175,7 +185,7 @@ case "$mode" in
 esac
 
 export -f build_and_run
-export root work src have_boost qemu_timeout
+export root work src have_boost qemu_timeout ROTKIT_FLAG_MATRIX_SHIFT="${ROTKIT_FLAG_MATRIX_SHIFT:-0}" ROTKIT_FLAG_MATRIX_RESUME="${ROTKIT_FLAG_MATRIX_RESUME:-0}"
 export warnings_str="${warnings[*]}" m4f_str="${m4f_cpu[*]}"
 results="$work/results.txt"
 : > "$results"
