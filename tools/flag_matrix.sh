@@ -122,7 +122,8 @@ m4f_matrix() {
 # Five option sets per host compiler: every -O level once, every -std, -ffp-contract and -march
 # value at least once, among them the sets the issue names (clang -O2 with its default
 # contraction; gcc -O2 -march=x86-64-v3; clang -O3 -march=x86-64-v3 -ffp-contract=fast; gcc -Os
-# -std=gnu++17), and the negative control, which must mismatch.
+# -std=gnu++17), the negative control, which must mismatch, and a build whose run-time half is
+# given FMA by a target attribute in a translation unit without it, with ROTKIT_ALWAYS_FENCE.
 ci_gcc() {
   add "gcc-O2-v3|g++|-O2 -std=c++17 -march=x86-64-v3"
   add "gcc-Os-gnu|g++|-Os -std=gnu++17 -march=x86-64-v3 -ffp-contract=fast"
@@ -130,6 +131,7 @@ ci_gcc() {
   add "gcc-O1|g++|-O1 -std=c++17 -ffp-contract=off -march=x86-64"
   add "gcc-O3|g++|-O3 -std=gnu++17 -ffp-contract=fast -march=native"
   add "gcc-control|g++|-O2 -std=c++17 -march=x86-64-v3 -ffp-contract=fast -DROTKIT_FLAG_MATRIX_CONTROL"
+  add "gcc-attribute|g++|-O2 -std=c++17 -march=x86-64 -DROTKIT_FLAG_MATRIX_FMA_ATTRIBUTE -DROTKIT_ALWAYS_FENCE"
 }
 ci_clang() {
   add "clang-O2|clang++-19|-O2 -std=c++17 -march=x86-64-v3"
@@ -138,6 +140,7 @@ ci_clang() {
   add "clang-O1|clang++-19|-O1 -std=c++20 -ffp-contract=off -march=x86-64"
   add "clang-Os|clang++-19|-Os -std=c++20 -ffp-contract=on -march=native"
   add "clang-control|clang++-19|-O2 -std=c++17 -march=x86-64-v3 -DROTKIT_FLAG_MATRIX_CONTROL"
+  add "clang-attribute|clang++-19|-O2 -std=c++17 -march=x86-64 -DROTKIT_FLAG_MATRIX_FMA_ATTRIBUTE -DROTKIT_ALWAYS_FENCE"
 }
 ci_m4f() {
   add "m4f-O2-fast|arm-none-eabi-g++|-O2 -std=gnu++17 -ffp-contract=fast"

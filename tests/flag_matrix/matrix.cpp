@@ -113,8 +113,17 @@ void run_visible(tally& t, const fm::table<F>& expected, std::index_sequence<I..
   (compare<F>(t, expected, I, fm::evaluate(F, I), true), ...);
 }
 
+// ROTKIT_FLAG_MATRIX_FMA_ATTRIBUTE: the run-time evaluation is compiled for FMA by a target
+// attribute (x86-64), in a translation unit compiled without it: rotkit's code inlined there is
+// fenced only with ROTKIT_ALWAYS_FENCE (detail/fence.hpp).
+#if defined(ROTKIT_FLAG_MATRIX_FMA_ATTRIBUTE)
+#define ROTKIT_FLAG_MATRIX_TARGET __attribute__((target("fma"), flatten))
+#else
+#define ROTKIT_FLAG_MATRIX_TARGET
+#endif
+
 template <family F>
-void run_family(tally& t) noexcept {
+ROTKIT_FLAG_MATRIX_TARGET void run_family(tally& t) noexcept {
   static constexpr fm::table<F> expected = fm::compute<F>();
   for (std::size_t i = 0; i < fm::table<F>::cases; ++i) compare<F>(t, expected, i, fm::evaluate(F, hide(i)), false);
   run_visible<F>(t, expected, std::make_index_sequence<visible_cases>{});

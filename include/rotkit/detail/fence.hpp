@@ -35,8 +35,9 @@
 // and constexpr tables of thousands of entries must fit those budgets: the conditional expression
 // below costs no statement. Internal to rotkit: not part of its API.
 //
-// Cost at run time: no instruction where the value is in a register already; the optimiser can no
-// longer fold a product of constants it could see, nor vectorise across the fence.
+// Cost at run time, on targets with FMA: no instruction where the value is in a register already,
+// but the optimiser can no longer fold a product of constants it could see, nor vectorise across
+// the fence (a rotation3 product by a vector is scalar code there).
 #ifndef ROTKIT_DETAIL_FENCE_HPP
 #define ROTKIT_DETAIL_FENCE_HPP
 
@@ -85,12 +86,36 @@ inline T fence_at_run_time(T x) noexcept {
 // ROTKIT_FENCE(x): x, as a value the optimiser cannot fuse into the operation that uses it.
 // ROTKIT_MUL(a, b): RN(a * b), never fused with the addition or subtraction that uses it.
 // Each argument is evaluated once.
+// Only where the translation unit's target has a fused multiply-add can a product be fused, so
+// only there is it fenced: x86 with FMA or FMA4 (-mfma, -march=haswell and later, x86-64-v3),
+// 32-bit Arm with VFPv4 or later (__ARM_FEATURE_FMA: the Cortex-M4F, M7, A-profile), and every
+// other architecture (AArch64, RISC-V with F, POWER, ...: all have the instruction, and an unknown
+// one is assumed to). Plain x86-64 (SSE2) and Arm without an FMA-capable FPU (Cortex-M0+/M3,
+// soft-float) keep their unfenced code, which the optimiser may vectorise: there, contraction is
+// impossible. What the preprocessor cannot see: a function given FMA by a target attribute
+// (`__attribute__((target("fma")))`, `target_clones`) in a translation unit compiled without it;
+// rotkit code inlined there is not fenced unless ROTKIT_ALWAYS_FENCE is defined, which fences on
+// every target (docs/conventions.md, "Contraction").
+#if defined(ROTKIT_ALWAYS_FENCE)
+#define ROTKIT_DETAIL_TARGET_FUSES 1
+#elif defined(__x86_64__) || defined(__i386__)
+#if defined(__FMA__) || defined(__FMA4__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
+#define ROTKIT_DETAIL_TARGET_FUSES 1
+#endif
+#elif defined(__arm__) && !defined(__aarch64__)
+#if defined(__ARM_FEATURE_FMA) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
+#define ROTKIT_DETAIL_TARGET_FUSES 1
+#endif
+#else
+#define ROTKIT_DETAIL_TARGET_FUSES 1
+#endif
+
 // NOLINTBEGIN(cppcoreguidelines-macro-usage): macros, not functions, for the constant-evaluation
 // budgets (above); used by every header, so not #undef'd.
-#if defined(__GNUC__) || defined(__clang__)
+#if (defined(__GNUC__) || defined(__clang__)) && defined(ROTKIT_DETAIL_TARGET_FUSES)
 #define ROTKIT_FENCE(x) (__builtin_is_constant_evaluated() ? (x) : ::rotkit::detail::fence_at_run_time(x))
 #else
-#define ROTKIT_FENCE(x) (x)  // compilers that do not contract by default (MSVC without /fp:contract)
+#define ROTKIT_FENCE(x) (x)  // no FMA on the target, or a compiler that does not contract by default
 #endif
 #define ROTKIT_MUL(a, b) ROTKIT_FENCE((a) * (b))
 // NOLINTEND(cppcoreguidelines-macro-usage)
