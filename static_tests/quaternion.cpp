@@ -1,6 +1,6 @@
 // Compile-time suite: quaternion<T> — component order, Hamilton convention, products and
 // matrices, conjugate, the double cover, normalisation, checked and try_ construction, slerp/nlerp.
-// covers: REQ-REP-1, REQ-REP-2, REQ-REP-3, REQ-REP-10
+// covers: REQ-REP-1, REQ-REP-2, REQ-REP-3, REQ-REP-10, REQ-REP-13
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_cast.hpp>
 #include <rotkit/rotkit.hpp>
@@ -141,6 +141,19 @@ static_assert(rotkit::same_rotation(rotkit::nlerp(one, z90, 0.5), z45, 2 * eps))
 static_assert(rotkit::same_rotation(rotkit::nlerp(one, -z90, 0.5), z45, 2 * eps));
 static_assert(rotkit::nlerp(one, z90, 0.0) == one);
 static_assert(!rotkit::same_rotation(rotkit::nlerp(one, z90, 1.0 / 3), z30, 1e-4));  // not linear in the angle
+// every finite t (REQ-REP-13): unit within 8 eps (tests/interpolation_test.cpp derives the bound),
+// the same great circle, nlerp(q, q, t) == q
+constexpr bool unit8(const Q& q) { return near((q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z()), 1, 8 * eps); }
+static_assert(unit8(rotkit::slerp(one, z90, 1000.0)));  // was -280 eps off unit
+static_assert(near(rotkit::slerp(one, z90, 1000.0).w(), 1, 8 * eps) || near(rotkit::slerp(one, z90, 1000.0).w(), -1, 8 * eps));  // 250 turns
+static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, 3.0), rotkit::rotation_cast<Q>(rotkit::rot_z(270_deg)), 8 * eps));
+static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, -1.0), rotkit::rotation_cast<Q>(rotkit::rot_z(-90_deg)), 8 * eps));
+static_assert(unit8(rotkit::slerp(one, z90, 1e300)) && unit8(rotkit::slerp(one, z90, -std::numeric_limits<double>::max())));
+static_assert(rotkit::slerp(one, z90, 1e300).x() == 0 && rotkit::slerp(one, z90, 1e300).y() == 0);  // the z-axis circle
+static_assert(rotkit::nlerp(z90, z90, 1e17) == z90);  // was quaternion_error_components_are_all_zero
+static_assert(rotkit::nlerp(z90, -z90, 1e300) == z90);
+static_assert(unit8(rotkit::nlerp(one, z90, 1e300)) && rotkit::same_rotation(rotkit::nlerp(one, z90, 1e300), rotkit::nlerp(one, z90, 1e16), 2 * eps));
+static_assert(rotkit::same_rotation(rotkit::nlerp(one, z90, 2.0), Q::from_unnormalized(2 * h - 1, 0, 0, 2 * h), 2 * eps));  // a + 2 (b - a)
 
 // ---------------------------------------------------------------------------------------------
 // float

@@ -18,8 +18,8 @@
 //     (to rounding), and (q1 * q2) * p == q1 * (q2 * p). q and -q are the same rotation.
 //
 // Invariant: a quaternion is unit, |q|^2 = 1 within default_tolerance<T> (64 epsilon), at the
-// moment it is made: checked constructor, normalising factories, conversions and slerp all
-// guarantee it; a product adds a few roundings (renormalise long chains with normalized()).
+// moment it is made: checked constructor, normalising factories, conversions, slerp and nlerp
+// (for every finite t) all guarantee it; a product adds a few roundings (renormalise long chains with normalized()).
 // The one exception is the documented poisoned state: a checked constructor or factory that
 // receives bad components at RUN TIME returns a quaternion whose four components are NaN. Every
 // check rejects it, try_rotation_cast refuses it, and it cannot arise in a constant expression
@@ -49,6 +49,7 @@ inline void quaternion_error_components_are_not_finite() noexcept {}
 inline void quaternion_error_components_are_all_zero() noexcept {}
 inline void quaternion_error_components_are_not_unit_norm_use_from_unnormalized() noexcept {}
 inline void slerp_error_parameter_t_is_not_finite() noexcept {}
+inline void slerp_error_end_is_not_finite() noexcept {}
 
 enum class quaternion_defect { none, non_finite, zero, not_unit };
 
@@ -339,48 +340,151 @@ constexpr T dot(const quaternion<T>& a, const quaternion<T>& b) noexcept {
   return dot(a.wxyz(), b.wxyz());
 }
 
+namespace detail {
+
+// slerp and nlerp check their three inputs the same way: a non-finite t or a non-finite
+// (poisoned) end is a compile error in a constant expression and the poisoned quaternion at run
+// time. The checks are on the bits (is_finite), so they raise no floating-point exception.
+template <class T>
+constexpr bool interpolation_inputs_ok(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
+  if (!is_finite(t)) {
+    slerp_error_parameter_t_is_not_finite();
+    return false;
+  }
+  if (is_poisoned(a) || is_poisoned(b)) {
+    slerp_error_end_is_not_finite();
+    return false;
+  }
+  return true;
+}
+
+// The ends as 4-vectors, b negated if needed so that it lies on a's side (the shorter arc). The
+// sign test uses dot_unless_tiny: no spurious FE_UNDERFLOW from tiny components, and the
+// same decision as the plain dot product unless |a . b| < 2^-1018 (double) / 2^-122 (float),
+// where both arcs are a quarter circle to within that amount.
+template <class T>
+struct interpolation_ends {
+  T p[4];
+  T q[4];
+};
+template <class T>
+constexpr interpolation_ends<T> shorter_arc_ends(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  interpolation_ends<T> e{{a.w(), a.x(), a.y(), a.z()}, {b.w(), b.x(), b.y(), b.z()}};
+  if (dot_unless_tiny(e.p, e.q) < T(0))
+    for (T& c : e.q) c = -c;
+  return e;
+}
+
+// v / |v| as a quaternion (normalize_into: scaled, so no overflow or underflow), or `fallback`
+// when v is exactly zero.
+template <class T>
+constexpr quaternion<T> normalized_or(const T (&v)[4], const quaternion<T>& fallback) noexcept {
+  T out[4] = {};
+  if (normalize_into(v, out) != scaled_status::ok) return fallback;
+  return quaternion_access::unchecked(out[0], out[1], out[2], out[3]);
+}
+
+}  // namespace detail
+
 /// Spherical linear interpolation along the shorter arc: slerp(a, b, 0) == a exactly and
-/// slerp(a, b, 1) is b or -b (the same rotation); for t in [0, 1] the rotation angle from a
-/// grows linearly with t (t outside [0, 1] extrapolates along the same great circle).
-/// The arc angle is 2 atan2(|a - b|, |a + b|), accurate for tiny and for large arcs (no acos),
-/// and the weights are sin((1 - t) w) / sin w and sin(t w) / sin w. t must be finite: a
-/// non-finite t is a compile error in a constant expression, the poisoned quaternion at run time.
+/// slerp(a, b, 1) is b or -b (the same rotation); the rotation angle from a grows linearly with
+/// t, and t outside [0, 1] extrapolates along the same great circle. Every finite t is supported.
+/// The arc angle w = 2 atan2(|a - b|, |a + b|) is accurate for tiny and for large arcs (no acos).
+///   * t in [0, 1]: the weights sin((1 - t) w) / sin w and sin(t w) / sin w.
+///   * t outside [0, 1]: the angle phi = RN(t w) is formed once and the result is
+///     cos(phi) a + sin(phi) e, with e the unit vector of b - a orthogonal to a, normalised: unit
+///     to rounding for any finite t (two sin/cos of the same phi; math::sin/cos reduce any
+///     finite argument accurately). Its angle from a is t w to within |t w| times a few ulp
+///     (the rounding of w, times t: the problem's own condition), mod 2 pi. For |t| >= 2^(emax-1)
+///     (t w could overflow) phi is RN((t/4) w): there |t w| ulp exceeds 2 pi, so every angle
+///     on the great circle is within that bound.
+/// Bounds (tests/interpolation_test.cpp): | |r|^2 - 1 | <= 8 eps for every finite t.
+/// Bad input: a non-finite t is the error slerp_error_parameter_t_is_not_finite, a poisoned or
+/// non-finite end slerp_error_end_is_not_finite, in a constant expression; the poisoned
+/// quaternion at run time, with no floating-point exception raised.
 /// Example: `slerp(quaternion<double>{}, q, 0.5)` is the rotation halfway from the identity to q.
 template <class T>
-constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b_in, T t) noexcept {
-  if (!detail::is_finite(t)) {
-    detail::slerp_error_parameter_t_is_not_finite();
-    return detail::quaternion_access::poisoned<T>();
+constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
+  if (!detail::interpolation_inputs_ok(a, b, t)) return detail::quaternion_access::poisoned<T>();
+  const detail::interpolation_ends<T> e = detail::shorter_arc_ends(a, b);
+  T d[4] = {}, s[4] = {};
+  for (std::size_t i = 0; i < 4; ++i) {
+    d[i] = e.p[i] - e.q[i];
+    s[i] = e.p[i] + e.q[i];
   }
-  const vec<T, 4> p = a.wxyz();
-  vec<T, 4> q = b_in.wxyz();
-  if (dot(p, q) < T(0)) q = -q;
-  const vec<T, 4> d = p - q, s = p + q;
-  const T nd = math::sqrt(dot(d, d));
-  const T ns = math::sqrt(dot(s, s));
+  // |d|, |s| scaled (detail::scaled_norm): the bits of sqrt(d . d), sqrt(s . s) where those
+  // neither underflow nor overflow, and no spurious FE_UNDERFLOW for tiny arcs.
+  const T nd = detail::scaled_norm(d);
+  const T ns = detail::scaled_norm(s);
   const T omega = T(2) * math::atan2(nd, ns);  // in [0, pi/2]: the shorter arc
   const T so = math::sin(omega);
-  if (!(so > T(0))) return a;  // the same quaternion (or a NaN input: returned as is)
-  const T ca = math::sin((T(1) - t) * omega) / so;
-  const T cb = math::sin(t * omega) / so;
-  const vec<T, 4> r = p * ca + q * cb;
-  return detail::quaternion_access::unchecked(r[0], r[1], r[2], r[3]);
+  if (!(so > T(0))) return a;  // omega = 0: the same quaternion (both ends are finite here)
+  if (t >= T(0) && t <= T(1)) {
+    const T ca = math::sin((T(1) - t) * omega) / so;
+    // t w below 2 m (a tiny t on a tiny arc): sin(t w) = t w to far below an ulp, and
+    // t (w / sin w) gives it without forming the subnormal product t w (no FE_UNDERFLOW).
+    const bool tiny_tw = detail::leading_exponent_bound(t) + detail::leading_exponent_bound(omega) <
+                         detail::float_format<T>::min_exponent;
+    const T cb = tiny_tw ? t * (omega / so) : math::sin(t * omega) / so;
+    // Products below 2 m are dropped (detail::product_unless_tiny): the same bits as the plain
+    // products wherever the other term of the sum is >= 2^(P+3) m, and no spurious FE_UNDERFLOW.
+    T r[4] = {};
+    for (std::size_t i = 0; i < 4; ++i)
+      r[i] = detail::product_unless_tiny(e.p[i], ca) + detail::product_unless_tiny(e.q[i], cb);
+    return detail::quaternion_access::unchecked(r[0], r[1], r[2], r[3]);
+  }
+  // e = (b - a) - ((b - a) . a) a, normalised: the unit tangent at a towards b. The correction
+  // ((b - a) . a) a ~ (w^2 / 2) a is skipped where it is below 2^-(P+3) |b - a|, i.e. for arcs
+  // below about 2^-(P+2) rad (no product of two tiny numbers is then formed).
+  T g[4] = {};
+  for (std::size_t i = 0; i < 4; ++i) g[i] = -d[i];  // b - a
+  const T c = detail::dot_unless_tiny(g, e.p);
+  T gmax = T(0);
+  for (const T gi : g) gmax = detail::abs(gi) > gmax ? detail::abs(gi) : gmax;
+  if (detail::abs(c) > gmax * detail::pow2<T>(-(std::numeric_limits<T>::digits + 3)))
+    for (std::size_t i = 0; i < 4; ++i) g[i] -= detail::product_unless_tiny(c, e.p[i]);
+  T u[4] = {};
+  if (detail::normalize_into(g, u) != detail::scaled_status::ok) return a;  // b - a parallel to a: one rotation
+  const bool huge = detail::abs(t) >= detail::pow2<T>(std::numeric_limits<T>::max_exponent - 2);
+  const T phi = (huge ? t * T(0.25) : t) * omega;
+  const sincos_result<T> sc = math::sincos(phi);
+  T r[4] = {};
+  for (std::size_t i = 0; i < 4; ++i)
+    r[i] = detail::product_unless_tiny(sc.cos, e.p[i]) + detail::product_unless_tiny(sc.sin, u[i]);
+  return detail::normalized_or(r, a);
 }
 
 /// Normalised linear interpolation along the shorter arc: (1 - t) a + t b' renormalised, with
 /// b' = +-b on a's side. Cheaper than slerp; the same path, but the angle is not linear in t
-/// (the error is largest at t = 1/2: about w^3/32 radians for an arc of w radians).
+/// (the error is largest at t = 1/2: about w^3/32 radians for an arc of w radians). Every finite
+/// t is supported: for t in [0, 1] the formula above; outside it a + t (b' - a) (|t| >=
+/// 2^(emax-3): both terms scaled by 2^-4 first, so nothing overflows); nlerp(q, +-q, t) == q for
+/// every t. The result is unit to rounding (| |r|^2 - 1 | <= 8 eps) for every finite
+/// t; far outside [0, 1] it tends to +-(b' - a) / |b' - a|, the exact extrapolation of the
+/// components given. Bad input: as slerp.
 template <class T>
-constexpr quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b_in, T t) noexcept {
-  if (!detail::is_finite(t)) {
-    detail::slerp_error_parameter_t_is_not_finite();
-    return detail::quaternion_access::poisoned<T>();
+constexpr quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
+  if (!detail::interpolation_inputs_ok(a, b, t)) return detail::quaternion_access::poisoned<T>();
+  const detail::interpolation_ends<T> e = detail::shorter_arc_ends(a, b);
+  bool equal = true;
+  for (std::size_t i = 0; i < 4; ++i) equal = equal && detail::exactly_equal(e.p[i], e.q[i]);
+  if (equal) return a;  // b == +-a: one rotation, for every t
+  T r[4] = {};
+  if (t >= T(0) && t <= T(1)) {
+    for (std::size_t i = 0; i < 4; ++i)
+      r[i] = detail::product_unless_tiny(e.p[i], T(1) - t) + detail::product_unless_tiny(e.q[i], t);
+    return detail::normalized_or(r, a);
   }
-  const vec<T, 4> p = a.wxyz();
-  vec<T, 4> q = b_in.wxyz();
-  if (dot(p, q) < T(0)) q = -q;
-  const vec<T, 4> r = p * (T(1) - t) + q * t;
-  return quaternion<T>::from_unnormalized(r[0], r[1], r[2], r[3]);
+  // Outside [0, 1]: |t| > 1, so t (q - p) is at least as large as q - p, and a product of tiny
+  // numbers is dropped where it is below 2 m (product_unless_tiny).
+  const bool huge = detail::abs(t) >= detail::pow2<T>(std::numeric_limits<T>::max_exponent - 3);
+  const T k = huge ? T(0.0625) : T(1);
+  const T tk = t * k;  // exact: t is a large normal number when huge
+  for (std::size_t i = 0; i < 4; ++i) {
+    const T pk = huge ? detail::product_unless_tiny(e.p[i], k) : e.p[i];
+    r[i] = pk + detail::product_unless_tiny(tk, e.q[i] - e.p[i]);
+  }
+  return detail::normalized_or(r, a);
 }
 
 }  // namespace rotkit

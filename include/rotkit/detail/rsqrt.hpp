@@ -28,6 +28,7 @@
 
 #include "double_word.hpp"
 #include "float_bits.hpp"
+#include "../math/sqrt.hpp"
 
 namespace rotkit::detail {
 
@@ -106,6 +107,44 @@ constexpr T square_unless_negligible(T c) noexcept {
   return k * k;
 }
 
+/// The exponent of the leading bit of |x| for a normal x (|x| in [2^L, 2^(L+1))); for zero and
+/// subnormals min_exponent - 1, an upper bound. Integer arithmetic on the bits, no flag raised.
+template <class T>
+constexpr int leading_exponent_bound(T x) noexcept {
+  const int biased = static_cast<int>((to_bits(x) & exponent_mask<T>) >> fraction_bits<T>);
+  return biased == 0 ? float_format<T>::min_exponent - 1 : biased - float_format<T>::exponent_bias;
+}
+
+/// a * b, or a zero of the product's sign when |a b| < 2 m is certain from the exponents
+/// (m = 2^emin, the smallest normal: the dropped product could be subnormal and raise
+/// FE_UNDERFLOW). With La, Lb the leading exponents (leading_exponent_bound), |a b| is in
+/// [2^(La+Lb), 2^(La+Lb+2)): the product is dropped iff La + Lb < emin (then |a b| < 2^(emin+1)),
+/// and a kept product of normal numbers is >= 2^emin, so it never underflows. Like
+/// square_unless_negligible, the operand is selected on the bits before the one multiplication.
+/// A caller that adds the result to a term of magnitude >= 2^(P+3) m gets the same bits as the
+/// plain product ((A) above with F = 2m); where every term is that small, its sum may differ by
+/// at most 2m per dropped product. Example: product_unless_tiny(0x1p-600, 0x1p-500) == 0,
+/// product_unless_tiny(0.5, 3.0) == 1.5. (checks.hpp has product_unless_negligible: the exact
+/// decision |a b| < 2 m for |a|, |b| <= 8, with a scaled trial product; this one needs no bound.)
+template <class T>
+constexpr T product_unless_tiny(T a, T b) noexcept {
+  const bool drop = leading_exponent_bound(a) + leading_exponent_bound(b) < float_format<T>::min_exponent;
+  const T k = from_bits<T>(drop ? static_cast<bits_t<T>>(to_bits(a) & sign_mask<T>) : to_bits(a));
+  return k * b;
+}
+
+/// The dot product of two N-vectors, summed in index order, with products below 2 m dropped
+/// (product_unless_tiny): no spurious FE_UNDERFLOW. Bit-identical to dot(a, b) whenever a
+/// partial sum that meets a dropped product is >= 2^(P+3) m in magnitude (A); otherwise both
+/// results are within 2N m of each other, i.e. within 2^-1018 (double) / 2^-122 (float) of 0 and of
+/// each other.
+template <class T, std::size_t N>
+constexpr T dot_unless_tiny(const T (&a)[N], const T (&b)[N]) noexcept {
+  T s = product_unless_tiny(a[0], b[0]);
+  for (std::size_t i = 1; i < N; ++i) s += product_unless_tiny(a[i], b[i]);
+  return s;
+}
+
 // The components of a vector scaled by a power of two (exactly) so that the largest magnitude
 // is in [1, 2), or a flag for "all zero" / "some component not finite".
 enum class scaled_status { ok, zero, non_finite };
@@ -155,6 +194,29 @@ constexpr scaled_status normalize_into(const T (&in)[N], T (&out)[N]) noexcept {
   const T r = rsqrt(sum);
   for (std::size_t i = 0; i < N; ++i) out[i] = s.c[i] * r;
   return scaled_status::ok;
+}
+
+// |in| for a finite vector, without spurious underflow or overflow: the components are scaled
+// by a power of two into [1, 2) for the largest (exact), their squares summed with the negligible
+// ones dropped (square_unless_negligible), and the square root scaled back (exact unless the
+// result itself is subnormal). Same bits as math::sqrt(sum of in[i]^2 in index order) whenever
+// that sum neither overflows nor underflows: scaling by 2^-2L is exact for every square that is
+// kept, and each square below the smallest normal is absorbed, in both evaluations, by the
+// largest square (>= 1 after scaling) or by a partial sum >= 1, by the argument of
+// normalize_into; sqrt(4^L s) = 2^L sqrt(s) exactly. 0 for the zero vector.
+template <class T, std::size_t N>
+constexpr T scaled_norm(const T (&in)[N]) noexcept {
+  static_assert(N <= 4, "rotkit: the proof (no spurious underflow, same bits) covers N <= 4");
+  const scaled_components<T, N> s = scale_to_unit_range(in);
+  if (s.status == scaled_status::zero) return T(0);
+  if (s.status == scaled_status::non_finite) return quiet_nan<T>();
+  T big = T(0);
+  for (std::size_t i = 0; i < N; ++i)
+    if (abs(in[i]) > big) big = abs(in[i]);
+  const int lead = decompose(big).e + float_format<T>::digits - 1;
+  T sum = square_unless_negligible(s.c[0]);
+  for (std::size_t i = 1; i < N; ++i) sum += square_unless_negligible(s.c[i]);
+  return scale2(math::sqrt(sum), lead);
 }
 
 }  // namespace rotkit::detail
