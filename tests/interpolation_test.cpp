@@ -299,7 +299,7 @@ TEST_CASE("interpolation: the cases of issue 19 (t = 1000, nlerp(q, q, t) for t 
   }
 }
 
-TEST_CASE("interpolation: t in [0, 1] keeps the bits of the plain formulas", "[interpolation][slerp][determinism][REQ-REP-13]") {
+TEST_CASE("interpolation: t from 0 to 1 keeps the bits of the plain formulas", "[interpolation][slerp][determinism][REQ-REP-13]") {
   check_unchanged_bits<double>(41);
   check_unchanged_bits<float>(43);
 }
