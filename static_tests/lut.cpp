@@ -1,11 +1,12 @@
 // Compile-time suite: look-up tables (rotkit/lut.hpp), exact entries, symmetry, rotations, and a
 // 4096-entry q15 sincos table inside the compilers' default constexpr limits.
-// covers: REQ-ACC-8, REQ-ACC-9, REQ-FW-1, REQ-FW-2
+// covers: REQ-ACC-8, REQ-ACC-9, REQ-FW-1, REQ-FW-2, REQ-BAD-6
 #include <rotkit/checks.hpp>
 #include <rotkit/lut.hpp>
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 namespace {
@@ -92,5 +93,19 @@ inline constexpr auto big = lut::sincos_table<q15, 4096>();
 static_assert(sizeof(big) == 4096 * 4);
 static_assert(big[1024].sin == q15::max() && big[1024].cos.raw() == 0 && big[3072].sin.raw() == -32768);
 static_assert(big[512].sin.raw() == 23170 && big[512].cos.raw() == 23170);  // RN(32768 / sqrt 2) = RN(23170.475)
+
+// ---------------------------------------------------------------------------------------------
+// The range limit, den N < 2^48, exactly as documented (den (N + 1) <= 2^48 was enforced before)
+// ---------------------------------------------------------------------------------------------
+constexpr std::int64_t two47 = std::int64_t{1} << 47;
+static_assert(lut::is_valid_range({0, 1, two47 - 1}, 2));                           // den N = 2^48 - 2
+static_assert(lut::is_valid_range({5, 7, 3}, ((two47 << 1) - 1) / 3));              // den N = 2^48 - 1
+static_assert(!lut::is_valid_range({5, 7, 3}, ((two47 << 1) - 1) / 3 + 1));         // 2^48 + 2
+static_assert(!lut::is_valid_range({0, 1, std::int64_t{1} << 24}, std::size_t{1} << 24));  // den N = 2^48
+static_assert(lut::is_valid_range({0, 1, std::int64_t{1} << 24}, (std::size_t{1} << 24) - 1));
+// a table at the limit compiles (it was lut_error_invalid_range): 1/(2^48 - 2) turn
+inline constexpr auto at_limit = lut::sincos_table<double, 2>({1, 2, two47 - 1});
+static_assert(at_limit[0].cos == 1.0 && at_limit[0].sin > 0 && at_limit[1].sin > at_limit[0].sin);
+static_assert(at_limit[0].sin == *lut::sin_entry<double>({1, 2, two47 - 1}, 2, 0));
 
 }  // namespace

@@ -87,6 +87,59 @@ void check_all_sizes() {
   check_range<V, 37>(lut::turn_range{-3, 5, 7});
 }
 
+// The range limit of turn_range, den N < 2^48, exactly (it used to be den (N + 1) <= 2^48, which
+// refused den N = 2^48 - 2): entries at the limit, whose angles have the largest denominators
+// (den N for the sine, 4 den N < 2^50 for the cosine), are still correctly rounded, in every
+// value type.
+template <class V>
+void check_entries_at(lut::turn_range rg, std::size_t n) {
+  const long ln = static_cast<long>(n);
+  const auto d = static_cast<unsigned long>(rg.den * ln);
+  std::size_t bad = 0, checked = 0;
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}, n / 3, n / 2, n - 1}) {
+    if (k >= n) continue;
+    const long m = rg.first * ln + static_cast<long>(k) * (rg.last - rg.first);
+    const auto s = lut::sin_entry<V>(rg, n, k);
+    const auto c = lut::cos_entry<V>(rg, n, k);
+    if (!s || !c || !same(*s, reference<V>(m, d, false)) || !same(*c, reference<V>(m, d, true))) ++bad;
+    ++checked;
+  }
+  INFO("range [" << rg.first << ", " << rg.last << ") / " << rg.den << ", N = " << n << ": " << checked << " entries");
+  CHECK(bad == 0);
+}
+
+TEST_CASE("lut: the range limit is den N < 2^48, and entries at the limit are correctly rounded", "[REQ-BAD-6][REQ-ACC-8]") {
+  constexpr std::int64_t l = std::int64_t{1} << 48;
+  struct at_limit {
+    lut::turn_range rg;
+    std::size_t n;
+  };
+  const at_limit accepted[] = {
+      {{0, 1, (std::int64_t{1} << 47) - 1}, 2},                       // den N = 2^48 - 2 (the case)
+      {{1 << 20, (1 << 20) + 1, (std::int64_t{1} << 47) - 1}, 2},     // the same, 2^20 / (2^47 - 1) turns
+      {{5, 7, 3}, static_cast<std::size_t>((l - 1) / 3)},              // den N = 2^48 - 1
+      {{-1, 1, std::int64_t{1} << 24}, (std::size_t{1} << 24) - 1},   // den N = 2^48 - 2^24
+      {{0, 1, l - 1}, 1},                                              // den = 2^48 - 1, N = 1
+  };
+  for (const at_limit& a : accepted) {
+    CHECK(lut::is_valid_range(a.rg, a.n));
+    check_entries_at<double>(a.rg, a.n);
+    check_entries_at<float>(a.rg, a.n);
+    check_entries_at<q31>(a.rg, a.n);
+    check_entries_at<q15>(a.rg, a.n);
+  }
+  const at_limit refused[] = {
+      {{0, 1, std::int64_t{1} << 24}, std::size_t{1} << 24},          // den N = 2^48
+      {{0, 1, (std::int64_t{1} << 47) - 1}, 3},                       // den N > 2^48
+      {{5, 7, 3}, static_cast<std::size_t>((l - 1) / 3) + 1},          // den N = 2^48 + 2
+      {{0, 1, l}, 1},                                                  // den = 2^48
+  };
+  for (const at_limit& r : refused) {
+    CHECK_FALSE(lut::is_valid_range(r.rg, r.n));
+    CHECK_FALSE(lut::sin_entry<double>(r.rg, r.n, 0).has_value());
+  }
+}
+
 TEST_CASE("lut: every entry is correctly rounded (float)", "[REQ-ACC-8]") { check_all_sizes<float>(); }
 TEST_CASE("lut: every entry is correctly rounded (double)", "[REQ-ACC-8]") { check_all_sizes<double>(); }
 TEST_CASE("lut: every entry is correctly rounded (q15)", "[REQ-ACC-8]") { check_all_sizes<q15>(); }

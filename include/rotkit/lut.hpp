@@ -70,7 +70,11 @@ namespace lut {
 /// The range [first/den, last/den) turns of a table. Preconditions (checked in constant
 /// evaluation: error lut_error_invalid_range; at run time: is_valid_range): den > 0,
 /// first < last, |first|, |last| < 2^20 den, den * N < 2^48, |first| N, |last| N < 2^60 (so
-/// that every intermediate of the exact angle arithmetic fits int64).
+/// that every intermediate of the exact angle arithmetic fits int64, and the denominators of the
+/// entry angles, den N for the sine and 4 den N for the cosine, are below 2^50 and therefore
+/// exact in double, which the reduction to radians needs: it converts them to double; 2^53 would
+/// be the limit, 2^48 leaves a margin of 8). tests/lut_test.cpp checks den N = 2^48 - 2 and
+/// 2^48 - 1 against MPFR, and that 2^48 is refused.
 struct turn_range {
   std::int64_t first;
   std::int64_t last;
@@ -257,8 +261,10 @@ constexpr bool try_rounded_sin(std::int64_t m, std::int64_t d, typename grid<V>:
 constexpr bool valid_range(lut::turn_range rg, std::size_t n) noexcept {
   constexpr std::int64_t lim = std::int64_t{1} << 48;
   if (n == 0 || rg.den <= 0 || rg.first >= rg.last || rg.den >= lim) return false;
-  // In 64 bits: a 32-bit size_t (Cortex-M) would truncate lim / den (up to 2^48).
-  if (static_cast<std::uint64_t>(n) >= static_cast<std::uint64_t>(lim / rg.den)) return false;  // den n < 2^48
+  // den n < 2^48  <=>  den n <= 2^48 - 1  <=>  n <= floor((2^48 - 1) / den). (n >= floor(2^48 / den)
+  // rejected den n = 2^48 - 2 for den = 2^47 - 1, n = 2.) In 64 bits: a 32-bit size_t (Cortex-M)
+  // would truncate the quotient (up to 2^48 - 1).
+  if (static_cast<std::uint64_t>(n) > static_cast<std::uint64_t>((lim - 1) / rg.den)) return false;
   constexpr std::int64_t int64_min = -0x7fffffffffffffff - 1;
   if (rg.first == int64_min) return false;  // |first| below; last > first, so last > int64_min
   const std::int64_t a = rg.first < 0 ? -rg.first : rg.first;
