@@ -115,9 +115,12 @@ constexpr T mul_ratio(T a, std::uint32_t num, std::uint32_t den) noexcept {
   return scale_rounded(fast_two_sum(q, corr), s.e);
 }
 
-// The value of an angle of unit From expressed in unit To, same T, rounded once.
+// Reaching this in a constant expression is the compile error; the name is the message: a finite
+// angle whose value in the target unit or value type is beyond the largest finite number.
+inline void angle_error_conversion_overflows() noexcept {}
+
 template <class To, class From, class T>
-constexpr T convert_unit(T v) noexcept {
+constexpr T convert_unit_unchecked(T v) noexcept {
   if constexpr (std::is_same_v<To, From>) {
     return v;
   } else if constexpr (unit_traits<From>::periodic && unit_traits<To>::periodic) {
@@ -127,6 +130,34 @@ constexpr T convert_unit(T v) noexcept {
   } else {
     return mul_rounded(v, unit_traits<From>::template to_radians<T>);
   }
+}
+
+// The value of an angle of unit From expressed in unit To, same T, rounded once. A finite value
+// that overflows (e.g. the largest double radians in degrees) is the compile error
+// angle_error_conversion_overflows in a constant expression and +-Inf at run time (made from the
+// bits by scale_rounded: no FE_OVERFLOW).
+template <class To, class From, class T>
+constexpr T convert_unit(T v) noexcept {
+  const T r = convert_unit_unchecked<To, From>(v);
+  if (is_inf(r) && is_finite(v)) angle_error_conversion_overflows();
+  return r;
+}
+
+// RN(x) in the narrower type N, for a double x: +-Inf beyond N's range, with
+// angle_error_conversion_overflows in a constant expression (GCC and Clang would otherwise
+// disagree: the conversion is undefined behaviour for a value outside the range of N).
+// The limit is the midpoint between N's largest finite number and the next power of two,
+// max + ulp(max)/2 = 2^(emax+1) - 2^(emax-P): from there on, round to nearest gives Inf (the
+// midpoint itself rounds to even, which is Inf); below it, the largest finite number.
+template <class N, class T>
+constexpr N narrow_value(T x) noexcept {
+  constexpr int emax = float_format<N>::max_exponent;
+  constexpr T limit = pow2<T>(emax + 1) - pow2<T>(emax - float_format<N>::digits);
+  if (is_finite(x) && !(abs(x) < limit)) {
+    angle_error_conversion_overflows();
+    return from_bits<N>(static_cast<bits_t<N>>(x < T(0) ? (sign_mask<N> | exponent_mask<N>) : exponent_mask<N>));
+  }
+  return static_cast<N>(x);
 }
 
 // Radians reduced into [-pi, pi): from x = q*pi/2 + r, choose the representative nearest zero.
@@ -181,7 +212,9 @@ class angle {
   [[nodiscard]] constexpr T value() const noexcept { return v_; }
 
   /// The same angle in [-half turn, half turn) of its own unit. Exact for degrees, turns and
-  /// gradians (every finite value); for radians, x mod 2 pi rounded once. NaN/Inf give NaN.
+  /// gradians (every finite value); for radians, x mod 2 pi (exact, in [-pi, pi)) rounded once,
+  /// so in the closed range [-RN(pi), RN(pi)] (in float RN(pi) > pi, and -RN(pi) can occur;
+  /// docs/conventions.md). NaN/Inf give NaN.
   [[nodiscard]] constexpr angle normalized() const noexcept {
     if constexpr (detail::unit_traits<Unit>::periodic) {
       if (!detail::is_finite(v_)) return angle{detail::is_nan(v_) ? v_ : detail::quiet_nan<T>()};
@@ -286,7 +319,11 @@ constexpr bool operator>=(angle<T, U> a, angle<T, U> b) noexcept {
 }
 
 /// angle_cast<To>(a): explicit conversion to another value type and/or unit. The unit is
-/// converted in the wider of the two value types, then rounded once to To's value type.
+/// converted in the wider of the two value types, then rounded once to To's value type. A finite
+/// angle whose result is beyond the largest finite number of To's value type (e.g. 1e300 rad to
+/// radians<float>, or the largest double in radians to degrees) is the compile error
+/// angle_error_conversion_overflows in a constant expression, on GCC and Clang alike, and +-Inf
+/// at run time (raising no floating-point exception).
 template <class To, class T, class U>
 constexpr To angle_cast(angle<T, U> a) noexcept {
   static_assert(is_angle_v<To>, "rotkit: angle_cast<To> needs an angle type, e.g. angle_cast<radians<float>>(a)");
@@ -295,7 +332,7 @@ constexpr To angle_cast(angle<T, U> a) noexcept {
   if constexpr (sizeof(T2) >= sizeof(T)) {
     return To{detail::convert_unit<U2, U>(static_cast<T2>(a.value()))};
   } else {
-    return To{static_cast<T2>(detail::convert_unit<U2, U>(a.value()))};
+    return To{detail::narrow_value<T2>(detail::convert_unit<U2, U>(a.value()))};
   }
 }
 

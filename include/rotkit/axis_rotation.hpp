@@ -44,6 +44,7 @@ class axis_rotation {
   template <class U>
   constexpr explicit axis_rotation(rotkit::angle<T, U> a) noexcept : axis_rotation(sincos(a)) {}
 
+  /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
   [[nodiscard]] constexpr T cos() const noexcept { return c_; }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }

@@ -41,7 +41,8 @@ class rotation2 {
   template <class U>
   constexpr explicit rotation2(rotkit::angle<T, U> a) noexcept : rotation2(sincos(a)) {}
 
-  /// The rotation angle in (-pi, pi], from atan2(sin, cos).
+  /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos) (rotation2(-180_deg) gives
+  /// -RN(pi), rotation2(180_deg) +RN(pi); docs/conventions.md).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
   [[nodiscard]] constexpr T cos() const noexcept { return c_; }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }

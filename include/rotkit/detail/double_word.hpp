@@ -85,8 +85,16 @@ constexpr dword<T> mul(T a, dword<T> c) noexcept {
 
 // RN((v.hi + v.lo) * 2^e) for a normalised pair, rounded once even when the result is subnormal
 // (scaling v.hi alone would round it a second time there and lose v.lo).
+// A result beyond the largest finite T is +-Inf, made from the bits: the scaling would overflow
+// (FE_OVERFLOW at run time; GCC rejects the overflowing product in constant evaluation with a
+// message that names nothing, Clang gives Inf), so the callers can report it by name (angle.hpp:
+// angle_error_conversion_overflows). v.hi has P significant bits, so v.hi * 2^e is representable
+// exactly when its leading bit stays at or below max_exponent, and overflows otherwise.
 template <class T>
 constexpr T scale_rounded(dword<T> v, int e) noexcept {
+  if (e > 0 && !exactly_equal(v.hi, T(0)) &&
+      decompose(v.hi).e + float_format<T>::digits - 1 + e > float_format<T>::max_exponent)
+    return from_bits<T>(static_cast<bits_t<T>>((to_bits(v.hi) & sign_mask<T>) | exponent_mask<T>));
   const T h = scale2(v.hi, e);
   if (e >= 0 || !(abs(h) <= pow2<T>(float_format<T>::min_exponent))) return h;  // exact
   // h is v.hi rounded to the subnormal grid; d is what is left of v, in v's scale.
