@@ -1,5 +1,5 @@
 // Compile-time suite: rotation2, axis_rotation, rotation3 (types, composition, checks, from_matrix).
-// covers: REQ-API-9, REQ-API-10, REQ-API-12, REQ-DER-7
+// covers: REQ-API-9, REQ-API-10, REQ-API-12, REQ-DER-7, REQ-API-20
 #include <rotkit/rotkit.hpp>
 
 #include <type_traits>
@@ -95,5 +95,16 @@ static_assert(!rotation3<double>::try_from_matrix(rotkit::from_rows(vec3<double>
 static_assert(rotation3<double>{} == rotation3<double>::from_matrix(rotkit::identity<double, 3>()));
 // inverse of a composition is the reversed composition of inverses
 static_assert((rotkit::rot_x(90_deg) * rotkit::rot_z(90_deg)).inverse() == rotkit::rot_z(90_deg).inverse() * rotkit::rot_x(90_deg).inverse());
+
+// re-normalisation of same-axis rotations (REQ-API-20): quarter turns unchanged, a drifted pair
+// back on the unit circle with its angle
+static_assert(rotkit::rot_z(90_deg).normalized() == rotkit::rot_z(90_deg));
+static_assert(rotkit::rot_x(-180_deg).normalized() == rotkit::rot_x(-180_deg));
+static_assert(rotkit::rotation2(270_deg).normalized() == rotkit::rotation2(270_deg));
+constexpr auto drifted2 = rotkit::detail::rotation_access::from_cos_sin<rotkit::rotation2<double>>(0.6 * (1 + 0x1p-20), 0.8 * (1 + 0x1p-20));
+constexpr double eps2 = 0x1p-52;
+static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() + drifted2.normalized().sin() * drifted2.normalized().sin() - 1 <= 4 * eps2);
+static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() + drifted2.normalized().sin() * drifted2.normalized().sin() - 1 >= -4 * eps2);
+static_assert(drifted2.normalized().cos() - 0.6 <= 2 * eps2 && 0.6 - drifted2.normalized().cos() <= 2 * eps2);
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "angle.hpp"
+#include "detail/rsqrt.hpp"
 #include "axis.hpp"
 #include "mat.hpp"
 #include "rotation3.hpp"
@@ -47,6 +48,18 @@ class axis_rotation {
   /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
   [[nodiscard]] constexpr T cos() const noexcept { return c_; }
+  /// (c, s) / |(c, s)|: restores c^2 + s^2 = 1 to rounding (within 4 epsilon) after long chains of
+  /// same-axis products, which drift off the unit circle (about 0.36 epsilon per product for
+  /// a repeated step, docs/representations.md, "Drift"); the angle is kept to rounding. Scaled
+  /// first (detail::normalize_into): no overflow, no spurious underflow; (1, 0), (0, 1) and the
+  /// other exact quarter turns come back unchanged. A non-finite or zero pair gives (NaN, NaN).
+  [[nodiscard]] constexpr axis_rotation normalized() const noexcept {
+    const T in[2] = {c_, s_};
+    T out[2] = {};
+    if (detail::normalize_into(in, out) != detail::scaled_status::ok)
+      return axis_rotation{detail::quiet_nan<T>(), detail::quiet_nan<T>()};
+    return axis_rotation{out[0], out[1]};
+  }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
 
   /// The derivation's matrix for this axis.

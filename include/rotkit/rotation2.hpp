@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "angle.hpp"
+#include "detail/rsqrt.hpp"
 #include "mat.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
@@ -45,6 +46,18 @@ class rotation2 {
   /// -RN(pi), rotation2(180_deg) +RN(pi); docs/conventions.md).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
   [[nodiscard]] constexpr T cos() const noexcept { return c_; }
+  /// (c, s) / |(c, s)|: restores c^2 + s^2 = 1 to rounding (within 4 epsilon) after long chains of
+  /// same-plane products, which drift off the unit circle (about 0.36 epsilon per product for
+  /// a repeated step, docs/representations.md, "Drift"); the angle is kept to rounding. Scaled
+  /// first (detail::normalize_into): no overflow, no spurious underflow; (1, 0), (0, 1) and the
+  /// other exact quarter turns come back unchanged. A non-finite or zero pair gives (NaN, NaN).
+  [[nodiscard]] constexpr rotation2 normalized() const noexcept {
+    const T in[2] = {c_, s_};
+    T out[2] = {};
+    if (detail::normalize_into(in, out) != detail::scaled_status::ok)
+      return rotation2{detail::quiet_nan<T>(), detail::quiet_nan<T>()};
+    return rotation2{out[0], out[1]};
+  }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
 
   /// [[cos, -sin], [sin, cos]].

@@ -1,6 +1,7 @@
 // Drift of composed rotations: 10^6 compositions of small rotations, with and without periodic
 // re-orthonormalisation, as rotation3 (matrix products, re-orthonormalised with
-// nearest_rotation) and as quaternion (Hamilton products, re-normalised with normalized()).
+// nearest_rotation), as quaternion (Hamilton products, re-normalised with normalized()), and as
+// same-axis axis_rotation and rotation2 (re-normalised with normalized()).
 //
 //   tools/drift/run.sh            (builds with g++ -O2 -ffp-contract=off and runs this)
 //
@@ -61,6 +62,47 @@ mat3<double> raw_matrix(const quaternion<T>& q) {
   return {w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
           2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
           2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z};
+}
+
+// Experiment C (same-axis products, double and float): axis_rotation<z> and rotation2 composed
+// with themselves, 10^6 times the step 2^-10 degree; the exact result after N steps is the
+// rotation by N * 2^-10 degree (exact in float and double for N <= 10^6), computed directly.
+// Reported: |c^2 + s^2 - 1| and max(|c - c_ref|, |s - s_ref|), without and with normalized()
+// every K steps. rotation2 and axis_rotation use the same arithmetic; the program checks that
+// their (c, s) stay bit-identical and prints one table per type.
+template <class T>
+void run_same_axis(const char* title) {
+  const double eps = static_cast<double>(std::numeric_limits<T>::epsilon());
+  const auto step = rotkit::rot_z(rotkit::degrees<T>{T(0x1p-10)});
+  const rotkit::rotation2<T> step2(rotkit::degrees<T>{T(0x1p-10)});
+  auto r = rotkit::rot_z(rotkit::degrees<T>{T(0)}), rn = r;
+  rotkit::rotation2<T> p(rotkit::degrees<T>{T(0)}), pn = p;
+  bool same = true;
+  std::printf("\n%s\n\n", title);
+  std::printf("| N | c^2 + s^2 - 1 | (c, s) - ref | + normalized / 1000: c^2 + s^2 - 1 | (c, s) - ref |\n|---|---|---|---|---|\n");
+  long next = 10;
+  for (long n = 1; n <= steps; ++n) {
+    r = r * step;
+    rn = rn * step;
+    p = p * step2;
+    pn = pn * step2;
+    if (n % reortho_every == 0) {
+      rn = rn.normalized();
+      pn = pn.normalized();
+    }
+    same = same && p.cos() == r.cos() && p.sin() == r.sin() && pn.cos() == rn.cos() && pn.sin() == rn.sin();
+    if (n == next) {
+      const auto ref = rotkit::rot_z(rotkit::degrees<T>{static_cast<T>(n) * T(0x1p-10)});
+      auto norm = [](T c, T s) { return std::fabs(static_cast<double>(c) * static_cast<double>(c) + static_cast<double>(s) * static_cast<double>(s) - 1); };
+      auto dev = [&ref](T c, T s) {
+        return std::fmax(std::fabs(static_cast<double>(c) - static_cast<double>(ref.cos())), std::fabs(static_cast<double>(s) - static_cast<double>(ref.sin())));
+      };
+      std::printf("| 10^%d | %.3g | %.3g | %.3g | %.3g |\n", static_cast<int>(std::lround(std::log10(static_cast<double>(n)))),
+                  norm(r.cos(), r.sin()) / eps, dev(r.cos(), r.sin()) / eps, norm(rn.cos(), rn.sin()) / eps, dev(rn.cos(), rn.sin()) / eps);
+      next *= 10;
+    }
+  }
+  std::printf("\nrotation2 and axis_rotation bit-identical at every step: %s\n", same ? "yes" : "NO");
 }
 
 struct row {
@@ -159,5 +201,7 @@ int main() {
           return refs[k];
         });
   }
+  run_same_axis<double>("C1. double, same-axis products: axis_rotation<z> (and rotation2), 10^6 times 2^-10 degree (exact reference)");
+  run_same_axis<float>("C2. float, same-axis products: axis_rotation<z> (and rotation2), 10^6 times 2^-10 degree (exact reference)");
   return 0;
 }
