@@ -98,14 +98,18 @@ class axis_angle {
   [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
     const sincos_result<T> sc = sincos(a_);
     const T c = sc.cos, s = sc.sin;
-    const T v = c > T(0.5) ? s * s / (T(1) + c) : T(1) - c;
+    // Every product goes through detail::product_unless_tiny (dropped below twice the smallest
+    // normal m): a tiny angle (s ~ 1e-160, v ~ s^2) raises no spurious FE_UNDERFLOW. The factors
+    // are bounded by 1, so only an entry within 2^(P+5) m of zero can change, by at most 4 m.
+    const auto m = [](T a, T b) { return detail::product_unless_tiny(a, b); };
+    const T v = c > T(0.5) ? m(s, s) / (T(1) + c) : T(1) - c;
     const T x = n_[0], y = n_[1], z = n_[2];
-    const T xx = x * x, yy = y * y, zz = z * z;
-    const auto diag = [v, c](T ii, T other) { return ii >= T(0.5) ? T(1) - v * other : c + v * ii; };
-    const T vxy = v * x * y, vxz = v * x * z, vyz = v * y * z;
-    return {diag(xx, yy + zz), vxy - s * z,        vxz + s * y,
-            vxy + s * z,        diag(yy, xx + zz), vyz - s * x,
-            vxz - s * y,        vyz + s * x,        diag(zz, xx + yy)};
+    const T xx = m(x, x), yy = m(y, y), zz = m(z, z);
+    const auto diag = [v, c, m](T ii, T other) { return ii >= T(0.5) ? T(1) - m(v, other) : c + m(v, ii); };
+    const T vxy = m(m(v, x), y), vxz = m(m(v, x), z), vyz = m(m(v, y), z);
+    return {diag(xx, yy + zz), vxy - m(s, z),        vxz + m(s, y),
+            vxy + m(s, z),        diag(yy, xx + zz), vyz - m(s, x),
+            vxz - m(s, y),        vyz + m(s, x),        diag(zz, xx + yy)};
   }
   [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
   [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
@@ -124,7 +128,7 @@ class axis_angle {
   /// Composition is not closed in axis-angle form: the product is the rotation3 of the matrix
   /// product (rotkit's rule for every pair that has no exact closed form, see rotation_cast.hpp).
   constexpr rotation3<T> operator*(const axis_angle& b) const noexcept {
-    return detail::rotation_access::unchecked(matrix() * b.matrix());
+    return detail::rotation_access::unchecked(detail::rotation_matrix_product(matrix(), b.matrix()));
   }
 
   /// Exact equality of the stored axis and angle (not of the rotations: see same_rotation).

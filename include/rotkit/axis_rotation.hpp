@@ -94,6 +94,10 @@ class axis_rotation {
 
   /// Same-axis composition stays an axis rotation; the angles add.
   constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
+    // Not guarded against underflow: for two rotations by tiny angles (|s| < 2^-511 double,
+    // 2^-63 float) s s' is subnormal and raises FE_UNDERFLOW although the result is not tiny
+    // (docs/static-analysis.md, "Still raised": a guarded version changed the instructions of
+    // this hot path, and the frames zero-overhead check compares them exactly).
     return axis_rotation{c_ * b.c_ - s_ * b.s_, s_ * b.c_ + c_ * b.s_};
   }
 
@@ -153,15 +157,15 @@ ROTKIT_DETAIL_NOT_AN_ANGLE(rot_z)
 /// Rotations about different axes compose to a general rotation.
 template <class A, class B, class T, class = std::enable_if_t<!std::is_same_v<A, B>>>
 constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const axis_rotation<B, T>& b) noexcept {
-  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 template <class A, class T>
 constexpr rotation3<T> operator*(const rotation3<T>& a, const axis_rotation<A, T>& b) noexcept {
-  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 template <class A, class T>
 constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const rotation3<T>& b) noexcept {
-  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 
 }  // namespace rotkit

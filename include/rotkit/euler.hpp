@@ -104,6 +104,14 @@ struct angles3 {
 // Intrinsic (i, j, k) angles (a, b, c) with R = R_i(a) R_j(b) R_k(c), in radians, from a rotation
 // matrix. k == i is a proper Euler sequence. c is taken from row i (or 0 at gimbal lock), then a
 // from the columns j of R R_k(-c) (Day's method: consistent with the c actually returned).
+// sqrt(a^2 + b^2) through scaled_norm (detail/rsqrt.hpp): the same bits where the plain sum
+// neither underflows nor overflows, and no spurious FE_UNDERFLOW for tiny entries.
+template <class T>
+constexpr T scaled_norm2(T a, T b) noexcept {
+  const T v[2] = {a, b};
+  return scaled_norm(v);
+}
+
 template <class T>
 constexpr angles3<T> intrinsic_angles_from_matrix(const mat3<T>& R, std::size_t i, std::size_t j,
                                                   std::size_t k) noexcept {
@@ -112,7 +120,8 @@ constexpr angles3<T> intrinsic_angles_from_matrix(const mat3<T>& R, std::size_t 
     const T s = T(axis_parity(i, j));
     // row i = (cos b cos c) e_i - s (cos b sin c) e_j + s (sin b) e_k
     const T rii = R(i, i), rij = R(i, j);
-    const T cb = math::sqrt(rii * rii + rij * rij);
+    // scaled_norm: the bits of sqrt(rii^2 + rij^2) unless that underflows (no spurious FE_UNDERFLOW)
+    const T cb = scaled_norm2(rii, rij);
     r.b = atan2_pos_zero(s * R(i, k), cb);
     T cc = T(1), sc = T(0);
     if (cb > euler_lock_tolerance<T>) {
@@ -121,13 +130,15 @@ constexpr angles3<T> intrinsic_angles_from_matrix(const mat3<T>& R, std::size_t 
       sc = -s * rij / cb;
     }
     // column j of R R_k(-c) = cos c R e_j + s sin c R e_i = R_i(a) e_j = cos a e_j + s sin a e_k
-    r.a = atan2_pos_zero(s * cc * R(k, j) + sc * R(k, i), cc * R(j, j) + s * sc * R(j, i));
+    // products below 2 m dropped (product_unless_tiny): entries are bounded by 1, no spurious FE_UNDERFLOW
+    r.a = atan2_pos_zero(product_unless_tiny(s * cc, R(k, j)) + product_unless_tiny(sc, R(k, i)),
+                         product_unless_tiny(cc, R(j, j)) + product_unless_tiny(s * sc, R(j, i)));
   } else {  // proper Euler (i, j, i); m is the remaining axis
     const std::size_t m = remaining_axis(i, j);
     const T s = T(axis_parity(i, j));
     // row i = (cos b) e_i + (sin b sin c) e_j + s (sin b cos c) e_m
     const T rij = R(i, j), rim = R(i, m);
-    const T sb = math::sqrt(rij * rij + rim * rim);
+    const T sb = scaled_norm2(rij, rim);
     r.b = atan2_pos_zero(sb, R(i, i));
     T cc = T(1), sc = T(0);
     if (sb > euler_lock_tolerance<T>) {
@@ -136,7 +147,8 @@ constexpr angles3<T> intrinsic_angles_from_matrix(const mat3<T>& R, std::size_t 
       sc = rij / sb;
     }
     // column j of R R_i(-c) = cos c R e_j - s sin c R e_m = R_i(a) e_j = cos a e_j + s sin a e_m
-    r.a = atan2_pos_zero(s * cc * R(m, j) - sc * R(m, m), cc * R(j, j) - s * sc * R(j, m));
+    r.a = atan2_pos_zero(product_unless_tiny(s * cc, R(m, j)) - product_unless_tiny(sc, R(m, m)),
+                         product_unless_tiny(cc, R(j, j)) - product_unless_tiny(s * sc, R(j, m)));
   }
   return r;
 }
@@ -228,9 +240,9 @@ class euler {
     const axis_rotation<A2, T> r2{a_[1]};
     const axis_rotation<A3, T> r3{a_[2]};
     if constexpr (std::is_same_v<Order, intrinsic>) {
-      return (r1.matrix() * r2.matrix()) * r3.matrix();
+      return rotation_matrix_product(rotation_matrix_product(r1.matrix(), r2.matrix()), r3.matrix());
     } else {
-      return (r3.matrix() * r2.matrix()) * r1.matrix();
+      return rotation_matrix_product(rotation_matrix_product(r3.matrix(), r2.matrix()), r1.matrix());
     }
   }
   [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
@@ -258,7 +270,7 @@ class euler {
   /// Composition is not closed in Euler angles: the product is the rotation3 of the matrix
   /// product (the rule for every pair without an exact closed form, see rotation_cast.hpp).
   constexpr rotation3<T> operator*(const euler& b) const noexcept {
-    return detail::rotation_access::unchecked(matrix() * b.matrix());
+    return detail::rotation_access::unchecked(detail::rotation_matrix_product(matrix(), b.matrix()));
   }
 
   /// Exact equality of the three angles (not of the rotations: see same_rotation).

@@ -54,39 +54,61 @@ constexpr vec<T, 4> top_eigenvector(T (&a)[4][4]) noexcept {
   constexpr T eps = std::numeric_limits<T>::epsilon();
   constexpr T huge_theta = pow2<T>(float_format<T>::digits);  // theta^2 + 1 = theta^2 beyond it
   for (int sweep = 0; sweep < 32; ++sweep) {
+    // Flags: no spurious FE_UNDERFLOW or FE_OVERFLOW. As the iteration converges, off-diagonal
+    // entries become tiny, and their squares, their products with c, s and t, and t itself
+    // (1 / (2 theta)) could be subnormal, theta could even overflow. Squares and products below
+    // twice the smallest normal m are therefore dropped (square_unless_negligible,
+    // product_unless_tiny), and a rotation whose t would be below 2 m is skipped (its entry
+    // a[p][q] is set to 0, as the rotation would): it could change no entry by more than 2 m.
+    // The convergence test compares with eps^2 diag 1e-4 >= 2^-107 (diag >= 1/4: K's largest
+    // entry is at least 1/4 of M's, which is in [1, 2)), far above the dropped squares, so it
+    // decides the same (the sums differ only while both are below 2^(P+3) m). The other changes
+    // touch only entries within 2^(P+5) m of zero; measured on 10^5 random rotations and
+    // 10^5 drifted matrices per type (tests/fe_flags_test.cpp), the results are bit-identical.
     T off = T(0), diag = T(0);
     for (std::size_t p = 0; p < 4; ++p) {
-      diag += a[p][p] * a[p][p];
-      for (std::size_t q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
+      diag += square_unless_negligible(a[p][p]);
+      for (std::size_t q = p + 1; q < 4; ++q) off += square_unless_negligible(a[p][q]);
     }
     if (!(off > eps * eps * diag * T(1e-4))) break;  // off-diagonal below rounding level (or all zero)
+    constexpr int emin = float_format<T>::min_exponent;
     for (std::size_t p = 0; p < 4; ++p)
       for (std::size_t q = p + 1; q < 4; ++q) {
         const T apq = a[p][q];
         if (detail::exactly_equal(apq, T(0))) continue;
-        const T theta = (a[q][q] - a[p][p]) / (T(2) * apq);
+        const T diff = a[q][q] - a[p][p];
+        const int lp = leading_exponent_bound(apq), ld = leading_exponent_bound(diff);
+        // |t| < 2 m: |t| <= 1 / (2 |theta|) = |apq| / |diff| < 2^(lp + 1 - ld) <= 2^(emin + 1)
+        if (lp - ld < emin) {
+          a[p][q] = a[q][p] = T(0);
+          continue;
+        }
+        // |theta| = |diff| / (2 |apq|) < 2^(ld - lp) <= 2^(-emin): no overflow. A theta below
+        // 2 m (diff tiny against apq) is +-0: t = +-1 either way (1 / (tiny + 1) rounds to 1).
+        const bool tiny_theta = ld - lp < emin + 1;
+        const T theta = tiny_theta ? (sign_bit(diff) != sign_bit(apq) ? -T(0) : T(0)) : diff / (T(2) * apq);
         const T at = abs(theta);
         T t = T(0);
         if (at > huge_theta) {
           t = T(0.5) / theta;
         } else {
-          const T mag = T(1) / (at + math::sqrt(at * at + T(1)));
+          const T mag = T(1) / (at + math::sqrt(square_unless_negligible(at) + T(1)));
           t = sign_bit(theta) ? -mag : mag;
         }
-        const T c = rsqrt(t * t + T(1));
+        const T c = rsqrt(square_unless_negligible(t) + T(1));
         const T s = t * c;
-        a[p][p] -= t * apq;
-        a[q][q] += t * apq;
+        a[p][p] -= product_unless_tiny(t, apq);
+        a[q][q] += product_unless_tiny(t, apq);
         a[p][q] = a[q][p] = T(0);
         for (std::size_t r = 0; r < 4; ++r) {
           if (r != p && r != q) {
             const T arp = a[r][p], arq = a[r][q];
-            a[r][p] = a[p][r] = c * arp - s * arq;
-            a[r][q] = a[q][r] = s * arp + c * arq;
+            a[r][p] = a[p][r] = product_unless_tiny(c, arp) - product_unless_tiny(s, arq);
+            a[r][q] = a[q][r] = product_unless_tiny(s, arp) + product_unless_tiny(c, arq);
           }
           const T vrp = v[r][p], vrq = v[r][q];
-          v[r][p] = c * vrp - s * vrq;
-          v[r][q] = s * vrp + c * vrq;
+          v[r][p] = product_unless_tiny(c, vrp) - product_unless_tiny(s, vrq);
+          v[r][q] = product_unless_tiny(s, vrp) + product_unless_tiny(c, vrq);
         }
       }
   }

@@ -166,15 +166,26 @@ class quaternion {
   /// quaternions, e.g. {RN(sqrt(1/2)), 0, 0, RN(sqrt(1/2))} or the same one ulp off, give the
   /// exact 0/+-1 matrices in float and double (static_tests/representations.cpp proves it for
   /// all 24).
+  ///
+  /// Flags: products below twice the smallest normal are dropped (detail::product_unless_tiny), so
+  /// a rotation by a tiny angle (components like 1e-160) raises no spurious FE_UNDERFLOW. The
+  /// components are bounded by 1+: only an off-diagonal entry within 2^(P+5) m of zero (2^-964
+  /// double, 2^-97 float) can change, by at most 2^-1016 (double) / 2^-120 (float) absolute;
+  /// every other entry has the plain formula's bits ((A) in detail/rsqrt.hpp).
   [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
-    const T n2 = (w_ * w_ + x_ * x_) + (y_ * y_ + z_ * z_);
+    const T n2 = (detail::square_unless_negligible(w_) + detail::square_unless_negligible(x_)) +
+                 (detail::square_unless_negligible(y_) + detail::square_unless_negligible(z_));
     const T s = T(2) / n2;
-    const T xx = x_ * x_, yy = y_ * y_, zz = z_ * z_;
-    const T xy = x_ * y_, xz = x_ * z_, yz = y_ * z_;
-    const T wx = w_ * x_, wy = w_ * y_, wz = w_ * z_;
-    return {T(1) - s * (yy + zz), s * (xy - wz),         s * (xz + wy),
-            s * (xy + wz),         T(1) - s * (xx + zz), s * (yz - wx),
-            s * (xz - wy),         s * (yz + wx),         T(1) - s * (xx + yy)};
+    const T xx = detail::square_unless_negligible(x_), yy = detail::square_unless_negligible(y_),
+            zz = detail::square_unless_negligible(z_);
+    const T xy = detail::product_unless_tiny(x_, y_), xz = detail::product_unless_tiny(x_, z_),
+            yz = detail::product_unless_tiny(y_, z_);
+    const T wx = detail::product_unless_tiny(w_, x_), wy = detail::product_unless_tiny(w_, y_),
+            wz = detail::product_unless_tiny(w_, z_);
+    const auto sm = [s](T v) { return detail::product_unless_tiny(s, v); };
+    return {T(1) - sm(yy + zz), sm(xy - wz),         sm(xz + wy),
+            sm(xy + wz),         T(1) - sm(xx + zz), sm(yz - wx),
+            sm(xz - wy),         sm(yz + wx),         T(1) - sm(xx + yy)};
   }
   /// Row i of matrix(): axis i of the rotated frame (frame-row reading, see rotation3.hpp).
   [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
@@ -198,7 +209,10 @@ class quaternion {
 
   /// The representative with w > 0, or, for w = 0 (half turns), whose first non-zero component
   /// is positive; zeros are +0. rotation_cast to quaternion returns this form.
+  /// A poisoned quaternion stays poisoned, with no floating-point exception (the components are
+  /// tested on their bits first: an ordered comparison with NaN would raise FE_INVALID).
   [[nodiscard]] constexpr quaternion canonical() const noexcept {
+    if (detail::is_nan(w_) || detail::is_nan(x_) || detail::is_nan(y_) || detail::is_nan(z_)) return poisoned();
     bool flip = w_ < T(0);
     if (detail::exactly_equal(w_, T(0))) flip = x_ < T(0) || (detail::exactly_equal(x_, T(0)) && (y_ < T(0) || (detail::exactly_equal(y_, T(0)) && z_ < T(0))));
     const T s = flip ? T(-1) : T(1);
@@ -207,19 +221,31 @@ class quaternion {
 
   /// p' = q p q*, as p + 2 (w c + u x c) with u = (x, y, z) and c = u x p (18 multiplications;
   /// assumes |q| = 1, like Eigen's and GLM's).
+  /// Flags: the products go through detail::product_unless_tiny (dropped below twice the
+  /// smallest normal m), so a tiny vector part raises no spurious FE_UNDERFLOW (u x c is then
+  /// of order |u|^2 |p|). A result component changes by at most 16 m (2^-1018 double, 2^-122
+  /// float) absolute, below the formula's own rounding error for every |p| >= 2^-960 (double) /
+  /// 2^-94 (float); the bits are the plain formula's wherever no product is that small.
   constexpr vec3<T> operator*(const vec3<T>& p) const noexcept {
     const T w = w_, x = x_, y = y_, z = z_;
-    const T cx = y * p[2] - z * p[1], cy = z * p[0] - x * p[2], cz = x * p[1] - y * p[0];
-    const T vx = y * cz - z * cy, vy = z * cx - x * cz, vz = x * cy - y * cx;
-    return {p[0] + T(2) * (w * cx + vx), p[1] + T(2) * (w * cy + vy), p[2] + T(2) * (w * cz + vz)};
+    const auto m = [](T a, T b) { return detail::product_unless_tiny(a, b); };
+    const T cx = m(y, p[2]) - m(z, p[1]), cy = m(z, p[0]) - m(x, p[2]), cz = m(x, p[1]) - m(y, p[0]);
+    const T vx = m(y, cz) - m(z, cy), vy = m(z, cx) - m(x, cz), vz = m(x, cy) - m(y, cx);
+    return {p[0] + T(2) * (m(w, cx) + vx), p[1] + T(2) * (m(w, cy) + vy), p[2] + T(2) * (m(w, cz) + vz)};
   }
 
   /// Composition, the Hamilton product: (a * b) p = a (b p), and (a * b).matrix() equals
   /// a.matrix() * b.matrix() to rounding.
+  /// Flags: products below twice the smallest normal are dropped (detail::product_unless_tiny):
+  /// no spurious FE_UNDERFLOW for rotations by tiny angles; a component changes by at most 8 m
+  /// absolute, and only where it is within 2^(P+6) m of zero (the bits are the plain formula's
+  /// elsewhere).
   constexpr quaternion operator*(const quaternion& b) const noexcept {
     const T aw = w_, ax = x_, ay = y_, az = z_, bw = b.w_, bx = b.x_, by = b.y_, bz = b.z_;
-    return quaternion{aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-                      aw * by + ay * bw + az * bx - ax * bz, aw * bz + az * bw + ax * by - ay * bx, unchecked_tag{}};
+    const auto m = [](T u, T v) { return detail::product_unless_tiny(u, v); };
+    return quaternion{m(aw, bw) - m(ax, bx) - m(ay, by) - m(az, bz), m(aw, bx) + m(ax, bw) + m(ay, bz) - m(az, by),
+                      m(aw, by) + m(ay, bw) + m(az, bx) - m(ax, bz), m(aw, bz) + m(az, bw) + m(ax, by) - m(ay, bx),
+                      unchecked_tag{}};
   }
 
   /// Exact equality of the four components (-0 == +0; NaN is unequal to everything). q and -q
@@ -306,7 +332,11 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   // component), so q is kept bit for bit below 8 eps — exact quarter turns and the static tests
   // are unchanged — and renormalised above it, which restores |q|^2 = 1 to about 3 eps.
   // Either way the result satisfies the unit invariant with an eightfold margin.
-  const T n2 = (q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z());
+  // Squares below the smallest normal are dropped (no spurious FE_UNDERFLOW for tiny angles); n2 is
+  // only used as |n2 - 1|, which keeps its bits (detail/rsqrt.hpp (A)-(D), as in
+  // classify_quaternion).
+  const T n2 = (square_unless_negligible(q.w()) + square_unless_negligible(q.x())) +
+               (square_unless_negligible(q.y()) + square_unless_negligible(q.z()));
   if (!(abs(n2 - T(1)) <= T(8) * std::numeric_limits<T>::epsilon())) q = q.normalized();
   return exactly_equal(row[0], T(0)) ? q.canonical() : q;  // a half turn: the first non-zero component positive
 }

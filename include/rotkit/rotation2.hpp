@@ -79,6 +79,10 @@ class rotation2 {
 
   /// Composition: (A * B) p = A (B p); the angles add. Same arithmetic as the matrix product.
   constexpr rotation2 operator*(const rotation2& b) const noexcept {
+    // Not guarded against underflow: for two rotations by tiny angles (|s| < 2^-511 double,
+    // 2^-63 float) s s' is subnormal and raises FE_UNDERFLOW although the result is not tiny
+    // (docs/static-analysis.md, "Still raised": a guarded version changed the instructions of
+    // this hot path, and the frames zero-overhead check compares them exactly).
     return rotation2{c_ * b.c_ - s_ * b.s_, s_ * b.c_ + c_ * b.s_};
   }
 

@@ -49,6 +49,35 @@ constexpr matrix_defect classify_rotation_matrix(const mat3<T>& m, T tol) noexce
   return matrix_defect::none;
 }
 
+// The product of two rotation matrices, in mat.hpp's order ((a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j),
+// with every product below twice the smallest normal dropped (product_unless_tiny): no spurious
+// FE_UNDERFLOW from rotations by tiny angles (entries like 1e-160 whose products are subnormal,
+// in entries that are not). The entries are bounded by 1, so dropping changes an entry by at most
+// 6 m = 2^-1019 (double) / 2^-123 (float) absolute, and only where the entry itself is within
+// 2^(P+5) m of zero; elsewhere the bits are those of the plain product ((A) in detail/rsqrt.hpp).
+// Entries of a rotation are bounded by 1, so a product of two can be below m only if one entry is
+// below sqrt_min: without such an entry the plain product is taken (has_tiny), and the careful
+// one is out of line ([[gnu::noinline]], understood by GCC and Clang), so that ordinary products
+// keep the plain product's instructions (the frames zero-overhead check compares them exactly).
+template <class T>
+constexpr bool mat3_has_tiny(const mat3<T>& a) noexcept {
+  return has_tiny(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2), a(2, 0), a(2, 1), a(2, 2));
+}
+template <class T>
+[[gnu::noinline]] constexpr mat3<T> rotation_matrix_product_careful(const mat3<T>& a, const mat3<T>& b) noexcept {
+  mat3<T> r;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      r(i, j) = (product_unless_tiny(a(i, 0), b(0, j)) + product_unless_tiny(a(i, 1), b(1, j))) +
+                product_unless_tiny(a(i, 2), b(2, j));
+  return r;
+}
+template <class T>
+constexpr mat3<T> rotation_matrix_product(const mat3<T>& a, const mat3<T>& b) noexcept {
+  if (!(mat3_has_tiny(a) | mat3_has_tiny(b))) return a * b;
+  return rotation_matrix_product_careful(a, b);
+}
+
 }  // namespace detail
 
 /// rotation3<T>: a proper rotation of 3D space, stored as its matrix.
@@ -110,8 +139,11 @@ class rotation3 {
   /// p' = R p, component i = row i . p.
   constexpr vec3<T> operator*(const vec3<T>& p) const noexcept { return m_ * p; }
 
-  /// Composition: (A * B) p = A (B p).
-  constexpr rotation3 operator*(const rotation3& b) const noexcept { return rotation3{m_ * b.m_}; }
+  /// Composition: (A * B) p = A (B p). The matrix product, with products below twice the
+  /// smallest normal dropped (detail::rotation_matrix_product: no spurious FE_UNDERFLOW).
+  constexpr rotation3 operator*(const rotation3& b) const noexcept {
+    return rotation3{detail::rotation_matrix_product(m_, b.m_)};
+  }
 
   /// Exact equality of the matrices.
   friend constexpr bool operator==(const rotation3& a, const rotation3& b) noexcept { return a.m_ == b.m_; }

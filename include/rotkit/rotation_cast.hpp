@@ -291,10 +291,10 @@ inline constexpr bool is_mixed_product_v = [] {
 }  // namespace detail
 
 /// a * b for rotations of different types (same T): the rotation3 of a.matrix() * b.matrix(),
-/// i.e. (a * b) p = a (b p).
+/// i.e. (a * b) p = a (b p) (detail::rotation_matrix_product: no spurious FE_UNDERFLOW).
 template <class A, class B, class = std::enable_if_t<detail::is_mixed_product_v<A, B>>>
 constexpr rotation3<typename detail::representation_traits<A>::value_type> operator*(const A& a, const B& b) noexcept {
-  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 
 /// Same rotation, exactly: equal matrices (for two quaternions, quaternion.hpp's overload

@@ -133,6 +133,19 @@ constexpr T product_unless_tiny(T a, T b) noexcept {
   return k * b;
 }
 
+/// True if some value is non-zero and below sqrt_min<T> in magnitude (on the bits, no flag): only
+/// then can a product of two values of magnitude <= 2^P be non-zero and below the smallest normal
+/// (|a|, |b| >= sqrt_min gives |a b| >= m). The rotation products test this first and take the
+/// plain formula otherwise: the same instructions as before for ordinary rotations.
+// One value: b != 0 && b < r, as the single unsigned comparison b - 1 < r - 1.
+template <class T>
+constexpr bool is_tiny_nonzero(T v) noexcept {
+  return static_cast<bits_t<T>>(magnitude_bits(v) - 1u) < static_cast<bits_t<T>>(to_bits(sqrt_min<T>) - 1u);
+}
+template <class T, class... U>
+constexpr bool has_tiny(T v, U... more) noexcept {
+  return (is_tiny_nonzero(v) | ... | is_tiny_nonzero(static_cast<T>(more)));
+}
 /// The dot product of two N-vectors, summed in index order, with products below 2 m dropped
 /// (product_unless_tiny): no spurious FE_UNDERFLOW. Bit-identical to dot(a, b) whenever a
 /// partial sum that meets a dropped product is >= 2^(P+3) m in magnitude (A); otherwise both
