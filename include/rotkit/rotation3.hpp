@@ -60,8 +60,8 @@ constexpr matrix_defect classify_rotation_matrix(const mat3<T>& m, T tol) noexce
 // one is out of line ([[gnu::noinline]], understood by GCC and Clang), so that ordinary products
 // keep the plain product's instructions (the frames zero-overhead check compares them exactly).
 template <class T>
-constexpr bool mat3_has_tiny(const mat3<T>& a) noexcept {
-  return has_tiny(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2), a(2, 0), a(2, 1), a(2, 2));
+constexpr unsigned mat3_tiny_flags(const mat3<T>& a) noexcept {
+  return tiny_flags(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2), a(2, 0), a(2, 1), a(2, 2));
 }
 template <class T>
 [[gnu::noinline]] constexpr mat3<T> rotation_matrix_product_careful(const mat3<T>& a, const mat3<T>& b) noexcept {
@@ -74,7 +74,7 @@ template <class T>
 }
 template <class T>
 constexpr mat3<T> rotation_matrix_product(const mat3<T>& a, const mat3<T>& b) noexcept {
-  if (!(mat3_has_tiny(a) | mat3_has_tiny(b))) return a * b;
+  if ((mat3_tiny_flags(a) | mat3_tiny_flags(b)) == 0u) return a * b;
   return rotation_matrix_product_careful(a, b);
 }
 

@@ -138,13 +138,18 @@ constexpr T product_unless_tiny(T a, T b) noexcept {
 /// (|a|, |b| >= sqrt_min gives |a b| >= m). The rotation products test this first and take the
 /// plain formula otherwise: the same instructions as before for ordinary rotations.
 // One value: b != 0 && b < r, as the single unsigned comparison b - 1 < r - 1.
+// As 0 or 1 in an unsigned, so that has_tiny combines them with | (no short-circuit branches).
 template <class T>
-constexpr bool is_tiny_nonzero(T v) noexcept {
-  return static_cast<bits_t<T>>(magnitude_bits(v) - 1u) < static_cast<bits_t<T>>(to_bits(sqrt_min<T>) - 1u);
+constexpr unsigned is_tiny_nonzero(T v) noexcept {
+  return static_cast<bits_t<T>>(magnitude_bits(v) - 1u) < static_cast<bits_t<T>>(to_bits(sqrt_min<T>) - 1u) ? 1u : 0u;
+}
+template <class T, class... U>
+constexpr unsigned tiny_flags(T v, U... more) noexcept {
+  return (is_tiny_nonzero(v) | ... | is_tiny_nonzero(static_cast<T>(more)));
 }
 template <class T, class... U>
 constexpr bool has_tiny(T v, U... more) noexcept {
-  return (is_tiny_nonzero(v) | ... | is_tiny_nonzero(static_cast<T>(more)));
+  return tiny_flags(v, more...) != 0u;
 }
 /// The dot product of two N-vectors, summed in index order, with products below 2 m dropped
 /// (product_unless_tiny): no spurious FE_UNDERFLOW. Bit-identical to dot(a, b) whenever a
