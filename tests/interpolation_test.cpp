@@ -18,6 +18,7 @@
 //     (5 |t w| + 8) eps.
 #include <rotkit/quaternion.hpp>
 
+#include <cfenv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -302,4 +303,22 @@ TEST_CASE("interpolation: the cases of issue 19 (t = 1000, nlerp(q, q, t) for t 
 TEST_CASE("interpolation: t from 0 to 1 keeps the bits of the plain formulas", "[interpolation][slerp][determinism][REQ-REP-13]") {
   check_unchanged_bits<double>(41);
   check_unchanged_bits<float>(43);
+}
+
+TEST_CASE("interpolation: poisoned input to slerp, nlerp and canonical raises no floating-point exception", "[interpolation][fenv][REQ-REP-13][REQ-BAD-11]") {
+  // They test the ends on the bits before any arithmetic, so the poisoned result comes without
+  // FE_INVALID (the general policy only promises "at most FE_INVALID": tests/fe_flags_test.cpp).
+  using Q = quaternion<double>;
+  const Q bad = rotkit::detail::quaternion_access::poisoned<double>();
+  const Q a = Q::from_unnormalized(0.3, 0.2, -0.5, 0.7);
+  std::feclearexcept(FE_ALL_EXCEPT);
+  const Q s1 = rotkit::slerp(a, bad, opaque(0.5));
+  const Q s2 = rotkit::slerp(bad, a, opaque(2.0));
+  const Q n1 = rotkit::nlerp(a, bad, opaque(0.5));
+  const Q n2 = rotkit::nlerp(bad, bad, opaque(-7.0));
+  const Q c1 = rotkit::detail::quaternion_access::unchecked(opaque(std::nan("")), 0.0, 0.0, 0.0).canonical();
+  const Q s3 = rotkit::slerp(a, a, opaque(std::nan("")));
+  const int flags = std::fetestexcept(FE_ALL_EXCEPT);
+  for (const Q& q : {s1, s2, n1, n2, c1, s3}) CHECK(rotkit::detail::is_poisoned(q));
+  CHECK(flags == 0);
 }
