@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "angle.hpp"
+#include "detail/rsqrt.hpp"
 #include "axis.hpp"
 #include "mat.hpp"
 #include "rotation3.hpp"
@@ -44,8 +45,21 @@ class axis_rotation {
   template <class U>
   constexpr explicit axis_rotation(rotkit::angle<T, U> a) noexcept : axis_rotation(sincos(a)) {}
 
+  /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
   [[nodiscard]] constexpr T cos() const noexcept { return c_; }
+  /// (c, s) / |(c, s)|: restores c^2 + s^2 = 1 to rounding (within 4 epsilon) after long chains of
+  /// same-axis products, which drift off the unit circle (about 0.36 epsilon per product for
+  /// a repeated step, docs/representations.md, "Drift"); the angle is kept to rounding. Scaled
+  /// first (detail::normalize_into): no overflow, no spurious underflow; (1, 0), (0, 1) and the
+  /// other exact quarter turns come back unchanged. A non-finite or zero pair gives (NaN, NaN).
+  [[nodiscard]] constexpr axis_rotation normalized() const noexcept {
+    const T in[2] = {c_, s_};
+    T out[2] = {};
+    if (detail::normalize_into(in, out) != detail::scaled_status::ok)
+      return axis_rotation{detail::quiet_nan<T>(), detail::quiet_nan<T>()};
+    return axis_rotation{out[0], out[1]};
+  }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
 
   /// The derivation's matrix for this axis.
@@ -80,6 +94,10 @@ class axis_rotation {
 
   /// Same-axis composition stays an axis rotation; the angles add.
   constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
+    // Not guarded against underflow: for two rotations by tiny angles (|s| < 2^-511 double,
+    // 2^-63 float) s s' is subnormal and raises FE_UNDERFLOW although the result is not tiny
+    // (docs/static-analysis.md, "Still raised": a guarded version changed the instructions of
+    // this hot path, and the frames zero-overhead check compares them exactly).
     return axis_rotation{ROTKIT_MUL(c_, b.c_) - ROTKIT_MUL(s_, b.s_), ROTKIT_MUL(s_, b.c_) + ROTKIT_MUL(c_, b.s_)};
   }
 
@@ -139,15 +157,15 @@ ROTKIT_DETAIL_NOT_AN_ANGLE(rot_z)
 /// Rotations about different axes compose to a general rotation.
 template <class A, class B, class T, class = std::enable_if_t<!std::is_same_v<A, B>>>
 constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const axis_rotation<B, T>& b) noexcept {
-  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 template <class A, class T>
 constexpr rotation3<T> operator*(const rotation3<T>& a, const axis_rotation<A, T>& b) noexcept {
-  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 template <class A, class T>
 constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const rotation3<T>& b) noexcept {
-  return detail::rotation_access::unchecked(a.matrix() * b.matrix());
+  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 
 }  // namespace rotkit
