@@ -193,9 +193,16 @@ constexpr quaternion<T> quaternion_from_axis_angle(const axis_angle<T, U>& r) no
 // The inverse map on the canonical quaternion (w >= 0): angle = 2 atan2(|v|, w) in [0, pi] and
 // axis = v / |v|. |v| is taken as m sqrt(sum (v_i/m)^2) with m = max |v_i|, so a vector part with
 // one non-zero component gives exactly that axis and atan2(|v|, w) sees |v| exactly. For v = 0
-// (the identity) the axis is (1, 0, 0). Result in radians.
+// (the identity) the axis is (1, 0, 0). Result in radians. A quaternion with a non-finite
+// component gives the poisoned axis_angle (all NaN), never the identity: the test is on the
+// bits, before any comparison (a NaN compares false with everything, so a `abs(c) > m` search
+// alone would leave m = 0 and report the identity).
 template <class T>
 constexpr axis_angle<T, radian> axis_angle_from_quaternion(const quaternion<T>& q_in) noexcept {
+  if (is_poisoned(q_in)) {
+    const T nan = quiet_nan<T>();
+    return axis_angle_access::unchecked(vec3<T>{nan, nan, nan}, radians<T>{nan});
+  }
   const quaternion<T> q = q_in.canonical();
   const T v[3] = {q.x(), q.y(), q.z()};
   T m = T(0);

@@ -305,12 +305,20 @@ constexpr bool is_poisoned(const euler<A1, A2, A3, O, T, U>& e) noexcept {
 }
 
 // The Euler angles of a rotation matrix for the convention E (see the header comment for ranges
-// and the gimbal-lock rule). Precondition: m is a rotation matrix.
+// and the gimbal-lock rule). Precondition: m is a rotation matrix. A matrix with a non-finite
+// entry gives all three angles NaN (the poisoned euler), decided on the bits first: the gimbal
+// test `cb > tolerance` is false for NaN and would otherwise set the locked angle to exactly 0.
 template <class E>
 constexpr E euler_from_matrix(const mat3<typename E::value_type>& m) noexcept {
   using T = typename E::value_type;
   using U = typename E::unit;
   constexpr std::size_t i1 = E::first_axis::index, i2 = E::second_axis::index, i3 = E::third_axis::index;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      if (!is_finite(m(i, j))) {
+        const angle<T, U> nan{quiet_nan<T>()};
+        return euler_access::unchecked<E>(nan, nan, nan);
+      }
   if constexpr (std::is_same_v<typename E::order, intrinsic>) {
     const angles3<T> r = intrinsic_angles_from_matrix(m, i1, i2, i3);
     return euler_access::unchecked<E>(angle<T, U>{radians<T>{r.a}}, angle<T, U>{radians<T>{r.b}},

@@ -54,7 +54,13 @@
 namespace rotkit {
 namespace detail {
 
-enum class representation_kind { none, matrix, rotation3, quaternion, axis_angle, euler, axis_rotation };
+// The kinds of representation. `end` is not a kind: it bounds the loop of the completeness check
+// of rotation_types below, so a kind added before it without a member of that list does not compile.
+enum class representation_kind { none, matrix, rotation3, quaternion, axis_angle, euler, axis_rotation, end };
+
+// Reaching one of these in a constant expression is the compile error; the name is the message.
+inline void rotation_cast_error_source_is_poisoned_or_not_finite() noexcept {}
+inline void rotation_cast_error_result_is_not_finite_in_the_target_type() noexcept {}
 
 template <class R>
 struct representation_traits {
@@ -106,6 +112,143 @@ template <class R>
 inline constexpr bool is_cast_target_v = kind_v<R> == representation_kind::rotation3 || kind_v<R> == representation_kind::quaternion ||
                                          kind_v<R> == representation_kind::axis_angle || kind_v<R> == representation_kind::euler;
 
+// Whether a rotation of any kind holds a non-finite number (on the bits: no comparison with a
+// NaN, so no FE_INVALID). The poisoned value of every type is such a rotation, and so is every
+// product, inverse or cast of one. A mat3 is a source too (checked by from_matrix instead).
+template <class R>
+constexpr bool has_non_finite(const R& r) noexcept {
+  constexpr representation_kind k = kind_v<R>;
+  if constexpr (k == representation_kind::matrix) {
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        if (!is_finite(r(i, j))) return true;
+    return false;
+  } else if constexpr (k == representation_kind::rotation3) {
+    return has_non_finite(r.matrix());
+  } else if constexpr (k == representation_kind::axis_rotation) {
+    return !is_finite(r.cos()) || !is_finite(r.sin());
+  } else {
+    return is_poisoned(r);  // quaternion, axis_angle, euler
+  }
+}
+
+// The poisoned (all-NaN) value of a cast target.
+template <class To>
+constexpr To poisoned_value() noexcept {
+  using T = typename representation_traits<To>::value_type;
+  const T n = quiet_nan<T>();
+  constexpr representation_kind k = kind_v<To>;
+  if constexpr (k == representation_kind::rotation3) {
+    return rotation_access::unchecked(mat3<T>{n, n, n, n, n, n, n, n, n});
+  } else if constexpr (k == representation_kind::quaternion) {
+    return quaternion_access::poisoned<T>();
+  } else if constexpr (k == representation_kind::axis_angle) {
+    return axis_angle_access::unchecked(vec3<T>{n, n, n}, typename To::angle_type{n});
+  } else {
+    const typename To::angle_type a{n};
+    return euler_access::unchecked<To>(a, a, a);
+  }
+}
+
+// The same rotation with every angle reduced into [-half turn, half turn] of its own unit and
+// value type (angle::normalized(): exact in degrees, turns and gradians, x mod 2 pi rounded once in
+// radians). Applied before a narrowing cast of an axis_angle or an Euler triple, so that the
+// narrowing rounds the rotation, not an angle of any size: 1e10 rad or 1e300 degrees would
+// otherwise lose every digit of their residue, or overflow, when rounded to float.
+template <class T, class U>
+constexpr axis_angle<T, U> reduced(const axis_angle<T, U>& r) noexcept {
+  return axis_angle_access::unchecked(r.axis(), r.angle().normalized());
+}
+template <class A1, class A2, class A3, class O, class T, class U>
+constexpr euler<A1, A2, A3, O, T, U> reduced(const euler<A1, A2, A3, O, T, U>& e) noexcept {
+  return euler_access::unchecked<euler<A1, A2, A3, O, T, U>>(e.first().normalized(), e.second().normalized(),
+                                                             e.third().normalized());
+}
+template <class R>
+constexpr const R& reduced(const R& r) noexcept {  // other kinds: no angle to reduce
+  return r;
+}
+
+}  // namespace detail
+
+/// A list of types, for the enumerations below.
+template <class... R>
+struct type_list {
+  static constexpr std::size_t size = sizeof...(R);
+};
+
+namespace detail {
+template <class L1, class L2>
+struct concat;
+template <class... A, class... B>
+struct concat<type_list<A...>, type_list<B...>> {
+  using type = type_list<A..., B...>;
+};
+template <class L1, class L2>
+using concat_t = typename concat<L1, L2>::type;
+}  // namespace detail
+
+/// The angle units, as a type list.
+using angle_units = type_list<radian, degree, turn, gradian>;
+
+/// The 12 Euler axis sequences of one order, value type and unit: Tait-Bryan, then proper Euler.
+template <class Order, class T, class Unit = radian>
+using euler_sequences =
+    type_list<euler<axis::x, axis::y, axis::z, Order, T, Unit>, euler<axis::x, axis::z, axis::y, Order, T, Unit>,
+              euler<axis::y, axis::x, axis::z, Order, T, Unit>, euler<axis::y, axis::z, axis::x, Order, T, Unit>,
+              euler<axis::z, axis::x, axis::y, Order, T, Unit>, euler<axis::z, axis::y, axis::x, Order, T, Unit>,
+              euler<axis::x, axis::y, axis::x, Order, T, Unit>, euler<axis::x, axis::z, axis::x, Order, T, Unit>,
+              euler<axis::y, axis::x, axis::y, Order, T, Unit>, euler<axis::y, axis::z, axis::y, Order, T, Unit>,
+              euler<axis::z, axis::x, axis::z, Order, T, Unit>, euler<axis::z, axis::y, axis::z, Order, T, Unit>>;
+
+/// Every 3D rotation type of rotkit for one value type T and angle unit: rotation3, quaternion,
+/// axis_angle, the three axis_rotations and the 24 Euler conventions (12 sequences, intrinsic and
+/// extrinsic). Complete by construction: the static_assert below fails when a representation kind
+/// has no member here, or when an axis or an Euler convention is missing. Tests enumerate
+/// representations and cast pairs from this list (tests/poison_test.cpp, static_tests/poison.cpp).
+template <class T, class Unit = radian>
+using rotation_types = detail::concat_t<
+    type_list<rotation3<T>, quaternion<T>, axis_angle<T, Unit>, axis_rotation<axis::x, T>, axis_rotation<axis::y, T>,
+              axis_rotation<axis::z, T>>,
+    detail::concat_t<euler_sequences<intrinsic, T, Unit>, euler_sequences<extrinsic, T, Unit>>>;
+
+namespace detail {
+
+// The completeness check: a bit per kind, per principal axis and per Euler convention
+// (A1, A2, A3, order) that the list holds; it must equal the bits of every kind, axis and valid
+// convention, computed from the definitions (consecutive axes differ). Bits 0-7: the kinds;
+// 7-9: the axes (bit 7 is also `end`, never set by a kind); 10-63: the 54 Euler conventions.
+template <class R>
+constexpr unsigned long long coverage_bits() noexcept {
+  constexpr representation_kind k = kind_v<R>;
+  unsigned long long b = 1ULL << static_cast<unsigned>(k);
+  if constexpr (k == representation_kind::axis_rotation) {
+    b |= 1ULL << (7U + static_cast<unsigned>(R::axis_type::index));
+  } else if constexpr (k == representation_kind::euler) {
+    const unsigned code = static_cast<unsigned>((R::first_axis::index * 3 + R::second_axis::index) * 3 + R::third_axis::index);
+    b |= 1ULL << (10U + (std::is_same_v<typename R::order, intrinsic> ? 0U : 27U) + code);
+  }
+  return b;
+}
+template <class... R>
+constexpr unsigned long long coverage_of(type_list<R...>) noexcept {
+  return (0ULL | ... | coverage_bits<R>());
+}
+constexpr unsigned long long expected_coverage() noexcept {
+  unsigned long long b = 0;
+  for (unsigned k = static_cast<unsigned>(representation_kind::rotation3); k < static_cast<unsigned>(representation_kind::end); ++k)
+    b |= 1ULL << k;
+  for (unsigned a = 0; a < 3; ++a) b |= 1ULL << (7U + a);
+  for (unsigned o = 0; o < 2; ++o)
+    for (unsigned i = 0; i < 3; ++i)
+      for (unsigned j = 0; j < 3; ++j)
+        for (unsigned l = 0; l < 3; ++l)
+          if (i != j && j != l) b |= 1ULL << (10U + 27U * o + (i * 3 + j) * 3 + l);
+  return b;
+}
+static_assert(coverage_of(rotation_types<double>{}) == expected_coverage() && rotation_types<double>::size == 30,
+              "rotkit: rotation_types must list every representation kind, axis and Euler convention once");
+
 // The same representation in another value type (see the header comment for the rounding rule).
 template <class T2, class T>
 constexpr rotation3<T2> value_cast(const rotation3<T>& r) noexcept {
@@ -123,10 +266,11 @@ template <class T2, class T>
 constexpr quaternion<T2> value_cast(const quaternion<T>& q) noexcept {
   const quaternion<T2> c = quaternion_access::unchecked(static_cast<T2>(q.w()), static_cast<T2>(q.x()),
                                                         static_cast<T2>(q.y()), static_cast<T2>(q.z()));
+  // canonical after the rounding: a tiny w that rounds to 0 leaves the sign choice to x, y, z
   if constexpr (sizeof(T2) > sizeof(T)) {
-    return c.normalized();
+    return c.normalized().canonical();
   } else {
-    return c;
+    return c.canonical();
   }
 }
 template <class T2, class T, class U>
@@ -218,22 +362,54 @@ template <class R>
 inline constexpr bool is_rotation_type_v =
     detail::kind_v<R> != detail::representation_kind::none && detail::kind_v<R> != detail::representation_kind::matrix;
 
-/// rotation_cast<To>(from): the rotation `from` as a To (see the header comment).
+namespace detail {
+// The conversion proper, for a finite rotation (not a mat3) of a valid pair of types.
+template <class To, class From>
+constexpr To convert(const From& from) noexcept {
+  using TF = typename representation_traits<From>::value_type;
+  using TT = typename representation_traits<To>::value_type;
+  if constexpr (std::is_same_v<TF, TT>) {
+    return convert_same_type<To>(from);
+  } else if constexpr (sizeof(TT) > sizeof(TF)) {
+    return convert_same_type<To>(value_cast<TT>(from));
+  } else {
+    // Narrowing: converted in the source type, from the reduced angles when the source is of
+    // the target's kind (the only route that would otherwise keep an angle unreduced), then
+    // rounded once.
+    using Mid = typename representation_traits<To>::template rebind<TF>;
+    if constexpr (kind_v<From> == kind_v<To>) {
+      return value_cast<TT>(convert_same_type<Mid>(reduced(from)));
+    } else {
+      return value_cast<TT>(convert_same_type<Mid>(from));
+    }
+  }
+}
+}  // namespace detail
+
+/// rotation_cast<To>(from): the rotation `from` as a To (see the header comment). A source with a
+/// non-finite number (a poisoned value, or an axis_rotation of a non-finite angle) gives the
+/// poisoned To: a compile error in a constant expression
+/// (rotation_cast_error_source_is_poisoned_or_not_finite). So does a result that is not finite
+/// in To's type, e.g. a same-type unit conversion that overflows
+/// (rotation_cast_error_result_is_not_finite_in_the_target_type).
 template <class To, class From>
 constexpr To rotation_cast(const From& from) noexcept {
   detail::check_cast_types<To, From>();
   if constexpr (detail::is_cast_target_v<To> && detail::kind_v<From> != detail::representation_kind::none) {
     using TF = typename detail::representation_traits<From>::value_type;
-    using TT = typename detail::representation_traits<To>::value_type;
     if constexpr (detail::kind_v<From> == detail::representation_kind::matrix) {
       return rotation_cast<To>(rotation3<TF>::from_matrix(from));
-    } else if constexpr (std::is_same_v<TF, TT>) {
-      return detail::convert_same_type<To>(from);
-    } else if constexpr (sizeof(TT) > sizeof(TF)) {
-      return detail::convert_same_type<To>(detail::value_cast<TT>(from));
     } else {
-      using Mid = typename detail::representation_traits<To>::template rebind<TF>;
-      return detail::value_cast<TT>(detail::convert_same_type<Mid>(from));
+      if (detail::has_non_finite(from)) {
+        detail::rotation_cast_error_source_is_poisoned_or_not_finite();
+        return detail::poisoned_value<To>();
+      }
+      const To r = detail::convert<To>(from);
+      if (detail::has_non_finite(r)) {
+        detail::rotation_cast_error_result_is_not_finite_in_the_target_type();
+        return detail::poisoned_value<To>();
+      }
+      return r;
     }
   } else {
     return To{};
@@ -251,7 +427,7 @@ constexpr std::optional<To> try_rotation_cast(const From& from) noexcept {
     if constexpr (src == detail::representation_kind::matrix) {
       const std::optional<rotation3<TF>> r = rotation3<TF>::try_from_matrix(from);
       if (!r) return std::nullopt;
-      return rotation_cast<To>(*r);
+      return try_rotation_cast<To>(*r);
     } else {
       bool ok = true;
       if constexpr (src == detail::representation_kind::rotation3) {
@@ -265,7 +441,9 @@ constexpr std::optional<To> try_rotation_cast(const From& from) noexcept {
         ok = !detail::is_poisoned(from);
       }
       if (!ok) return std::nullopt;
-      return rotation_cast<To>(from);
+      const To r = detail::convert<To>(from);
+      if (detail::has_non_finite(r)) return std::nullopt;  // out of To's range
+      return r;
     }
   } else {
     return std::nullopt;
