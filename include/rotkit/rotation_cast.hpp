@@ -22,12 +22,24 @@
 //   unchanged. Same convention, other unit: the angles converted (rounded once).
 //   Value type: as angle_cast, the representation is converted in the wider of the two types and
 //   rounded once to the narrower; a float rotation widened to double is re-normalised in double
-//   (a float-accurate matrix or quaternion is not unit within double's tolerance otherwise).
+//   (a float-accurate matrix or quaternion is not unit within double's tolerance otherwise), and a
+//   quaternion result is canonical. Narrowing rounds the rotation, not an angle: an axis_angle or
+//   Euler source of the target's kind has its angles reduced into a half turn in its own type and
+//   unit first, so any finite angle gives the source rotation within 4 eps of the target type
+//   (axis_angle, quaternion; Euler 8 eps; docs/representations.md).
+//   Bad input: a source with a non-finite number (a poisoned value, an axis_rotation of a NaN
+//   angle) gives the poisoned To, and a result that is not finite in To's type too; in a constant
+//   expression both are compile errors (rotation_cast_error_source_is_poisoned_or_not_finite,
+//   rotation_cast_error_result_is_not_finite_in_the_target_type).
 //
 // try_rotation_cast<To>(from): std::optional<To>, empty when the source is not a valid rotation:
 // a mat3 that is not a rotation within default_tolerance, a rotation3 whose matrix no longer is (a
 // poisoned or drifted one), a quaternion that is not unit within default_tolerance, or a poisoned
-// axis_angle, euler or axis_rotation (non-finite).
+// axis_angle, euler or axis_rotation (non-finite); and empty when the result is not finite in To's
+// type.
+//
+// rotation_types<T, Unit>: every 3D rotation type as a type_list (checked complete below), for
+// generic code and tests.
 //
 // Composition rule for mixed types: a * b with a and b of different rotation types (same T) is the
 // rotation3<T> of the matrix product a.matrix() * b.matrix(). Same-type products keep the type

@@ -1,0 +1,205 @@
+// Poison propagation in constant evaluation, generically (the run-time half is
+// tests/poison_test.cpp). For every representation of rotkit::rotation_types<T, Unit> (the
+// library's own list, checked complete in rotation_cast.hpp), in float and double:
+//
+//   (1) the checked constructor with a non-finite number is not a constant expression, while the
+//       same constructor with finite numbers is (the control: the probe can fail both ways). The
+//       exception is axis_rotation: rot_x(NaN) is a constant expression holding NaN (cos, sin),
+//       as documented (docs/safety.md, section 5; static_tests/special_values.cpp);
+//   (2) every rotation_cast pair (float and double on both sides, every unit as a source and as
+//       a target) from a non-finite source is not a constant expression, while the same cast of
+//       a rotation is. The non-finite source is made through rotkit's internal door, because no
+//       public constructor can make one in a constant expression (that is (1)) — except the axis
+//       rotations of a NaN angle, which are made publicly;
+//   (3) nearest_rotation of a non-finite matrix, and try_ forms (which are constant expressions
+//       that give an empty optional).
+//
+// Detection idiom: a constant-expression probe in a template argument; a call that reaches one of
+// the named error functions (not constexpr) makes the substitution fail. Which error is reached is
+// checked by the must-not-compile cases: fail/repr_rotation_cast_poisoned_source.cpp,
+// fail/repr_rotation_cast_result_not_finite.cpp and the repr_* constructor cases.
+// covers: REQ-BAD-11
+#include <rotkit/nearest_rotation.hpp>
+#include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
+
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+
+namespace {
+
+using namespace rotkit;
+using detail::kind_v;
+using detail::representation_kind;
+
+template <class T>
+constexpr T nan_v = std::numeric_limits<T>::quiet_NaN();
+
+// A valid rotation of R (public constructors).
+template <class R>
+struct good {
+  static constexpr R make() noexcept {
+    using T = typename R::value_type;
+    constexpr representation_kind k = kind_v<R>;
+    if constexpr (k == representation_kind::rotation3) {
+      return R::from_matrix(mat3<T>{0, -1, 0, 1, 0, 0, 0, 0, 1});
+    } else if constexpr (k == representation_kind::quaternion) {
+      return R{T(0.5), T(0.5), T(0.5), T(0.5)};
+    } else if constexpr (k == representation_kind::axis_angle) {
+      return R{vec3<T>{1, 2, 3}, typename R::angle_type{T(0.75)}};
+    } else if constexpr (k == representation_kind::euler) {
+      using A = typename R::angle_type;
+      return R{A{T(0.25)}, A{T(-0.5)}, A{T(1)}};
+    } else {
+      return R{radians<T>{T(0.5)}};
+    }
+  }
+};
+
+// R's checked constructor with a non-finite number (slot S picks which).
+template <class R, int S>
+struct bad_public {
+  static constexpr R make() noexcept {
+    using T = typename R::value_type;
+    constexpr T x = S % 2 == 0 ? nan_v<T> : std::numeric_limits<T>::infinity();
+    constexpr representation_kind k = kind_v<R>;
+    if constexpr (k == representation_kind::rotation3) {
+      return R::from_matrix(mat3<T>{1, 0, 0, 0, 1, 0, 0, 0, x});
+    } else if constexpr (k == representation_kind::quaternion) {
+      return R{T(1), T(0), x, T(0)};
+    } else if constexpr (k == representation_kind::axis_angle) {
+      return S < 2 ? R{vec3<T>{0, 0, 1}, typename R::angle_type{x}} : R{vec3<T>{x, 0, 1}, typename R::angle_type{T(1)}};
+    } else if constexpr (k == representation_kind::euler) {
+      using A = typename R::angle_type;
+      return R{A{T(0)}, A{x}, A{T(0)}};
+    } else {
+      return R{radians<T>{x}};
+    }
+  }
+};
+
+// A non-finite R in a constant expression: through the internal door (see the header comment).
+template <class R>
+struct bad_internal {
+  static constexpr R make() noexcept {
+    using T = typename R::value_type;
+    constexpr T n = nan_v<T>;
+    constexpr representation_kind k = kind_v<R>;
+    if constexpr (k == representation_kind::rotation3) {
+      return detail::rotation_access::unchecked(mat3<T>{1, 0, 0, 0, n, 0, 0, 0, 1});
+    } else if constexpr (k == representation_kind::quaternion) {
+      return detail::quaternion_access::unchecked(n, T(0), T(0), T(0));
+    } else if constexpr (k == representation_kind::axis_angle) {
+      return detail::axis_angle_access::unchecked(vec3<T>{0, 0, 1}, typename R::angle_type{n});
+    } else if constexpr (k == representation_kind::euler) {
+      using A = typename R::angle_type;
+      return detail::euler_access::unchecked<R>(A{T(0)}, A{T(0)}, A{n});
+    } else {
+      return R{radians<T>{n}};  // public: rot_x(NaN) is a constant expression
+    }
+  }
+};
+
+// Probes: is Maker::make() / rotation_cast<To>(Maker::make()) a constant expression?
+template <class Maker, class = void>
+struct makes_constant : std::false_type {};
+template <class Maker>
+struct makes_constant<Maker, std::void_t<std::integral_constant<bool, (Maker::make(), true)>>> : std::true_type {};
+
+template <class To, class Maker, class = void>
+struct casts_constant : std::false_type {};
+template <class To, class Maker>
+struct casts_constant<To, Maker, std::void_t<std::integral_constant<bool, (rotation_cast<To>(Maker::make()), true)>>>
+    : std::true_type {};
+
+template <class To, class Maker, class = void>
+struct try_casts_empty : std::false_type {};
+template <class To, class Maker>
+struct try_casts_empty<To, Maker, std::void_t<std::integral_constant<bool, !try_rotation_cast<To>(Maker::make()).has_value()>>>
+    : std::integral_constant<bool, !try_rotation_cast<To>(Maker::make()).has_value()> {};
+
+// (1) constructors
+template <class R>
+constexpr bool constructor_ok() noexcept {
+  constexpr bool axis_rot = kind_v<R> == representation_kind::axis_rotation;
+  return makes_constant<good<R>>::value && makes_constant<bad_public<R, 0>>::value == axis_rot &&
+         makes_constant<bad_public<R, 1>>::value == axis_rot && makes_constant<bad_public<R, 2>>::value == axis_rot &&
+         makes_constant<bad_public<R, 3>>::value == axis_rot;
+}
+template <class... R>
+constexpr std::size_t constructors_ok(type_list<R...>) noexcept {
+  return (std::size_t{0} + ... + (constructor_ok<R>() ? 1U : 0U));
+}
+
+// (2) every pair: From in the first list, every cast target To in the second
+template <class From, class To>
+constexpr std::size_t pair_ok() noexcept {
+  if constexpr (detail::is_cast_target_v<To>) {
+    return casts_constant<To, good<From>>::value && !casts_constant<To, bad_internal<From>>::value &&
+                   try_casts_empty<To, bad_internal<From>>::value && !try_casts_empty<To, good<From>>::value
+               ? 1U
+               : 0U;
+  } else {
+    return 1U;
+  }
+}
+template <class From, class... To>
+constexpr std::size_t row_ok(type_list<To...>) noexcept {
+  return (std::size_t{0} + ... + pair_ok<From, To>());
+}
+template <class Targets, class... From>
+constexpr std::size_t pairs_ok(type_list<From...>) noexcept {
+  return (std::size_t{0} + ... + row_ok<From>(Targets{}));
+}
+
+template <class T, class U>
+using list = rotation_types<T, U>;
+constexpr std::size_t n = list<double, radian>::size;  // 30, and the list is complete (rotation_cast.hpp)
+static_assert(n == 30);
+
+static_assert(constructors_ok(list<double, radian>{}) == n);
+static_assert(constructors_ok(list<float, degree>{}) == n);
+static_assert(constructors_ok(list<double, turn>{}) == n);
+static_assert(constructors_ok(list<float, gradian>{}) == n);
+
+// Every pair, in the four value-type combinations; every unit appears as a source and a target.
+static_assert(pairs_ok<list<double, gradian>>(list<double, radian>{}) == n * n);
+static_assert(pairs_ok<list<float, radian>>(list<float, turn>{}) == n * n);
+static_assert(pairs_ok<list<float, turn>>(list<double, degree>{}) == n * n);
+static_assert(pairs_ok<list<double, degree>>(list<float, gradian>{}) == n * n);
+
+// (3) nearest_rotation, and a mat3 source
+struct bad_matrix {
+  static constexpr mat3<double> m{1, 0, 0, 0, 1, 0, 0, 0, nan_v<double>};
+};
+struct nearest_of_bad {
+  static constexpr rotation3<double> make() noexcept { return nearest_rotation(bad_matrix::m); }
+};
+struct nearest_of_good {
+  static constexpr rotation3<double> make() noexcept { return nearest_rotation(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}); }
+};
+struct cast_of_bad_matrix {
+  static constexpr axis_angle<double> make() noexcept { return rotation_cast<axis_angle<double>>(bad_matrix::m); }
+};
+static_assert(!makes_constant<nearest_of_bad>::value && makes_constant<nearest_of_good>::value);
+static_assert(!makes_constant<cast_of_bad_matrix>::value);
+static_assert(!try_nearest_rotation(bad_matrix::m).has_value());
+static_assert(!try_rotation_cast<axis_angle<double>>(bad_matrix::m).has_value());
+
+// A cast whose result overflows the target's unit: not a constant expression, try_ empty.
+struct huge_turns {
+  static constexpr axis_angle<double, turn> make() noexcept {
+    return axis_angle<double, turn>{vec3<double>{0, 0, 1}, turns<double>{1e308}};
+  }
+};
+// (On Clang the named error rotation_cast_error_result_is_not_finite_in_the_target_type; GCC stops
+// earlier, at the overflow of the unit conversion itself: fail/repr_rotation_cast_result_not_finite.cpp.
+// For the same reason try_rotation_cast of it is a constant expression on Clang only; at run time
+// it is empty on both, tests/narrowing_cast_test.cpp.)
+static_assert(makes_constant<huge_turns>::value && !casts_constant<axis_angle<double>, huge_turns>::value);
+static_assert(casts_constant<axis_angle<float, degree>, huge_turns>::value);  // reduced first: 0 turns
+
+}  // namespace
+
+int main() { return 0; }
