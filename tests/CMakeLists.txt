@@ -75,6 +75,12 @@ if(ROTKIT_TEST_SOURCES)
     target_link_options(rotkit_tests PRIVATE ${_sanitize_flags})
   endif()
 
+  # poison_test.cpp instantiates a cast for each of 3,348 pairs of rotation types: minutes of
+  # optimisation for one file (g++ -O2 5 min, clang++ -O3 over 10). Its property is the value of
+  # each operation, which -O0 computes with the same IEEE operations; the optimised code of the
+  # same functions runs in every other test file.
+  set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/poison_test.cpp" PROPERTIES COMPILE_OPTIONS "-O0")
+
   # Runs in declaration order (Catch2's default): results are reproducible.
   # A test case whose name CTest cannot pass back to Catch2 (e.g. one with a ';') would run no
   # test at all and still exit 0: "No test cases matched" makes that a failure.

@@ -16,6 +16,11 @@
 // Each enumeration also checks the control (the same operation on a valid input gives a finite
 // rotation, or a value), so a test that could not fail would fail. The counts are printed.
 //
+// Compiled with -O0 (tests/CMakeLists.txt): the 3,348 cast pairs instantiate as many casts, which
+// took g++ -O2 five minutes and clang++ -O3 over ten; the property is the value of each operation,
+// which -O0 computes with the same IEEE operations (no excess precision, no contraction), and the
+// optimised code of the same functions is exercised by every other test file.
+//
 // Then the regression cases of issue 19 for casts that change the value type: they round the
 // rotation, not the angle (bounds derived below, next to the checks).
 #include <rotkit/boost_units.hpp>
@@ -61,15 +66,37 @@ std::string type_name() {
   return __PRETTY_FUNCTION__;
 }
 
+template <class A, class B>
+std::string pair_name() {
+  return type_name<A>() + " , " + type_name<B>();
+}
+
+// Counts checks; the message of the first failure names the check and its types (built only then:
+// string code in each of the thousands of instantiations would dominate the compile time).
 struct tally {
   long checks = 0;
   long failures = 0;
   std::string first;
-  void operator()(bool ok, const std::string& what) {
+  void operator()(bool ok, const char* what, std::string (*name)()) {
     ++checks;
-    if (!ok && failures++ == 0) first = what;
+    if (!ok && failures++ == 0) first = std::string(what) + ": " + name();
   }
 };
+
+// Each operation out of line, once per pair of types (so each cast is instantiated and compiled
+// once, not at every check).
+template <class To, class From>
+[[gnu::noinline]] To cast(const From& f) {
+  return rotation_cast<To>(f);
+}
+template <class To, class From>
+[[gnu::noinline]] std::optional<To> try_cast(const From& f) {
+  return try_rotation_cast<To>(f);
+}
+template <class A, class B>
+[[gnu::noinline]] auto product(const A& a, const B& b) {
+  return a * b;
+}
 
 template <class... R, class F>
 void for_each_type(type_list<R...>, F&& f) {
@@ -127,8 +154,8 @@ bool is_poisoned_value(const R& r) {
 template <class R>
 bool is_rejected(const R& r) {
   using T = typename R::value_type;
-  return any_nonfinite(r.matrix()) && !try_rotation_cast<quaternion<T>>(r).has_value() &&
-         is_poisoned_value(rotation_cast<quaternion<T>>(r));
+  return any_nonfinite(r.matrix()) && !try_cast<quaternion<T>>(r).has_value() &&
+         is_poisoned_value(cast<quaternion<T>>(r));
 }
 
 // A valid rotation of each type, from a random quaternion / angles (public constructors only).
@@ -223,24 +250,24 @@ template <class T, class U>
 void check_constructors(tally& t) {
   for_each_type(rotkit::rotation_types<T, U>{}, [&t](auto* tag) {
     using R = std::remove_pointer_t<decltype(tag)>;
-    const std::string name = type_name<R>();
-    for_each_bad<R>([&](const R& r) { t(is_poisoned_value(r), "constructor poisons: " + name); });
+    const auto name = &type_name<R>;
+    for_each_bad<R>([&](const R& r) { t(is_poisoned_value(r), "constructor poisons", name); });
     constexpr representation_kind k = kind_v<R>;
     for (const T b : bad_values<T>) {
       const T x = opaque(b);
       if constexpr (k == representation_kind::rotation3) {
-        t(!R::try_from_matrix(mat3<T>{x, 0, 0, 0, 1, 0, 0, 0, 1}).has_value(), "try_from_matrix: " + name);
-        t(is_poisoned_value(R::from_rows({1, 0, 0}, {0, x, 0}, {0, 0, 1})), "from_rows: " + name);
+        t(!R::try_from_matrix(mat3<T>{x, 0, 0, 0, 1, 0, 0, 0, 1}).has_value(), "try_from_matrix", name);
+        t(is_poisoned_value(R::from_rows({1, 0, 0}, {0, x, 0}, {0, 0, 1})), "from_rows", name);
       } else if constexpr (k == representation_kind::quaternion) {
-        t(!R::try_make(T(1), x, T(0), T(0)).has_value(), "try_make: " + name);
-        t(is_poisoned_value(R::from_unnormalized(T(1), T(0), x, T(0))), "from_unnormalized: " + name);
-        t(!R::try_from_unnormalized(T(1), T(0), T(0), x).has_value(), "try_from_unnormalized: " + name);
+        t(!R::try_make(T(1), x, T(0), T(0)).has_value(), "try_make", name);
+        t(is_poisoned_value(R::from_unnormalized(T(1), T(0), x, T(0))), "from_unnormalized", name);
+        t(!R::try_from_unnormalized(T(1), T(0), T(0), x).has_value(), "try_from_unnormalized", name);
       } else if constexpr (k == representation_kind::axis_angle) {
-        t(!R::try_make({0, 0, 1}, typename R::angle_type{x}).has_value(), "try_make angle: " + name);
-        t(!R::try_make({x, 0, 1}, typename R::angle_type{T(1)}).has_value(), "try_make axis: " + name);
+        t(!R::try_make({0, 0, 1}, typename R::angle_type{x}).has_value(), "try_make angle", name);
+        t(!R::try_make({x, 0, 1}, typename R::angle_type{T(1)}).has_value(), "try_make axis", name);
       } else if constexpr (k == representation_kind::euler) {
         using A = typename R::angle_type;
-        t(!R::try_make(A{T(0)}, A{x}, A{T(0)}).has_value(), "try_make: " + name);
+        t(!R::try_make(A{T(0)}, A{x}, A{T(0)}).has_value(), "try_make", name);
       }
     }
   });
@@ -256,13 +283,13 @@ void check_cast_pairs(tally& t, long& pairs) {
       using To = std::remove_pointer_t<decltype(to_tag)>;
       if constexpr (is_target_v<To>) {
         ++pairs;
-        const std::string name = type_name<From>() + " -> " + type_name<To>();
+        const auto name = &pair_name<From, To>;
         for_each_bad<From>([&](const From& bad) {
-          t(is_poisoned_value(rotation_cast<To>(bad)), "rotation_cast poisons: " + name);
-          t(!try_rotation_cast<To>(bad).has_value(), "try_rotation_cast empty: " + name);
+          t(is_poisoned_value(cast<To>(bad)), "rotation_cast poisons", name);
+          t(!try_cast<To>(bad).has_value(), "try_rotation_cast empty", name);
         });
-        t(finite_matrix(rotation_cast<To>(good).matrix()), "control, rotation_cast of a rotation: " + name);
-        t(try_rotation_cast<To>(good).has_value(), "control, try_rotation_cast of a rotation: " + name);
+        t(finite_matrix(cast<To>(good).matrix()), "control, rotation_cast of a rotation", name);
+        t(try_cast<To>(good).has_value(), "control, try_rotation_cast of a rotation", name);
       }
     });
   });
@@ -271,15 +298,17 @@ void check_cast_pairs(tally& t, long& pairs) {
     using To = std::remove_pointer_t<decltype(to_tag)>;
     if constexpr (is_target_v<To>) {
       ++pairs;
+      const auto name = &pair_name<mat3<TF>, To>;
       for (const TF b : bad_values<TF>) {
         const mat3<TF> m{1, 0, 0, 0, 1, 0, 0, 0, opaque(b)};
-        t(is_poisoned_value(rotation_cast<To>(m)), "rotation_cast poisons: mat3 -> " + type_name<To>());
-        t(!try_rotation_cast<To>(m).has_value(), "try_rotation_cast empty: mat3 -> " + type_name<To>());
+        t(is_poisoned_value(cast<To>(m)), "rotation_cast poisons", name);
+        t(!try_cast<To>(m).has_value(), "try_rotation_cast empty", name);
       }
       // a finite matrix that is not a rotation (issue 19: {1, ..., 9} became the identity)
       const mat3<TF> m9{1, 2, 3, 4, 5, 6, 7, 8, opaque(TF(9))};
-      t(is_poisoned_value(rotation_cast<To>(m9)), "rotation_cast poisons: mat3 {1..9} -> " + type_name<To>());
-      t(!try_rotation_cast<To>(m9).has_value(), "try_rotation_cast empty: mat3 {1..9} -> " + type_name<To>());
+      t(is_poisoned_value(cast<To>(m9)), "rotation_cast poisons, {1..9}", name);
+      t(!try_cast<To>(m9).has_value(), "try_rotation_cast empty, {1..9}", name);
+      t(try_cast<To>(mat3<TF>{0, -1, 0, 1, 0, 0, 0, 0, opaque(TF(1))}).has_value(), "control, rotation matrix", name);
     }
   });
 }
@@ -294,11 +323,11 @@ void check_products(tally& t, long& pairs) {
       using B = std::remove_pointer_t<decltype(b_tag)>;
       ++pairs;
       const B gb = s.template make<B>();
-      const std::string name = type_name<A>() + " * " + type_name<B>();
-      for_each_bad<A>([&](const A& bad) { t(is_rejected(bad * gb), "bad * good: " + name); });
-      for_each_bad<B>([&](const B& bad) { t(is_rejected(ga * bad), "good * bad: " + name); });
-      const auto ok = ga * gb;
-      t(finite_matrix(ok.matrix()) && try_rotation_cast<quaternion<T>>(ok).has_value(), "control, good * good: " + name);
+      const auto name = &pair_name<A, B>;
+      for_each_bad<A>([&](const A& bad) { t(is_rejected(product(bad, gb)), "bad * good", name); });
+      for_each_bad<B>([&](const B& bad) { t(is_rejected(product(ga, bad)), "good * bad", name); });
+      const auto ok = product(ga, gb);
+      t(finite_matrix(ok.matrix()) && try_cast<quaternion<T>>(ok).has_value(), "control, good * good", name);
     });
   });
 }
@@ -308,20 +337,20 @@ void check_apply_inverse(tally& t) {
   sampler<T> s;
   for_each_type(rotkit::rotation_types<T>{}, [&](auto* tag) {
     using R = std::remove_pointer_t<decltype(tag)>;
-    const std::string name = type_name<R>();
+    const auto name = &type_name<R>;
     const R good = s.template make<R>();
     const vec3<T> p{T(0.5), T(-0.25), T(2)};
     for_each_bad<R>([&](const R& bad) {
-      t(any_nonfinite(bad * p), "poisoned * p: " + name);
-      t(is_rejected(bad.inverse()), "poisoned inverse: " + name);
+      t(any_nonfinite(product(bad, p)), "poisoned * p", name);
+      t(is_rejected(bad.inverse()), "poisoned inverse", name);
     });
     for (const T b : bad_values<T>)
       for (std::size_t i = 0; i < 3; ++i) {
         vec3<T> v = p;
         v[i] = opaque(b);
-        t(any_nonfinite(good * v), "rotation * non-finite p: " + name);
+        t(any_nonfinite(product(good, v)), "rotation * non-finite p", name);
       }
-    t(!any_nonfinite(good * p) && !any_nonfinite(good.inverse().matrix()), "control, apply and inverse: " + name);
+    t(!any_nonfinite(product(good, p)) && !any_nonfinite(good.inverse().matrix()), "control, apply and inverse", name);
   });
 }
 
@@ -331,10 +360,11 @@ void check_nearest_rotation(tally& t) {
     for (std::size_t k = 0; k < 9; ++k) {
       mat3<T> m{T(0.9), 0, 0, 0, T(1.1), 0, 0, 0, 1};
       m(k / 3, k % 3) = opaque(b);
-      t(is_poisoned_value(rotkit::nearest_rotation(m)), "nearest_rotation poisons");
-      t(!rotkit::try_nearest_rotation(m).has_value(), "try_nearest_rotation empty");
+      t(is_poisoned_value(rotkit::nearest_rotation(m)), "nearest_rotation poisons", &type_name<T>);
+      t(!rotkit::try_nearest_rotation(m).has_value(), "try_nearest_rotation empty", &type_name<T>);
     }
-  t(rotkit::try_nearest_rotation(mat3<T>{T(0.9), 0, 0, 0, T(1.1), 0, 0, 0, 1}).has_value(), "control, nearest_rotation");
+  t(rotkit::try_nearest_rotation(mat3<T>{T(0.9), 0, 0, 0, T(1.1), 0, 0, 0, 1}).has_value(), "control, nearest_rotation",
+    &type_name<T>);
 }
 
 struct frame_a {};
@@ -350,17 +380,17 @@ void check_frames(tally& t, long& framed_types) {
     using R = std::remove_pointer_t<decltype(tag)>;
     if constexpr (rotkit::detail::is_rotation_like<R>::value) {
     ++framed_types;
-    const std::string name = type_name<R>();
+    const auto name = &type_name<R>;
     const auto good = rotkit::frames<frame_b, frame_c>(s.template make<R>());
     const auto v = rotkit::in<frame_c>(vec3<T>{1, 2, 3});
     for_each_bad<R>([&](const R& bad) {
       const auto f = rotkit::frames<frame_a, frame_b>(bad);
-      t(is_rejected((f * good).unframed()), "framed poisoned * framed: " + name);
-      t(is_rejected(f.inverse().unframed()), "framed poisoned inverse: " + name);
-      t(any_nonfinite((rotkit::frames<frame_a, frame_c>(bad) * v).coords()), "framed poisoned * vec_in: " + name);
-      t(any_nonfinite(f.matrix()), "framed poisoned matrix: " + name);
+      t(is_rejected(product(f, good).unframed()), "framed poisoned * framed", name);
+      t(is_rejected(f.inverse().unframed()), "framed poisoned inverse", name);
+      t(any_nonfinite(product(rotkit::frames<frame_a, frame_c>(bad), v).coords()), "framed poisoned * vec_in", name);
+      t(any_nonfinite(f.matrix()), "framed poisoned matrix", name);
     });
-    t(!any_nonfinite((good * v).coords()), "control, framed: " + name);
+    t(!any_nonfinite(product(good, v).coords()), "control, framed", name);
     }
   });
 }
@@ -371,16 +401,16 @@ void check_boost(tally& t) {
   for (const T b : bad_values<T>) {
     const auto qd = bu::quantity<bu::degree::plane_angle, T>::from_value(opaque(b));
     const auto qr = bu::quantity<bu::si::plane_angle, T>::from_value(opaque(b));
-    t(nonfinite(rotkit::from_boost(qd).value()), "from_boost keeps the non-finite value");
+    t(nonfinite(rotkit::from_boost(qd).value()), "from_boost keeps the non-finite value", &type_name<T>);
     t(is_poisoned_value(rotkit::rot_x(qr)) && is_poisoned_value(rotkit::rot_y(qd)) && is_poisoned_value(rotkit::rot_z(qr)),
-      "boost rot_x/y/z of a non-finite quantity");
-    t(is_poisoned_value(rotation_cast<axis_angle<T>>(rotkit::rot_z(qd))), "boost rot_z -> axis_angle poisons");
-    t(is_poisoned_value(rotation_cast<rotkit::yaw_pitch_roll<T>>(rotkit::rot_x(qr))), "boost rot_x -> euler poisons");
+      "boost rot_x/y/z of a non-finite quantity", &type_name<T>);
+    t(is_poisoned_value(rotation_cast<axis_angle<T>>(rotkit::rot_z(qd))), "boost rot_z -> axis_angle poisons", &type_name<T>);
+    t(is_poisoned_value(rotation_cast<rotkit::yaw_pitch_roll<T>>(rotkit::rot_x(qr))), "boost rot_x -> euler poisons", &type_name<T>);
     const auto r2 = rotkit::make_rotation2(qd);
-    t(std::isnan(r2.cos()) && std::isnan(r2.sin()), "boost make_rotation2 of a non-finite quantity");
+    t(std::isnan(r2.cos()) && std::isnan(r2.sin()), "boost make_rotation2 of a non-finite quantity", &type_name<T>);
   }
   const auto ok = bu::quantity<bu::degree::plane_angle, T>::from_value(T(30));
-  t(try_rotation_cast<axis_angle<T>>(rotkit::rot_z(ok)).has_value(), "control, boost");
+  t(try_rotation_cast<axis_angle<T>>(rotkit::rot_z(ok)).has_value(), "control, boost", &type_name<T>);
 }
 
 void report(const char* what, const tally& t) {
@@ -406,15 +436,14 @@ TEST_CASE("poison: every rotation_cast pair, float and double, every unit: poiso
           "[poison][REQ-BAD-11]") {
   tally t;
   long pairs = 0;
-  // Every pair of rotation_types (and a mat3 source), narrowing and widening (float and double on
-  // both sides); the units of the two calls differ on each side. The same-type combinations of
-  // every pair, and every unit on each side, are proved in constant evaluation
-  // (static_tests/poison.cpp: the same code); at run time they would double this file's compile
-  // time (each pair instantiates its own cast; about 80 s per combination with g++ -O2).
+  // Every pair of rotation_types (and a mat3 source), in the four value-type combinations; the
+  // unit pairs cover every unit as a source and as a target.
+  check_cast_pairs<double, rotkit::radian, double, rotkit::gradian>(t, pairs);
+  check_cast_pairs<float, rotkit::turn, float, rotkit::radian>(t, pairs);
   check_cast_pairs<double, rotkit::degree, float, rotkit::turn>(t, pairs);
-  check_cast_pairs<float, rotkit::gradian, double, rotkit::radian>(t, pairs);
+  check_cast_pairs<float, rotkit::gradian, double, rotkit::degree>(t, pairs);
   std::printf("poison_test: %ld cast pairs\n", pairs);
-  CHECK(pairs == 2 * (30 + 1) * 27);
+  CHECK(pairs == 4 * (30 + 1) * 27);
   report("casts", t);
 }
 
