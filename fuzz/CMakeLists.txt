@@ -49,6 +49,10 @@ rotkit_add_fuzzer(try_construct ${ROTKIT_MPFR_LIBRARY} ${ROTKIT_GMP_LIBRARY})
 target_include_directories(rotkit_fuzz_try_construct SYSTEM PRIVATE "${ROTKIT_MPFR_INCLUDE_DIR}")
 target_include_directories(rotkit_fuzz_try_construct PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 
+# Output oracles for rotation_cast: poison in -> poison out, valid in -> the same rotation out,
+# round trips (libm in double as the oracle; no MPFR needed).
+rotkit_add_fuzzer(cast_oracle)
+
 rotkit_add_fuzzer(literal ${ROTKIT_MPFR_LIBRARY} ${ROTKIT_GMP_LIBRARY})
 target_include_directories(rotkit_fuzz_literal SYSTEM PRIVATE "${ROTKIT_MPFR_INCLUDE_DIR}")
 target_include_directories(rotkit_fuzz_literal PRIVATE "${PROJECT_SOURCE_DIR}/tests")

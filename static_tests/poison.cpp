@@ -16,8 +16,8 @@
 //
 // Detection idiom: a constant-expression probe in a template argument; a call that reaches one of
 // the named error functions (not constexpr) makes the substitution fail. Which error is reached is
-// checked by the must-not-compile cases: fail/repr_rotation_cast_poisoned_source.cpp,
-// fail/repr_rotation_cast_result_not_finite.cpp and the repr_* constructor cases.
+// checked by the must-not-compile cases: fail/repr_rotation_cast_poisoned_source.cpp
+// and the repr_* constructor cases (static_tests/fail/).
 // covers: REQ-BAD-11
 #include <rotkit/nearest_rotation.hpp>
 #include <rotkit/rotation_cast.hpp>
@@ -187,18 +187,14 @@ static_assert(!makes_constant<cast_of_bad_matrix>::value);
 static_assert(!try_nearest_rotation(bad_matrix::m).has_value());
 static_assert(!try_rotation_cast<axis_angle<double>>(bad_matrix::m).has_value());
 
-// A cast whose result overflows the target's unit: not a constant expression, try_ empty.
-struct huge_turns {
-  static constexpr axis_angle<double, turn> make() noexcept {
-    return axis_angle<double, turn>{vec3<double>{0, 0, 1}, turns<double>{1e308}};
-  }
-};
-// (On Clang the named error rotation_cast_error_result_is_not_finite_in_the_target_type; GCC stops
-// earlier, at the overflow of the unit conversion itself: fail/repr_rotation_cast_result_not_finite.cpp.
-// For the same reason try_rotation_cast of it is a constant expression on Clang only; at run time
-// it is empty on both, tests/narrowing_cast_test.cpp.)
-static_assert(makes_constant<huge_turns>::value && !casts_constant<axis_angle<double>, huge_turns>::value);
-static_assert(casts_constant<axis_angle<float, degree>, huge_turns>::value);  // reduced first: 0 turns
+// A finite angle of any size in another unit (issue 19: 1e308 turns overflowed in radians, and an
+// unreduced angle lost its residue): reduced in its own unit first, 1e308 turns is 0.
+constexpr axis_angle<double, turn> huge_turns{vec3<double>{0, 0, 1}, turns<double>{1e308}};
+static_assert(rotation_cast<axis_angle<double>>(huge_turns).angle().value() == 0.0);
+static_assert(rotation_cast<axis_angle<float, degree>>(huge_turns).angle().value() == 0.0f);
+static_assert(rotation_cast<axis_angle<float, turn>>(axis_angle<double, degree>{vec3<double>{0, 0, 1}, degrees<double>{1e300 + 0.0}})
+                  .angle()
+                  .value() == static_cast<float>(detail::wrap_period(1e300, 360) / 360));
 
 }  // namespace
 

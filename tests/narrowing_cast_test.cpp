@@ -146,22 +146,31 @@ TEST_CASE("narrowing casts: quaternion double -> float is canonical and rounds t
   CHECK(worst <= 4 * epsf);
 }
 
-TEST_CASE("casts: a result that is not finite in the target type is refused", "[narrowing][REQ-REP-13][REQ-BAD-11]") {
-  // 1e308 turns is a finite axis_angle; in radians it overflows (same value type, unit conversion)
+TEST_CASE("unit conversions of the same value type reduce huge angles first", "[narrowing][REQ-REP-13]") {
+  // 1e308 turns is a finite axis_angle; multiplied into radians it overflowed (an infinite angle,
+  // returned by try_rotation_cast as a success). Reduced in turns first, it is the identity.
   const axis_angle<double, rotkit::turn> huge{vec3<double>{0, 0, 1}, rotkit::turns<double>{opaque(1e308)}};
-  CHECK_FALSE(try_rotation_cast<axis_angle<double>>(huge).has_value());
-  const axis_angle<double> poisoned = rotation_cast<axis_angle<double>>(huge);
-  CHECK(std::isnan(poisoned.angle().value()));
-  CHECK(std::isnan(poisoned.axis()[0]));
-  // narrowed, it is reduced first: exactly 0 turns, so a finite result
-  const auto f = try_rotation_cast<axis_angle<float, rotkit::turn>>(huge);
-  REQUIRE(f.has_value());
-  CHECK(f->angle().value() == 0.0f);
-  // beyond FLT_MAX (issue 19: an infinite angle returned as a success)
-  const auto g = try_rotation_cast<axis_angle<float>>(axis_angle<double>{vec3<double>{1, 0, 0}, rotkit::radians<double>{opaque(1e300)}});
-  REQUIRE(g.has_value());
-  CHECK(std::isfinite(g->angle().value()));
-  CHECK(std::abs(g->angle().value()) <= 3.1415927f);
+  const auto r = try_rotation_cast<axis_angle<double>>(huge);
+  REQUIRE(r.has_value());
+  CHECK(r->angle().value() == 0.0);
+  // found by fuzz/cast_oracle.cpp: 6.4e11 degrees (float) to turns in float kept no fraction of a
+  // turn (0.88 off); now within the narrowing bound of the source rotation
+  const axis_angle<float, rotkit::degree> big{vec3<float>{0x1.cc0e76p-13f, -0x1.cc0e76p-1f, 0x1.c168ap-2f},
+                                              rotkit::degrees<float>{opaque(0x1.2a05f2p+39f)}};
+  errors e;
+  const auto t = try_rotation_cast<axis_angle<float, rotkit::turn>>(big);
+  REQUIRE(t.has_value());
+  e.vs_source = max_abs_diff(as_double_matrix(*t), as_double_matrix(big));
+  // degrees -> turns of an angle within a half turn: one rounding of the angle (u pi) and none of
+  // the axis: within 2 eps_f
+  INFO("error " << e.vs_source / epsf << " eps");
+  CHECK(e.vs_source <= 2 * epsf);
+  // within a half turn: the plain unit conversion, unchanged (+180 degrees stays +pi)
+  const auto half = rotation_cast<axis_angle<double>>(axis_angle<double, rotkit::degree>{vec3<double>{1, 0, 0}, 180_deg});
+  CHECK(half.angle().value() == rotkit::radians<double>{180_deg}.value());
+  const auto e180 = rotation_cast<rotkit::yaw_pitch_roll<double>>(rotkit::yaw_pitch_roll<double, rotkit::degree>{180_deg, 90_deg, -180_deg});
+  CHECK(e180.first().value() == -e180.third().value());
+  CHECK(e180.first().value() > 3.14);
 }
 
 TEST_CASE("casts: the issue-19 poison cases give the poisoned axis_angle and all-NaN Euler angles",

@@ -23,20 +23,19 @@
 //   Value type: as angle_cast, the representation is converted in the wider of the two types and
 //   rounded once to the narrower; a float rotation widened to double is re-normalised in double
 //   (a float-accurate matrix or quaternion is not unit within double's tolerance otherwise), and a
-//   quaternion result is canonical. Narrowing rounds the rotation, not an angle: an axis_angle or
-//   Euler source of the target's kind has its angles reduced into a half turn in its own type and
-//   unit first, so any finite angle gives the source rotation within 4 eps of the target type
-//   (axis_angle, quaternion; Euler 8 eps; docs/representations.md).
+//   quaternion result is canonical. A change of value type or unit rounds the rotation, not an
+//   angle: an axis_angle or Euler source of the target's kind has each angle beyond a half turn
+//   reduced into one, in its own type and unit, first, so any finite angle gives the source
+//   rotation within 4 eps of the target type (axis_angle, quaternion; Euler 8 eps;
+//   docs/representations.md) and never overflows.
 //   Bad input: a source with a non-finite number (a poisoned value, an axis_rotation of a NaN
-//   angle) gives the poisoned To, and a result that is not finite in To's type too; in a constant
-//   expression both are compile errors (rotation_cast_error_source_is_poisoned_or_not_finite,
-//   rotation_cast_error_result_is_not_finite_in_the_target_type).
+//   angle) gives the poisoned To; in a constant expression it is a compile error
+//   (rotation_cast_error_source_is_poisoned_or_not_finite).
 //
 // try_rotation_cast<To>(from): std::optional<To>, empty when the source is not a valid rotation:
 // a mat3 that is not a rotation within default_tolerance, a rotation3 whose matrix no longer is (a
 // poisoned or drifted one), a quaternion that is not unit within default_tolerance, or a poisoned
-// axis_angle, euler or axis_rotation (non-finite); and empty when the result is not finite in To's
-// type.
+// axis_angle, euler or axis_rotation (non-finite).
 //
 // rotation_types<T, Unit>: every 3D rotation type as a type_list (checked complete below), for
 // generic code and tests.
@@ -72,7 +71,6 @@ enum class representation_kind { none, matrix, rotation3, quaternion, axis_angle
 
 // Reaching one of these in a constant expression is the compile error; the name is the message.
 inline void rotation_cast_error_source_is_poisoned_or_not_finite() noexcept {}
-inline void rotation_cast_error_result_is_not_finite_in_the_target_type() noexcept {}
 
 template <class R>
 struct representation_traits {
@@ -162,19 +160,28 @@ constexpr To poisoned_value() noexcept {
   }
 }
 
-// The same rotation with every angle reduced into [-half turn, half turn] of its own unit and
-// value type (angle::normalized(): exact in degrees, turns and gradians, x mod 2 pi rounded once in
-// radians). Applied before a narrowing cast of an axis_angle or an Euler triple, so that the
-// narrowing rounds the rotation, not an angle of any size: 1e10 rad or 1e300 degrees would
-// otherwise lose every digit of their residue, or overflow, when rounded to float.
+// An angle beyond a half turn reduced into [-half turn, half turn) of its own unit and value type
+// (angle::normalized(): exact in degrees, turns and gradians, x mod 2 pi rounded once in radians);
+// an angle within a half turn unchanged (normalized() would move +half turn to -half turn).
+template <class T, class U>
+constexpr angle<T, U> reduced_angle(angle<T, U> a) noexcept {
+  if constexpr (unit_traits<U>::periodic) {
+    if (abs(a.value()) <= T(U::period) / T(2)) return a;
+  }
+  return a.normalized();  // radians: the identity on [-pi, pi)
+}
+// The same rotation with every angle reduced so: applied before a cast of an axis_angle or an
+// Euler triple to the same kind in another unit or value type, so that the cast rounds the
+// rotation, not an angle of any size (1e10 rad or 1e300 degrees would otherwise lose every digit
+// of their residue when rounded to float or multiplied into another unit, or overflow).
 template <class T, class U>
 constexpr axis_angle<T, U> reduced(const axis_angle<T, U>& r) noexcept {
-  return axis_angle_access::unchecked(r.axis(), r.angle().normalized());
+  return axis_angle_access::unchecked(r.axis(), reduced_angle(r.angle()));
 }
 template <class A1, class A2, class A3, class O, class T, class U>
 constexpr euler<A1, A2, A3, O, T, U> reduced(const euler<A1, A2, A3, O, T, U>& e) noexcept {
-  return euler_access::unchecked<euler<A1, A2, A3, O, T, U>>(e.first().normalized(), e.second().normalized(),
-                                                             e.third().normalized());
+  return euler_access::unchecked<euler<A1, A2, A3, O, T, U>>(reduced_angle(e.first()), reduced_angle(e.second()),
+                                                             reduced_angle(e.third()));
 }
 template <class R>
 constexpr const R& reduced(const R& r) noexcept {  // other kinds: no angle to reduce
@@ -375,9 +382,9 @@ inline constexpr bool is_rotation_type_v =
     detail::kind_v<R> != detail::representation_kind::none && detail::kind_v<R> != detail::representation_kind::matrix;
 
 namespace detail {
-// The conversion proper, for a finite rotation (not a mat3) of a valid pair of types.
+// The conversion of a reduced source.
 template <class To, class From>
-constexpr To convert(const From& from) noexcept {
+constexpr To convert_reduced(const From& from) noexcept {
   using TF = typename representation_traits<From>::value_type;
   using TT = typename representation_traits<To>::value_type;
   if constexpr (std::is_same_v<TF, TT>) {
@@ -385,15 +392,20 @@ constexpr To convert(const From& from) noexcept {
   } else if constexpr (sizeof(TT) > sizeof(TF)) {
     return convert_same_type<To>(value_cast<TT>(from));
   } else {
-    // Narrowing: converted in the source type, from the reduced angles when the source is of
-    // the target's kind (the only route that would otherwise keep an angle unreduced), then
-    // rounded once.
     using Mid = typename representation_traits<To>::template rebind<TF>;
-    if constexpr (kind_v<From> == kind_v<To>) {
-      return value_cast<TT>(convert_same_type<Mid>(reduced(from)));
-    } else {
-      return value_cast<TT>(convert_same_type<Mid>(from));
-    }
+    return value_cast<TT>(convert_same_type<Mid>(from));
+  }
+}
+// The conversion proper, for a finite rotation (not a mat3) of a valid pair of types. A source of
+// the target's kind (axis_angle, or Euler angles: the only routes that carry an angle through
+// unreduced) has its angles reduced first, in its own type and unit; other routes go through the
+// quaternion or the matrix, whose trigonometry reduces exactly. Same type: unchanged.
+template <class To, class From>
+constexpr To convert(const From& from) noexcept {
+  if constexpr (kind_v<From> == kind_v<To> && !std::is_same_v<To, From>) {
+    return convert_reduced<To>(reduced(from));
+  } else {
+    return convert_reduced<To>(from);
   }
 }
 }  // namespace detail
@@ -401,9 +413,9 @@ constexpr To convert(const From& from) noexcept {
 /// rotation_cast<To>(from): the rotation `from` as a To (see the header comment). A source with a
 /// non-finite number (a poisoned value, or an axis_rotation of a non-finite angle) gives the
 /// poisoned To: a compile error in a constant expression
-/// (rotation_cast_error_source_is_poisoned_or_not_finite). So does a result that is not finite
-/// in To's type, e.g. a same-type unit conversion that overflows
-/// (rotation_cast_error_result_is_not_finite_in_the_target_type).
+/// (rotation_cast_error_source_is_poisoned_or_not_finite). A finite source gives a finite result:
+/// the angles carried through are reduced first (detail::convert), so no unit or value-type
+/// conversion overflows.
 template <class To, class From>
 constexpr To rotation_cast(const From& from) noexcept {
   detail::check_cast_types<To, From>();
@@ -416,12 +428,7 @@ constexpr To rotation_cast(const From& from) noexcept {
         detail::rotation_cast_error_source_is_poisoned_or_not_finite();
         return detail::poisoned_value<To>();
       }
-      const To r = detail::convert<To>(from);
-      if (detail::has_non_finite(r)) {
-        detail::rotation_cast_error_result_is_not_finite_in_the_target_type();
-        return detail::poisoned_value<To>();
-      }
-      return r;
+      return detail::convert<To>(from);
     }
   } else {
     return To{};
@@ -453,9 +460,7 @@ constexpr std::optional<To> try_rotation_cast(const From& from) noexcept {
         ok = !detail::is_poisoned(from);
       }
       if (!ok) return std::nullopt;
-      const To r = detail::convert<To>(from);
-      if (detail::has_non_finite(r)) return std::nullopt;  // out of To's range
-      return r;
+      return detail::convert<To>(from);
     }
   } else {
     return std::nullopt;
