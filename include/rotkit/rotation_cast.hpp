@@ -235,8 +235,9 @@ namespace detail {
 
 // The completeness check: a bit per kind, per principal axis and per Euler convention
 // (A1, A2, A3, order) that the list holds; it must equal the bits of every kind, axis and valid
-// convention, computed from the definitions (consecutive axes differ). Bits 0-7: the kinds;
-// 7-9: the axes (bit 7 is also `end`, never set by a kind); 10-63: the 54 Euler conventions.
+// convention, computed from the definitions (consecutive axes differ). Bits 2-6: the kinds
+// (rotation3 .. axis_rotation); 7-9: the axes; 10-63: an axis triple and an order each (the 24
+// valid conventions among the 54). The size check rules out duplicates.
 template <class R>
 constexpr unsigned long long coverage_bits() noexcept {
   constexpr representation_kind k = kind_v<R>;
