@@ -184,7 +184,7 @@ constexpr euler<A1, A2, A3, O, T, U> reduced(const euler<A1, A2, A3, O, T, U>& e
                                                              reduced_angle(e.third()));
 }
 template <class R>
-constexpr const R& reduced(const R& r) noexcept {  // other kinds: no angle to reduce
+constexpr R reduced(const R& r) noexcept {  // other kinds: no angle to reduce (a copy, not a reference)
   return r;
 }
 
@@ -241,14 +241,15 @@ namespace detail {
 template <class R>
 constexpr unsigned long long coverage_bits() noexcept {
   constexpr representation_kind k = kind_v<R>;
-  unsigned long long b = 1ULL << static_cast<unsigned>(k);
+  constexpr unsigned long long kind_bit = 1ULL << static_cast<unsigned>(k);
   if constexpr (k == representation_kind::axis_rotation) {
-    b |= 1ULL << (7U + static_cast<unsigned>(R::axis_type::index));
+    return kind_bit | 1ULL << (7U + static_cast<unsigned>(R::axis_type::index));
   } else if constexpr (k == representation_kind::euler) {
-    const unsigned code = static_cast<unsigned>((R::first_axis::index * 3 + R::second_axis::index) * 3 + R::third_axis::index);
-    b |= 1ULL << (10U + (std::is_same_v<typename R::order, intrinsic> ? 0U : 27U) + code);
+    constexpr unsigned code = static_cast<unsigned>((R::first_axis::index * 3 + R::second_axis::index) * 3 + R::third_axis::index);
+    return kind_bit | 1ULL << (10U + (std::is_same_v<typename R::order, intrinsic> ? 0U : 27U) + code);
+  } else {
+    return kind_bit;
   }
-  return b;
 }
 template <class... R>
 constexpr unsigned long long coverage_of(type_list<R...>) noexcept {

@@ -68,7 +68,10 @@ constexpr quadrant_reduced<T> payne_hanek(T x) noexcept {
   std::uint32_t w[L] = {};      // the window, little-endian
   for (std::size_t i = 0; i < L; ++i) {
     const int j = j0 + static_cast<int>(L - 1 - i);
-    w[i] = (j < 0) ? 0u : two_over_pi_bits[static_cast<std::size_t>(j)];
+    // j < the table's length for every finite x (d.e <= emax); the test keeps every index in range
+    // on its face, for readers and analysers.
+    constexpr std::size_t n = std::extent_v<decltype(two_over_pi_bits)>;
+    w[i] = (j < 0 || static_cast<std::size_t>(j) >= n) ? 0u : two_over_pi_bits[static_cast<std::size_t>(j)];
   }
   const std::uint32_t m[2] = {static_cast<std::uint32_t>(d.m), static_cast<std::uint32_t>(d.m >> 32)};
 
