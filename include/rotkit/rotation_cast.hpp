@@ -243,10 +243,12 @@ constexpr unsigned long long coverage_bits() noexcept {
   constexpr representation_kind k = kind_v<R>;
   constexpr unsigned long long kind_bit = 1ULL << static_cast<unsigned>(k);
   if constexpr (k == representation_kind::axis_rotation) {
-    return kind_bit | 1ULL << (7U + static_cast<unsigned>(R::axis_type::index));
+    return kind_bit | (1ULL << (7U + static_cast<unsigned>(R::axis_type::index)));
   } else if constexpr (k == representation_kind::euler) {
     constexpr unsigned code = static_cast<unsigned>((R::first_axis::index * 3 + R::second_axis::index) * 3 + R::third_axis::index);
-    return kind_bit | 1ULL << (10U + (std::is_same_v<typename R::order, intrinsic> ? 0U : 27U) + code);
+    constexpr bool is_intrinsic = std::is_same_v<typename R::order, intrinsic>;
+    constexpr unsigned order_offset = is_intrinsic ? 0U : 27U;
+    return kind_bit | (1ULL << (10U + order_offset + code));
   } else {
     return kind_bit;
   }
