@@ -314,12 +314,11 @@ constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
 // below 2^6 (|r.lo| <= 2^-25 |r.hi| + 2^-38.6 <= 2^-11.9 |r.hi|, since |r.hi| >= 2^-26.6 there):
 // the float sin and cos polynomials accept such a pair (math/sincos.hpp) and save the three
 // operations; reduce_half_pi below renormalises it for every other caller.
-// Returns q mod 4 and stores r, as payne_hanek_float_into does: a quadrant_reduced<float>
-// ({unsigned, float, float}) returned from a call that is not inlined goes through the stack on
-// x86-64 (its first eightbyte mixes an integer and a float), and at -O2, where GCC did not inline
-// these, the store-forwarding stalls made sin and cos of floats above 2^6 cost 2.4 x as much
-// (measured: 29.6 ns against 12.2 ns per call). The quadrant comes back in a register, r in two
-// plain stores, each loaded back whole.
+// Returns q mod 4 and stores r, as payne_hanek_float_into does, rather than returning a
+// quadrant_reduced<float> ({unsigned, float, float}): when the call is not inlined, that struct goes
+// through the stack on x86-64 (its first eightbyte mixes an integer and a float) and is reloaded
+// piecewise, a store-forwarding stall. The quadrant comes back in a register, r in two plain
+// stores, each loaded back whole (docs/performance.md, "Float sin, cos, sincos").
 constexpr unsigned reduce_beyond_pi_4(float x, dword<float>& r) noexcept {
   if ((__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) < __builtin_bit_cast(std::uint32_t, cody_waite_small_limit_float)) {
     constexpr const float(&p)[4] = cody_waite_small_pi_2_float;
