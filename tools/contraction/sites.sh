@@ -27,14 +27,11 @@ for src in "$@"; do
        -fdump-tree-widening_mul-lineno -c "$src" -o /dev/null) || { echo "sites: $src failed to compile" >&2; exit 2; }
   done
 done
+# The fma_exact_product line itself is left out (its __builtin_fmaf is the intended fusion).
+exact_line="$(grep -n '__builtin_fmaf' "$root/include/rotkit/detail/double_word.hpp" | cut -d: -f1 | head -n1)"
 grep -h -o -E '\[[^]]*include/rotkit/[^]:]*:[0-9]+:[0-9]+\] [^=]*= \.(FMA|FMS|FNMA|FNMS)' "$tmp"/*/*widening_mul 2>/dev/null \
   | sed -E 's|^\[[^]]*include/rotkit/|include/rotkit/|; s|\] .*= \.| |; s|/[a-z_]+/\.\./|/|' \
-  | grep -v -E '^include/rotkit/detail/double_word.hpp:[0-9]+:[0-9]+ ' | sort -u > "$tmp/sites" || true
-# Drop the fma_exact_product line itself (its __builtin_fmaf is the intended fusion).
-exact_line="$(grep -n '__builtin_fmaf' "$root/include/rotkit/detail/double_word.hpp" | cut -d: -f1 | head -n1)"
-grep -h -o -E '\[[^]]*include/rotkit/detail/double_word.hpp:[0-9]+:[0-9]+\] [^=]*= \.(FMA|FMS|FNMA|FNMS)' "$tmp"/*/*widening_mul 2>/dev/null \
-  | sed -E 's|^\[[^]]*include/rotkit/|include/rotkit/|; s|\] .*= \.| |; s|/[a-z_]+/\.\./|/|' \
-  | grep -v -E "^include/rotkit/detail/double_word.hpp:${exact_line}:" | sort -u >> "$tmp/sites" || true
+  | grep -v -E "^include/rotkit/detail/double_word.hpp:${exact_line}:" | sort -u > "$tmp/sites" || true
 if [[ -s "$tmp/sites" ]]; then
   sort -t: -k1,1 -k2,2n -u "$tmp/sites"
   echo "sites: $(wc -l < "$tmp/sites") fused sites in include/rotkit" >&2
