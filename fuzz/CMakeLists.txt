@@ -52,6 +52,7 @@ target_include_directories(rotkit_fuzz_try_construct PRIVATE "${PROJECT_SOURCE_D
 # Output oracles for rotation_cast: poison in -> poison out, valid in -> the same rotation out,
 # round trips (libm in double as the oracle; no MPFR needed).
 rotkit_add_fuzzer(cast_oracle)
+target_compile_options(rotkit_fuzz_cast_oracle PRIVATE -ffp-exception-behavior=maytrap)
 
 rotkit_add_fuzzer(literal ${ROTKIT_MPFR_LIBRARY} ${ROTKIT_GMP_LIBRARY})
 target_include_directories(rotkit_fuzz_literal SYSTEM PRIVATE "${ROTKIT_MPFR_INCLUDE_DIR}")

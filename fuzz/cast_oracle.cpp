@@ -8,7 +8,20 @@
 //   a valid rotation in -> a rotation out: the result is finite, try_rotation_cast returns it (the
 //       same bits), and its rotation matches the source's within the bound below;
 //   round trip: the result cast back to the source's kind (when that is a cast target) matches the
-//       source's rotation within twice the bound.
+//       source's rotation within twice the bound;
+//   flags as documented (docs/safety.md, section 4), with feclearexcept / fetestexcept around the
+//       cast alone: a valid source raises nothing but FE_INEXACT, and FE_UNDERFLOW only when the
+//       exact value of a number of the result is below 2^(P+8) m (m the smallest normal: 2^-961
+//       double, 2^-94 float), recognised as a result number non-zero and below that, or a source
+//       number non-zero and below the larger of the two types' limits (a result that rounded to
+//       zero), or a product of two source numbers below that limit (a second-order term near the
+//       underflow range); a poisoned source
+//       raises at most FE_INVALID;
+//   poison in -> poison out also for the source itself: a checked constructor given a non-finite
+//       number gives the poisoned value (every stored number NaN).
+//
+// Built with -ffp-exception-behavior=maytrap (fuzz/CMakeLists.txt), so that Clang neither
+// speculates floating-point operations nor moves them across the flag tests.
 //
 // The rotations are compared as matrices computed here in double with libm (an independent
 // oracle: Rodrigues for axis-angle, the product of axis matrices for Euler angles, the normalised
@@ -26,6 +39,7 @@
 #include <rotkit/rotation_cast.hpp>
 #include <rotkit/rotkit.hpp>
 
+#include <cfenv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -216,19 +230,88 @@ bool same_bits(const R& a, const R& b) {
 
 // ---- the checks ------------------------------------------------------------------------------
 
+// The flags raised by the cast alone: out of line, between the clear and the test, with every
+// number of the result written to a volatile before the test (and -ffp-exception-behavior=maytrap).
+template <class To, class From>
+[[gnu::noinline]] To flagged_cast(const From& src, int& raised) {
+  std::feclearexcept(FE_ALL_EXCEPT);
+  const To r = rotkit::rotation_cast<To>(src);
+  double v[9];
+  int n = 0;
+  numbers(r, v, n);
+  for (int i = 0; i < n; ++i) {
+    volatile double sink = v[i];
+    static_cast<void>(sink);
+  }
+  raised = std::fetestexcept(FE_ALL_EXCEPT & ~FE_INEXACT);
+  return r;
+}
+
+template <class T>
+double small_limit() {
+  return std::ldexp(1.0, std::numeric_limits<T>::min_exponent - 1 + std::numeric_limits<T>::digits + 8);
+}
+
+// The float sine/cosine kernels raise FE_UNDERFLOW with a normal result on 86 sin and 88 cos
+// inputs over all floats (issue 14, which replaces them): a cast that evaluates sincos of such an
+// angle, or of its half, is not counted against the policy here; every other underflow is.
+template <class A>
+bool sincos_underflows(A a) {
+  std::feclearexcept(FE_ALL_EXCEPT);
+  const auto f = rotkit::sincos(a);
+  const auto h = rotkit::sincos(A{a.value() / 2});
+  volatile double sink = static_cast<double>(f.sin + f.cos + h.sin + h.cos);
+  static_cast<void>(sink);
+  return std::fetestexcept(FE_UNDERFLOW) != 0;
+}
+template <class From>
+bool kernel_underflows(const From& src) {
+  using K = rotkit::detail::representation_kind;
+  constexpr K k = rotkit::detail::kind_v<From>;
+  using T = typename rotkit::detail::representation_traits<From>::value_type;
+  if constexpr (!std::is_same_v<T, float>) {
+    return false;
+  } else if constexpr (k == K::euler) {
+    return sincos_underflows(src.first()) || sincos_underflows(src.second()) || sincos_underflows(src.third());
+  } else if constexpr (k == K::axis_angle) {
+    return sincos_underflows(src.angle());
+  } else {
+    return false;
+  }
+}
+
 template <class To, class From>
 void check(const From& src, bool valid, bool matrix_source) {
   using TF = typename rotkit::detail::representation_traits<From>::value_type;
   using TT = typename rotkit::detail::representation_traits<To>::value_type;
-  const To r = rotkit::rotation_cast<To>(src);
+  int raised = 0;
+  const To r = flagged_cast<To>(src, raised);
   const std::optional<To> t = rotkit::try_rotation_cast<To>(src);
   numbers(src, g_src, g_nsrc);
   numbers(r, g_res, g_nres);
   if (!valid) {
+    if constexpr (rotkit::detail::kind_v<From> != rotkit::detail::representation_kind::matrix)
+      require(all_nan(src), "poison in: the checked constructor must give the poisoned value");
     require(all_nan(r), "poison in: rotation_cast must give the poisoned value");
     require(!t.has_value(), "poison in: try_rotation_cast must be empty");
+    require((raised & ~FE_INVALID) == 0, "flags: a poisoned source raised more than FE_INVALID");
     return;
   }
+  // A result component whose exact value is below the limit: a result number non-zero and below
+  // it, or (the component rounded to zero) a source number non-zero and below the source's limit.
+  bool small = false;
+  for (int i = 0; i < g_nres; ++i) small = small || (g_res[i] != 0 && std::fabs(g_res[i]) < small_limit<TT>());
+  const double src_limit = std::fmax(small_limit<TF>(), small_limit<TT>());
+  for (int i = 0; i < g_nsrc; ++i) small = small || (g_src[i] != 0 && std::fabs(g_src[i]) < src_limit);
+  // A product of two source numbers below the limit: a second-order term of the rotation that is
+  // itself near the underflow range (e.g. the quaternion component s_pitch s_roll of two tiny
+  // Euler angles), which the result may keep (a quaternion target) or have normalised away.
+  for (int i = 0; i < g_nsrc; ++i)
+    for (int j = i; j < g_nsrc; ++j)
+      small = small || (g_src[i] != 0 && g_src[j] != 0 && std::ilogb(g_src[i]) + std::ilogb(g_src[j]) < std::ilogb(src_limit));
+  if (!small && (raised & FE_UNDERFLOW) != 0 && kernel_underflows(src)) small = true;
+  if (!small) require(raised == 0, "flags: a valid source raised a flag other than FE_INEXACT");
+  else require((raised & ~FE_UNDERFLOW) == 0, "flags: a valid source raised a flag other than FE_INEXACT/FE_UNDERFLOW");
   require(!has_nonfinite(r), "valid in: rotation_cast gave a non-finite number");
   require(t.has_value(), "valid in: try_rotation_cast empty");
   require(same_bits(*t, r), "try_rotation_cast and rotation_cast differ");

@@ -3,14 +3,12 @@
 // library's own list, checked complete in rotation_cast.hpp), in float and double:
 //
 //   (1) the checked constructor with a non-finite number is not a constant expression, while the
-//       same constructor with finite numbers is (the control: the probe can fail both ways). The
-//       exception is axis_rotation: rot_x(NaN) is a constant expression holding NaN (cos, sin),
-//       as documented (docs/safety.md, section 5; static_tests/special_values.cpp);
+//       same constructor with finite numbers is (the control: the probe can fail both ways),
+//       axis_rotation from a non-finite angle included (axis_rotation_error_angle_is_not_finite);
 //   (2) every rotation_cast pair (float and double on both sides, every unit as a source and as
 //       a target) from a non-finite source is not a constant expression, while the same cast of
 //       a rotation is. The non-finite source is made through rotkit's internal door, because no
-//       public constructor can make one in a constant expression (that is (1)) — except the axis
-//       rotations of a NaN angle, which are made publicly;
+//       public constructor can make one in a constant expression (that is (1));
 //   (3) nearest_rotation of a non-finite matrix, and try_ forms (which are constant expressions
 //       that give an empty optional).
 //
@@ -96,7 +94,7 @@ struct bad_internal {
       using A = typename R::angle_type;
       return detail::euler_access::unchecked<R>(A{T(0)}, A{T(0)}, A{n});
     } else {
-      return R{radians<T>{n}};  // public: rot_x(NaN) is a constant expression
+      return detail::rotation_access::from_cos_sin<R>(n, n);
     }
   }
 };
@@ -122,10 +120,9 @@ struct try_casts_empty<To, Maker, std::void_t<std::integral_constant<bool, !try_
 // (1) constructors
 template <class R>
 constexpr bool constructor_ok() noexcept {
-  constexpr bool axis_rot = kind_v<R> == representation_kind::axis_rotation;
-  return makes_constant<good<R>>::value && makes_constant<bad_public<R, 0>>::value == axis_rot &&
-         makes_constant<bad_public<R, 1>>::value == axis_rot && makes_constant<bad_public<R, 2>>::value == axis_rot &&
-         makes_constant<bad_public<R, 3>>::value == axis_rot;
+  return makes_constant<good<R>>::value && !makes_constant<bad_public<R, 0>>::value &&
+         !makes_constant<bad_public<R, 1>>::value && !makes_constant<bad_public<R, 2>>::value &&
+         !makes_constant<bad_public<R, 3>>::value;
 }
 template <class... R>
 constexpr std::size_t constructors_ok(type_list<R...>) noexcept {

@@ -20,6 +20,7 @@
 #include <rotkit/rotkit.hpp>
 
 #include <limits>
+#include <type_traits>
 
 namespace {
 using namespace rotkit;
@@ -159,7 +160,27 @@ static_assert(degrees<double>{-0.0} == degrees<double>{0.0} && !(degrees<double>
 // =============================================================================================
 static_assert(rotation2<double>(degrees<double>{-0.0}) == rotation2<double>{});
 static_assert(same(rotation2<double>(degrees<double>{-0.0}).sin(), -0.0));
-static_assert(is_nan(rotation2<double>(degrees<double>{inf}).cos()) && is_nan(rot_z(radians<double>{nan}).sin()));
+// A non-finite angle is not a constant expression (rotation2_error_angle_is_not_finite,
+// axis_rotation_error_angle_is_not_finite; at run time the poisoned (NaN, NaN)); the same probe on a
+// finite angle is the control.
+template <class Maker, class = void>
+struct makes_constant : std::false_type {};
+template <class Maker>
+struct makes_constant<Maker, std::void_t<std::integral_constant<bool, (Maker::make(), true)>>> : std::true_type {};
+template <int V>
+struct plane_of {
+  static constexpr double a = V == 0 ? inf : V == 1 ? -inf : V == 2 ? nan : 1.0;
+  static constexpr rotation2<double> make() noexcept { return rotation2<double>(degrees<double>{a}); }
+};
+template <int V>
+struct axis_of {
+  static constexpr double a = V == 0 ? inf : V == 1 ? -inf : V == 2 ? nan : 1.0;
+  static constexpr axis_rotation<axis::z, double> make() noexcept { return rot_z(radians<double>{a}); }
+};
+static_assert(!makes_constant<plane_of<0>>::value && !makes_constant<plane_of<1>>::value &&
+              !makes_constant<plane_of<2>>::value && makes_constant<plane_of<3>>::value);
+static_assert(!makes_constant<axis_of<0>>::value && !makes_constant<axis_of<1>>::value &&
+              !makes_constant<axis_of<2>>::value && makes_constant<axis_of<3>>::value);
 static_assert(rot_x(degrees<double>{tiny}).cos() == 1 && rot_y(turns<double>{-mn}).sin() < 0);
 static_assert((rot_z(degrees<double>{90}) * vec3<double>{tiny, -tiny, big})[0] == tiny);  // exact 0/1 matrix
 static_assert((rot_z(degrees<double>{90}) * vec3<double>{big, 0, 0})[1] == big);

@@ -119,15 +119,14 @@ struct tally {
   int flags = 0;
 };
 
-// The one documented exception on valid input (docs/static-analysis.md, "Still raised"): same-axis
-// axis_rotation and rotation2 products of two rotations by tiny angles form s s' plainly.
+// Same-axis axis_rotation and rotation2 products: two rotations by tiny angles have s s' below the
+// smallest normal, which detail::plane_product drops (no exception to the policy).
 const std::string same_axis_family = "product: same-axis, rotation2";
 
 template <class T>
 struct checker {
   std::map<std::string, tally> t;
   bool poisoned = false;
-  bool tiny_angles = false;
   template <class F>
   void operator()(const std::string& family, F&& f) {
     outputs<T> o;
@@ -136,7 +135,7 @@ struct checker {
     const int raised = std::fetestexcept(all_but_inexact);
     int allowed = 0;
     if (poisoned) allowed = FE_INVALID;
-    else if (o.has_small() || (tiny_angles && family == same_axis_family)) allowed = FE_UNDERFLOW;
+    else if (o.has_small()) allowed = FE_UNDERFLOW;
     tally& x = t[family];
     ++x.runs;
     if ((raised & ~allowed) != 0) {
@@ -229,9 +228,14 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
   });
   ck(same_axis_family, [&](outputs<T>& o) {
     const auto x = rotkit::rot_x(rotkit::radians<T>{opaque(ang)});
+    const auto y = rotkit::rot_y(rotkit::radians<T>{opaque(-ang)});
     const rotkit::rotation2<T> r2(rotkit::radians<T>{opaque(ang)});
+    const rotkit::rotation2<T> q2(rotkit::radians<T>{opaque(T(0.5) * ang)});
     o.add(x * x);
+    o.add(y * y);
     o.add(r2 * r2);
+    o.add(r2 * q2);
+    o.add(q2.inverse() * r2);
   });
   ck("product: mixed types", [&](outputs<T>& o) {
     o.add(opaque_q(qa) * R3::from_matrix(opaque_m(rb.matrix())));
@@ -298,7 +302,6 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
 template <class T>
 void check_valid(const char* what, T tiny_angle, std::uint64_t seed) {
   checker<T> ck;
-  ck.tiny_angles = tiny_angle > T(0);
   std::mt19937_64 g(seed);
   std::normal_distribution<double> n(0, 1);
   std::uniform_real_distribution<double> u(0, 1);
@@ -344,4 +347,33 @@ TEST_CASE("fe flags: poisoned input raises at most invalid (double)", "[fenv][RE
 }
 TEST_CASE("fe flags: poisoned input raises at most invalid (float)", "[fenv][REQ-BAD-11]") {
   check_poisoned<float>("float, poisoned input");
+}
+
+// Found by fuzz/cast_oracle's flag oracle: each raised FE_UNDERFLOW on valid input whose results
+// are not small (fixed: the tiny-remainder path of sincos in degrees, turns and gradians, and the
+// axis-angle norm of a quaternion with a component below sqrt(min)).
+namespace {
+template <class F>
+int flags_of(F&& f) {
+  std::feclearexcept(FE_ALL_EXCEPT);
+  f();
+  return std::fetestexcept(all_but_inexact);
+}
+}  // namespace
+TEST_CASE("fe flags: tiny angles in degrees, turns and gradians, and a quaternion to axis-angle", "[fenv][REQ-BAD-11]") {
+  using namespace rotkit;
+  for (int e = -960; e <= -20; e += 7) {
+    const double x = opaque(std::ldexp(1.37, e));
+    CHECK(flags_of([&] { sink(sin(degrees<double>{x}) + cos(degrees<double>{x})); }) == 0);
+    CHECK(flags_of([&] { const auto r = sincos(turns<double>{-x}); sink(r.sin + r.cos); }) == 0);
+    CHECK(flags_of([&] { const auto r = sincos(gradians<double>{x}); sink(r.sin + r.cos); }) == 0);
+    CHECK(flags_of([&] { sink(tan(turns<double>{x})); }) == 0);
+    const axis_angle<double, degree> aa{vec3<double>{0.6, 0.6, 0.6}, degrees<double>{x}};
+    CHECK(flags_of([&] { const auto q = rotation_cast<quaternion<double>>(aa); sink(q.w() + q.x()); }) == 0);
+  }
+  // axis-angle of a float quaternion with x = 2^-79 (x^2 = 2^-158 was formed in |v|)
+  const auto q = quaternion<float>::from_unnormalized(opaque(0x1.b7cdfep-35f), opaque(0x1.b8fc5cp-79f),
+                                                       opaque(0x1.add80ep-24f), opaque(1.0f));
+  CHECK(flags_of([&] { const auto a = rotation_cast<axis_angle<float>>(q); sink(a.angle().value() + a.axis()[0]); }) == 0);
+  CHECK(flags_of([&] { const auto a = rotation_cast<axis_angle<float, turn>>(q); sink(a.angle().value()); }) == 0);
 }

@@ -7,11 +7,11 @@
 //     forms; axis_rotation from an angle, which has no try_ form and holds NaN (cos, sin));
 //   * every rotation_cast / try_rotation_cast pair, float and double on both sides, every unit
 //     on both sides, and a mat3 source: the poisoned target, and an empty optional;
-//   * products of every pair of types: a result with a NaN, which try_rotation_cast refuses and
-//     rotation_cast turns into the poisoned value;
-//   * apply to a vector (a poisoned rotation, or a non-finite vector: a non-finite result),
-//     inverse, Euler extraction (a cast target), nearest_rotation, the frames wrappers and the
-//     Boost.Units bridge.
+//   * products of every pair of types: the poisoned value of the product's type (every number NaN),
+//     which try_rotation_cast refuses and rotation_cast keeps poisoned;
+//   * apply to a vector (a poisoned rotation: every coordinate NaN; a non-finite vector: a
+//     non-finite result), inverse (poisoned), Euler extraction (a cast target), nearest_rotation,
+//     the frames wrappers and the Boost.Units bridge.
 //
 // Each enumeration also checks the control (the same operation on a valid input gives a finite
 // rotation, or a value), so a test that could not fail would fail. The counts are printed.
@@ -324,8 +324,14 @@ void check_products(tally& t, long& pairs) {
       ++pairs;
       const B gb = s.template make<B>();
       const auto name = &pair_name<A, B>;
-      for_each_bad<A>([&](const A& bad) { t(is_rejected(product(bad, gb)), "bad * good", name); });
-      for_each_bad<B>([&](const B& bad) { t(is_rejected(product(ga, bad)), "good * bad", name); });
+      for_each_bad<A>([&](const A& bad) {
+        const auto r = product(bad, gb);
+        t(is_poisoned_value(r) && is_rejected(r), "bad * good", name);
+      });
+      for_each_bad<B>([&](const B& bad) {
+        const auto r = product(ga, bad);
+        t(is_poisoned_value(r) && is_rejected(r), "good * bad", name);
+      });
       const auto ok = product(ga, gb);
       t(finite_matrix(ok.matrix()) && try_cast<quaternion<T>>(ok).has_value(), "control, good * good", name);
     });
@@ -341,8 +347,9 @@ void check_apply_inverse(tally& t) {
     const R good = s.template make<R>();
     const vec3<T> p{T(0.5), T(-0.25), T(2)};
     for_each_bad<R>([&](const R& bad) {
-      t(any_nonfinite(product(bad, p)), "poisoned * p", name);
-      t(is_rejected(bad.inverse()), "poisoned inverse", name);
+      const vec3<T> q = product(bad, p);
+      t(std::isnan(q[0]) && std::isnan(q[1]) && std::isnan(q[2]), "poisoned * p", name);
+      t(is_poisoned_value(bad.inverse()) && is_rejected(bad.inverse()), "poisoned inverse", name);
     });
     for (const T b : bad_values<T>)
       for (std::size_t i = 0; i < 3; ++i) {
@@ -385,14 +392,37 @@ void check_frames(tally& t, long& framed_types) {
     const auto v = rotkit::in<frame_c>(vec3<T>{1, 2, 3});
     for_each_bad<R>([&](const R& bad) {
       const auto f = rotkit::frames<frame_a, frame_b>(bad);
-      t(is_rejected(product(f, good).unframed()), "framed poisoned * framed", name);
-      t(is_rejected(f.inverse().unframed()), "framed poisoned inverse", name);
-      t(any_nonfinite(product(rotkit::frames<frame_a, frame_c>(bad), v).coords()), "framed poisoned * vec_in", name);
-      t(any_nonfinite(f.matrix()), "framed poisoned matrix", name);
+      const auto fg = product(f, good).unframed();
+      t(is_poisoned_value(fg) && is_rejected(fg), "framed poisoned * framed", name);
+      t(is_poisoned_value(f.inverse().unframed()) && is_rejected(f.inverse().unframed()), "framed poisoned inverse", name);
+      const vec3<T> w = product(rotkit::frames<frame_a, frame_c>(bad), v).coords();
+      t(std::isnan(w[0]) && std::isnan(w[1]) && std::isnan(w[2]), "framed poisoned * vec_in", name);
+      t(all_nan(f.matrix()), "framed poisoned matrix", name);
     });
     t(!any_nonfinite(product(good, v).coords()), "control, framed", name);
     }
   });
+}
+
+// rotation2 (the plane rotation, outside rotation_types): a non-finite angle gives (NaN, NaN), and
+// products, inverse, normalized() and apply keep every number NaN.
+template <class T>
+void check_rotation2(tally& t) {
+  using R2 = rotkit::rotation2<T>;
+  const auto name = &type_name<R2>;
+  const R2 good{rotkit::radians<T>{T(0.75)}};
+  const rotkit::vec2<T> p{T(0.5), T(-2)};
+  const auto nan2 = [](const R2& r) { return std::isnan(r.cos()) && std::isnan(r.sin()); };
+  for (const T b : bad_values<T>) {
+    const R2 bad{rotkit::degrees<T>{opaque(b)}};
+    t(nan2(bad), "rotation2 of a non-finite angle", name);
+    t(nan2(product(bad, good)) && nan2(product(good, bad)) && nan2(product(bad, bad)), "rotation2 products", name);
+    t(nan2(bad.inverse()) && nan2(bad.normalized()), "rotation2 inverse, normalized", name);
+    const rotkit::vec2<T> q = product(bad, p);
+    t(std::isnan(q[0]) && std::isnan(q[1]), "rotation2 poisoned * p", name);
+  }
+  const rotkit::vec2<T> q = product(good, p);
+  t(std::isfinite(q[0]) && std::isfinite(q[1]) && !nan2(product(good, good)), "control, rotation2", name);
 }
 
 template <class T>
@@ -457,7 +487,7 @@ TEST_CASE("poison: products of every pair of representations propagate the poiso
   report("products", t);
 }
 
-TEST_CASE("poison: apply, inverse, nearest_rotation, frames and the Boost bridge", "[poison][REQ-BAD-12]") {
+TEST_CASE("poison: apply, inverse, nearest_rotation, frames, the Boost bridge and rotation2", "[poison][REQ-BAD-12]") {
   tally t;
   check_apply_inverse<float>(t);
   check_apply_inverse<double>(t);
@@ -470,5 +500,7 @@ TEST_CASE("poison: apply, inverse, nearest_rotation, frames and the Boost bridge
   CHECK(framed_types == 2 * (30 - 12));  // all but the 12 Tait-Bryan conventions
   check_boost<float>(t);
   check_boost<double>(t);
+  check_rotation2<float>(t);
+  check_rotation2<double>(t);
   report("apply/inverse/nearest/frames/boost", t);
 }

@@ -196,7 +196,8 @@ constexpr quaternion<T> quaternion_from_axis_angle(const axis_angle<T, U>& r) no
 
 // The inverse map on the canonical quaternion (w >= 0): angle = 2 atan2(|v|, w) in [0, pi] and
 // axis = v / |v|. |v| is taken as m sqrt(sum (v_i/m)^2) with m = max |v_i|, so a vector part with
-// one non-zero component gives exactly that axis and atan2(|v|, w) sees |v| exactly. For v = 0
+// one non-zero component gives exactly that axis and atan2(|v|, w) sees |v| exactly (squares below
+// the smallest normal are dropped: the same bits, no spurious FE_UNDERFLOW). For v = 0
 // (the identity) the axis is (1, 0, 0). Result in radians. A quaternion with a non-finite
 // component gives the poisoned axis_angle (all NaN), never the identity: the test is on the
 // bits, before any comparison (a NaN compares false with everything, so a `abs(c) > m` search
@@ -214,7 +215,10 @@ constexpr axis_angle<T, radian> axis_angle_from_quaternion(const quaternion<T>& 
     if (abs(c) > m) m = abs(c);
   if (detail::exactly_equal(m, T(0))) return axis_angle_access::unchecked(vec3<T>{T(1), T(0), T(0)}, radians<T>{T(0)});
   const T r0 = v[0] / m, r1 = v[1] / m, r2 = v[2] / m;
-  const T n = math::sqrt((ROTKIT_MUL(r0, r0) + ROTKIT_MUL(r1, r1)) + ROTKIT_MUL(r2, r2));  // in [1, sqrt 3]
+  // One r_i is 1, so the sum is at least 1 and a square below the smallest normal (|r_i| <
+  // sqrt_min) cannot change it ((A) and (C) of detail/rsqrt.hpp): dropped, no FE_UNDERFLOW.
+  const T n = math::sqrt((square_unless_negligible(r0) + square_unless_negligible(r1)) +
+                         square_unless_negligible(r2));  // in [1, sqrt 3]
   const T angle = ROTKIT_MUL(T(2), math::atan2(m * n, q.w()));
   return axis_angle_access::unchecked(vec3<T>{r0 / n, r1 / n, r2 / n}, radians<T>{angle});
 }

@@ -18,6 +18,8 @@
 #include <type_traits>
 
 #include "angle.hpp"
+#include "detail/float_bits.hpp"
+#include "detail/plane_product.hpp"
 #include "detail/rsqrt.hpp"
 #include "axis.hpp"
 #include "mat.hpp"
@@ -26,6 +28,9 @@
 #include "vec.hpp"
 
 namespace rotkit {
+namespace detail {
+inline void axis_rotation_error_angle_is_not_finite() noexcept {}
+}  // namespace detail
 
 /// axis_rotation<Axis, T>: rotation about the principal axis Axis (axis::x, axis::y, axis::z).
 template <class Axis, class T>
@@ -41,9 +46,13 @@ class axis_rotation {
   /// The identity.
   constexpr axis_rotation() noexcept = default;
 
-  /// Rotation by `a` about Axis (any unit).
+  /// Rotation by `a` about Axis (any unit). A non-finite angle is a compile error in a constant
+  /// expression (axis_rotation_error_angle_is_not_finite) and the poisoned value (NaN, NaN) at
+  /// run time, which every check refuses and every operation propagates (all NaN out).
   template <class U>
-  constexpr explicit axis_rotation(rotkit::angle<T, U> a) noexcept : axis_rotation(sincos(a)) {}
+  constexpr explicit axis_rotation(rotkit::angle<T, U> a) noexcept : axis_rotation(sincos(a)) {
+    if (detail::is_nan(c_)) detail::axis_rotation_error_angle_is_not_finite();
+  }
 
   /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
@@ -62,10 +71,13 @@ class axis_rotation {
   }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
 
-  /// The derivation's matrix for this axis.
+  /// The derivation's matrix for this axis; all NaN for the poisoned (NaN, NaN).
   [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
+    const T k = poison_carrier();
     mat3<T> m;
-    m(plane::fixed, plane::fixed) = T(1);
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) m(i, j) = k;
+    m(plane::fixed, plane::fixed) = T(1) + k;
     m(plane::first, plane::first) = c_;
     m(plane::first, plane::second) = -s_;
     m(plane::second, plane::first) = s_;
@@ -80,25 +92,22 @@ class axis_rotation {
 
   /// p' = R p, touching only the two coordinates of the rotation's plane (i, j as in the header
   /// comment): p'_i = c p_i - s p_j, p'_j = s p_i + c p_j (each product and sum rounded once),
-  /// p'_Axis = p_Axis exactly.
+  /// p'_Axis = p_Axis - k with k = c - c (+0, so p'_Axis = p_Axis bit for bit, -0 included; NaN for
+  /// the poisoned rotation, whose image of every vector is then all NaN).
   constexpr vec3<T> operator*(const vec3<T>& p) const noexcept {
     const T u = p[plane::first], v = p[plane::second];
     const T ru = ROTKIT_MUL(c_, u) - ROTKIT_MUL(s_, v);
     const T rv = ROTKIT_MUL(s_, u) + ROTKIT_MUL(c_, v);
-    // One initialiser for all three coordinates, not a copy of p with two coordinates
-    // overwritten: GCC 12 -O3 distributed a loop of the copy-then-overwrite form into two passes
-    // over the arrays (the untouched coordinate copied in a second loop), doubling the memory
-    // traffic of applying one rotation to 10^6 vectors.
-    return {pick(0, p[plane::fixed], ru, rv), pick(1, p[plane::fixed], ru, rv), pick(2, p[plane::fixed], ru, rv)};
+    const T w = p[plane::fixed] - poison_carrier();
+    // One initialiser for all three coordinates (not a copy of p with two coordinates
+    // overwritten), so that loops over many vectors stay one pass.
+    return {pick(0, w, ru, rv), pick(1, w, ru, rv), pick(2, w, ru, rv)};
   }
 
   /// Same-axis composition stays an axis rotation; the angles add.
   constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
-    // Not guarded against underflow: for two rotations by tiny angles (|s| < 2^-511 double,
-    // 2^-63 float) s s' is subnormal and raises FE_UNDERFLOW although the result is not tiny
-    // (docs/static-analysis.md, "Still raised": a guarded version changed the instructions of
-    // this hot path, and the frames zero-overhead check compares them exactly).
-    return axis_rotation{ROTKIT_MUL(c_, b.c_) - ROTKIT_MUL(s_, b.s_), ROTKIT_MUL(s_, b.c_) + ROTKIT_MUL(c_, b.s_)};
+    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);  // no spurious FE_UNDERFLOW
+    return axis_rotation{r.cos, r.sin};
   }
 
   /// As a general rotation (exact: the same matrix).
@@ -117,6 +126,10 @@ class axis_rotation {
   friend struct detail::rotation_access;
   constexpr explicit axis_rotation(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
   constexpr axis_rotation(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
+  // c - c: +0 for every finite c (x - x is +0 in round to nearest, IEEE 754-2019 6.3), NaN for the
+  // poisoned pair. Added to the constant entries of matrix() and subtracted from the fixed
+  // coordinate in operator*, it leaves their bits unchanged and carries the poison into them.
+  [[nodiscard]] constexpr T poison_carrier() const noexcept { return c_ - c_; }
   // Coordinate k of a vector whose Axis coordinate is `fixed` and whose plane coordinates are
   // (first, second).
   static constexpr T pick(std::size_t k, T fixed, T first, T second) noexcept {

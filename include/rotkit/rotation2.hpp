@@ -16,6 +16,8 @@
 #include <type_traits>
 
 #include "angle.hpp"
+#include "detail/float_bits.hpp"
+#include "detail/plane_product.hpp"
 #include "detail/rsqrt.hpp"
 #include "mat.hpp"
 #include "trig.hpp"
@@ -24,6 +26,7 @@
 namespace rotkit {
 namespace detail {
 struct rotation_access;  // rotkit's own constructions from known-good (cos, sin): rotation3.hpp
+inline void rotation2_error_angle_is_not_finite() noexcept {}
 }  // namespace detail
 
 /// rotation2<T>: a rotation of the plane. Invariant: (c, s) come from sincos of an angle, or
@@ -38,9 +41,13 @@ class rotation2 {
   /// The identity.
   constexpr rotation2() noexcept = default;
 
-  /// Rotation by `a` (any unit; degrees, turns and gradians use the exact reduction).
+  /// Rotation by `a` (any unit; degrees, turns and gradians use the exact reduction). A non-finite
+  /// angle is a compile error in a constant expression (rotation2_error_angle_is_not_finite) and
+  /// the poisoned value (NaN, NaN) at run time, which every check refuses and products propagate.
   template <class U>
-  constexpr explicit rotation2(rotkit::angle<T, U> a) noexcept : rotation2(sincos(a)) {}
+  constexpr explicit rotation2(rotkit::angle<T, U> a) noexcept : rotation2(sincos(a)) {
+    if (detail::is_nan(c_)) detail::rotation2_error_angle_is_not_finite();
+  }
 
   /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos) (rotation2(-180_deg) gives
   /// -RN(pi), rotation2(180_deg) +RN(pi); docs/conventions.md).
@@ -79,11 +86,8 @@ class rotation2 {
 
   /// Composition: (A * B) p = A (B p); the angles add. Same arithmetic as the matrix product.
   constexpr rotation2 operator*(const rotation2& b) const noexcept {
-    // Not guarded against underflow: for two rotations by tiny angles (|s| < 2^-511 double,
-    // 2^-63 float) s s' is subnormal and raises FE_UNDERFLOW although the result is not tiny
-    // (docs/static-analysis.md, "Still raised": a guarded version changed the instructions of
-    // this hot path, and the frames zero-overhead check compares them exactly).
-    return rotation2{ROTKIT_MUL(c_, b.c_) - ROTKIT_MUL(s_, b.s_), ROTKIT_MUL(s_, b.c_) + ROTKIT_MUL(c_, b.s_)};
+    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);  // no spurious FE_UNDERFLOW
+    return rotation2{r.cos, r.sin};
   }
 
   /// A 3D vector cannot be rotated by a plane rotation: say so.

@@ -25,6 +25,30 @@
 namespace rotkit {
 namespace detail {
 
+// The double kernel's node-0 evaluation for |r| < 2^-27 (its precondition is |r| >= 2^-61,
+// which the radian reductions meet and a tiny remainder of sincos_periodic does not), term by term
+// the same sums and products: sin r = r.hi + (r.lo + RN(RN(r.hi^2) r.hi) RN(-1/6)) (the r^5 term
+// and the rest of the polynomial round away below 2^-27), and cos r = 1 (r^2/2 < 2^-55). The
+// kernel's r^2 and r^4 products, and r^3 for |r.hi| < 2^-335, are below the smallest normal there
+// (FE_UNDERFLOW on results that are not small); the cube is left out below 2^-335, where it is
+// under half an ulp of r.lo and cannot change the sum.
+template <class T>
+constexpr bool tiny_double_remainder(dword<T> r) noexcept {
+  if constexpr (std::is_same_v<T, double>) {
+    return abs(r.hi) < 0x1p-27;
+  } else {
+    return false;  // the float kernels test for tiny arguments themselves
+  }
+}
+constexpr double sin_of_tiny_double(dword<double> r) noexcept {
+  const double cube = abs(r.hi) >= 0x1p-335 ? ROTKIT_MUL(ROTKIT_MUL(ROTKIT_MUL(r.hi, r.hi), r.hi), -0x1.5555555555555p-3) : 0.0;
+  return r.hi + (r.lo + cube);
+}
+template <class T>
+constexpr T sin_of_tiny_double(dword<T> r) noexcept {
+  return r.hi;  // not reached (tiny_double_remainder is false for float)
+}
+
 // sin and cos of an angle in a periodic unit, reduced exactly. NeedSin = false (cos alone) skips
 // the sine of a tiny remainder, which cos does not use: see the tiny path below.
 template <class T, class U, bool NeedSin = true>
@@ -67,9 +91,14 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
     c = T(1);
   } else {
     const dword<T> r = mul(rem, unit_traits<U>::template to_radians<T>);
-    s = sin_kernel(r);
-    c = cos_kernel(r);
-    if (exactly_equal(rem, T(0))) s = rem;  // keeps the sign of zero: sin(-0 deg) = -0
+    if (tiny_double_remainder(r)) {
+      s = sin_of_tiny_double(r);
+      c = T(1);
+    } else {
+      s = sin_kernel(r);
+      c = cos_kernel(r);
+      if (exactly_equal(rem, T(0))) s = rem;  // keeps the sign of zero: sin(-0 deg) = -0
+    }
   }
   return rotate_quadrant(s, c, q);
 }
