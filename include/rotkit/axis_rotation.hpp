@@ -85,10 +85,8 @@ class axis_rotation {
     const T u = p[plane::first], v = p[plane::second];
     const T ru = ROTKIT_MUL(c_, u) - ROTKIT_MUL(s_, v);
     const T rv = ROTKIT_MUL(s_, u) + ROTKIT_MUL(c_, v);
-    // One initialiser for all three coordinates, not a copy of p with two coordinates
-    // overwritten: GCC 12 -O3 distributed a loop of the copy-then-overwrite form into two passes
-    // over the arrays (the untouched coordinate copied in a second loop), doubling the memory
-    // traffic of applying one rotation to 10^6 vectors.
+    // One initialiser for all three coordinates, so that a loop over vectors stays one pass
+    // (GCC 12 -O3 splits the copy-then-overwrite form into two loops; docs/performance.md).
     return {pick(0, p[plane::fixed], ru, rv), pick(1, p[plane::fixed], ru, rv), pick(2, p[plane::fixed], ru, rv)};
   }
 
@@ -96,8 +94,8 @@ class axis_rotation {
   constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
     // Not guarded against underflow: for two rotations by tiny angles (|s| < 2^-511 double,
     // 2^-63 float) s s' is subnormal and raises FE_UNDERFLOW although the result is not tiny
-    // (docs/static-analysis.md, "Still raised": a guarded version changed the instructions of
-    // this hot path, and the frames zero-overhead check compares them exactly).
+    // (docs/static-analysis.md, "Still raised": a guard would change the instructions of this
+    // product, which the frames zero-overhead check compares exactly).
     return axis_rotation{ROTKIT_MUL(c_, b.c_) - ROTKIT_MUL(s_, b.s_), ROTKIT_MUL(s_, b.c_) + ROTKIT_MUL(c_, b.s_)};
   }
 

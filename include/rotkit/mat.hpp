@@ -94,10 +94,9 @@ namespace detail {
 // The products below are written as pack expansions instead of index loops: for the 3 x 3 case
 // every compiler then sees 9 (or 27) independent multiply-add chains of straight-line code with
 // constant offsets, builds the result in registers and writes it once, instead of a zeroed
-// temporary filled through loops that GCC 12 and Clang 19 only partly flatten (measured:
-// docs/performance.md, "Representations"). The arithmetic and its order are unchanged: a unary
-// left fold (... + x_k) is ((x_0 + x_1) + x_2) + ..., the same sum in k order as
-// `s = x_0; s += x_1; ...`, so results are bit for bit those of the loops.
+// temporary filled through loops that GCC 12 at -O2 only partly flattens. The order of the
+// arithmetic is that of a loop: a unary left fold (... + x_k) is ((x_0 + x_1) + x_2) + ..., the
+// same sum in k order as `s = x_0; s += x_1; ...`, so results are bit for bit those of the loop.
 
 // sum over k of a(i, k) b(k, j), in k order
 template <class T, std::size_t R, std::size_t K, std::size_t C, std::size_t... k>

@@ -63,8 +63,8 @@ constexpr vec<T, 4> top_eigenvector(T (&a)[4][4]) noexcept {
     // The convergence test compares with eps^2 diag 1e-4 >= 2^-107 (diag >= 1/4: K's largest
     // entry is at least 1/4 of M's, which is in [1, 2)), far above the dropped squares, so it
     // decides the same (the sums differ only while both are below 2^(P+3) m). The other changes
-    // touch only entries within 2^(P+5) m of zero; measured on 10^5 random rotations and
-    // 10^5 drifted matrices per type (tests/fe_flags_test.cpp), the results are bit-identical.
+    // touch only entries within 2^(P+5) m of zero; on 10^5 random rotations and 10^5 drifted
+    // matrices per type the results are bit-identical to the plain sums (tests/fe_flags_test.cpp).
     T off = T(0), diag = T(0);
     for (std::size_t p = 0; p < 4; ++p) {
       diag += square_unless_negligible(a[p][p]);

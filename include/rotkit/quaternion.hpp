@@ -68,7 +68,7 @@ constexpr quaternion_defect classify_quaternion(T w, T x, T y, T z, T tol) noexc
   // No spurious overflow: a component above 2 in magnitude makes the computed |q|^2 >= 4 (its
   // square rounds to >= 4, the other terms are >= 0), so |n2 - 1| >= 3 and the answer is
   // "not unit" for every tol < 3 (and NaN): decided here, before any square is formed. For tol
-  // >= 3 the squares are formed as before (such a tolerance accepts |q|^2 up to 4; a component
+  // >= 3 the squares are formed as below (such a tolerance accepts |q|^2 up to 4; a component
   // beyond 2^511 (double) / 2^63 (float) may then overflow, as the formula itself does).
   if (big > to_bits(T(2)) && !(tol >= T(3))) return quaternion_defect::not_unit;
   // No spurious underflow, same answer: squares of components below sqrt_min<T> are dropped
@@ -328,11 +328,11 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   const T h = half / math::sqrt(t);
   quaternion<T> q = quaternion_access::unchecked(ROTKIT_MUL(row[0], h), ROTKIT_MUL(row[1], h), ROTKIT_MUL(row[2], h), ROTKIT_MUL(row[3], h));
   // Shepperd's formula passes the matrix's own defect on to |q|: a matrix accepted at the edge of
-  // default_tolerance (orthonormality and det within 64 eps) gave |q|^2 - 1 = -67.5 eps (double),
-  // found by fuzz/try_construct.cpp (reproducers in fuzz/findings/). For a matrix within a few
+  // default_tolerance (orthonormality and det within 64 eps) can give |q|^2 - 1 = -67.5 eps
+  // (double; fuzz/findings/try_construct-quaternion-not-unit-*). For a matrix within a few
   // ulps of a rotation |q|^2 - 1 stays within a few eps (4 roundings in the norm, about 3 in each
-  // component), so q is kept bit for bit below 8 eps — exact quarter turns and the static tests
-  // are unchanged — and renormalised above it, which restores |q|^2 = 1 to about 3 eps.
+  // component), so q is kept bit for bit below 8 eps — exact quarter turns stay exact — and
+  // renormalised above it, which restores |q|^2 = 1 to about 3 eps.
   // Either way the result satisfies the unit invariant with an eightfold margin.
   // Squares below the smallest normal are dropped (no spurious FE_UNDERFLOW for tiny angles); n2 is
   // only used as |n2 - 1|, which keeps its bits (detail/rsqrt.hpp (A)-(D), as in

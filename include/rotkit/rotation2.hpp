@@ -81,8 +81,8 @@ class rotation2 {
   constexpr rotation2 operator*(const rotation2& b) const noexcept {
     // Not guarded against underflow: for two rotations by tiny angles (|s| < 2^-511 double,
     // 2^-63 float) s s' is subnormal and raises FE_UNDERFLOW although the result is not tiny
-    // (docs/static-analysis.md, "Still raised": a guarded version changed the instructions of
-    // this hot path, and the frames zero-overhead check compares them exactly).
+    // (docs/static-analysis.md, "Still raised": a guard would change the instructions of this
+    // product, which the frames zero-overhead check compares exactly).
     return rotation2{ROTKIT_MUL(c_, b.c_) - ROTKIT_MUL(s_, b.s_), ROTKIT_MUL(s_, b.c_) + ROTKIT_MUL(c_, b.s_)};
   }
 

@@ -30,11 +30,10 @@
 //    digit count, so the result is unaffected). A result too large for T, or a nonzero literal that
 //    rounds to zero in T, is a compile error ("rotkit: angle literal is out of range for the type:
 //    ..."). Zero literals (0, 0.0, 0x0p0) give +0.
-//  - Cost (measured with tools/literal_check/gen.py --cost): 1e-300 takes ~12k Clang constexpr steps
-//    and ~160k GCC ops, a 40-digit literal ~4k / ~41k; the worst case (more than 800 digits, value
-//    near the subnormal range) ~89k / ~975k, i.e. 9% of Clang's default -fconstexpr-steps=1048576
-//    and 3% of GCC's default -fconstexpr-ops-limit=2^25. Every character costs ~13 Clang steps, so
-//    literals longer than ~70,000 characters exceed Clang's default (not a realistic literal).
+//  - Cost in constant evaluation: linear in the literal's length; the worst case (more than 800
+//    digits, value near the subnormal range) stays below a tenth of Clang's default
+//    -fconstexpr-steps and GCC's default -fconstexpr-ops-limit; only literals of tens of
+//    thousands of characters exceed them (tools/literal_check/gen.py --cost prints the counts).
 //  - T must be float or double with IEEE binary32 / binary64 formats (checked).
 #ifndef ROTKIT_DETAIL_PARSE_LITERAL_HPP
 #define ROTKIT_DETAIL_PARSE_LITERAL_HPP

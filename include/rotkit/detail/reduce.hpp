@@ -210,8 +210,8 @@ inline constexpr std::uint64_t cody_waite_small_limit_bits = __builtin_bit_cast(
 // and r = (s, l) (renormalised by FastTwoSum where needed: |s| >= 2^-26.6 > |l|). Error: at most 2^-49 |r| +
 // 2^-61.5 (the roundings of k p3 and of l, and k times the 2^-68.7 left out), while the closest a
 // float below 2^6 comes to a nonzero multiple of pi/2 is |r| = 2^-26.32 (x = 0x1.2d97c8p+2,
-// found by trying every float): r is carried to 2^-35 relative. 12 operations after k, and one
-// error-free step instead of TwoSum's six operations.
+// the minimum over every float below 2^6): r is carried to 2^-35 relative. 12 operations after
+// k, and one error-free step instead of TwoSum's six operations.
 inline constexpr float cody_waite_small_limit_float = 0x1p6f;
 inline constexpr float cody_waite_small_pi_2_float[4] = {0x1.921f8p+0f, 0x1.a8p-19f, 0x1.110bp-26f,
                                                          0x1.184698p-44f};
@@ -271,8 +271,7 @@ constexpr unsigned payne_hanek_float_into(float x, dword<float>& r) noexcept {
   std::uint64_t f = (top << 2) | ((p0 & 0xffffffffu) >> 30);  // fraction of a quarter turn, 2^-64 units
   // A fraction >= 1/2 is taken as the next quadrant minus (1 - fraction), so |r| <= pi/4; then
   // a negative x mirrors the quadrant and negates r. Written with masks, not branches: both
-  // conditions are coin flips on random arguments, and mispredicted branches cost more here than
-  // the whole integer product.
+  // conditions are data-dependent and unpredictable on random arguments.
   const std::uint64_t above_half = f >> 63, above_mask = 0u - above_half;
   const std::uint32_t x_negative = b >> 31;
   quadrant = (quadrant + static_cast<unsigned>(above_half)) & 3u;
@@ -315,10 +314,9 @@ constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
 // the float sin and cos polynomials accept such a pair (math/sincos.hpp) and save the three
 // operations; reduce_half_pi below renormalises it for every other caller.
 // Returns q mod 4 and stores r, as payne_hanek_float_into does, rather than returning a
-// quadrant_reduced<float> ({unsigned, float, float}): when the call is not inlined, that struct goes
-// through the stack on x86-64 (its first eightbyte mixes an integer and a float) and is reloaded
-// piecewise, a store-forwarding stall. The quadrant comes back in a register, r in two plain
-// stores, each loaded back whole (docs/performance.md, "Float sin, cos, sincos").
+// quadrant_reduced<float> ({unsigned, float, float}): when the call is not inlined (GCC -O2), GCC
+// passes that struct through the stack on x86-64 (its first eightbyte mixes an integer and a
+// float) and reloads it piecewise. The quadrant comes back in a register, r in two plain stores.
 constexpr unsigned reduce_beyond_pi_4(float x, dword<float>& r) noexcept {
   if ((__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) < __builtin_bit_cast(std::uint32_t, cody_waite_small_limit_float)) {
     constexpr const float(&p)[4] = cody_waite_small_pi_2_float;

@@ -136,7 +136,7 @@ constexpr T product_unless_tiny(T a, T b) noexcept {
 /// True if some value is non-zero and below sqrt_min<T> in magnitude (on the bits, no flag): only
 /// then can a product of two values of magnitude <= 2^P be non-zero and below the smallest normal
 /// (|a|, |b| >= sqrt_min gives |a b| >= m). The rotation products test this first and take the
-/// plain formula otherwise: the same instructions as before for ordinary rotations.
+/// plain formula otherwise, so ordinary rotations run the plain formula's instructions.
 // One value: b != 0 && b < r, as the single unsigned comparison b - 1 < r - 1.
 // As 0 or 1 in an unsigned, so that has_tiny combines them with | (no short-circuit branches).
 template <class T>

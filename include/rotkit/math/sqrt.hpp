@@ -26,8 +26,7 @@ inline bool hardware_sqrt(T x, T& out) noexcept {
 #if defined(__GNUC__) && (defined(__x86_64__) || (defined(__i386__) && defined(__SSE2__)))
   // In place, on a copy of x: "sqrtsd src, dst" writes only the low lane of dst and so waits
   // for dst's previous value; with dst = src that is x itself, not the register's last
-  // contents (an output-only operand made each call wait for an unrelated earlier result:
-  // 2.6 x glibc's time in a loop of square roots).
+  // contents (an output-only operand would make each call wait for an unrelated earlier result).
   out = x;
   if constexpr (std::is_same_v<T, double>) {
     __asm__("sqrtsd %0, %0" : "+x"(out));  // NOLINT(hicpp-no-assembler): see above
