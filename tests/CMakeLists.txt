@@ -137,6 +137,9 @@ endif()
 # The requirements trace (tools/trace.sh): trace.check and its negative controls.
 add_subdirectory(trace)
 
+# The documents-as-manuals check (tools/docs_check.sh): docs.check and its controls.
+add_subdirectory(docs)
+
 # Packaging: rotkit must be usable by a consumer both ways.
 set(_consumer_args
   --build-generator "${CMAKE_GENERATOR}"
