@@ -254,13 +254,15 @@ double small_limit() {
 
 // The float sine/cosine kernels raise FE_UNDERFLOW with a normal result on 86 sin and 88 cos
 // inputs over all floats (issue 14, which replaces them): a cast that evaluates sincos of such an
-// angle, or of its half, is not counted against the policy here; every other underflow is.
+// angle, of its half or of its reduction into a half turn, is not counted against the policy
+// here; every other underflow is.
 template <class A>
 bool sincos_underflows(A a) {
   std::feclearexcept(FE_ALL_EXCEPT);
   const auto f = rotkit::sincos(a);
   const auto h = rotkit::sincos(A{a.value() / 2});
-  volatile double sink = static_cast<double>(f.sin + f.cos + h.sin + h.cos);
+  const auto n = rotkit::sincos(a.normalized());  // the angle as a same-kind cast reduces it
+  volatile double sink = static_cast<double>(f.sin + f.cos + h.sin + h.cos + n.sin + n.cos);
   static_cast<void>(sink);
   return std::fetestexcept(FE_UNDERFLOW) != 0;
 }
