@@ -119,14 +119,17 @@ struct tally {
   int flags = 0;
 };
 
-// Same-axis axis_rotation and rotation2 products: two rotations by tiny angles have s s' below the
-// smallest normal, which detail::plane_product drops (no exception to the policy).
+// Same-axis axis_rotation and rotation2 products form s s' plainly (detail/plane_product.hpp): for
+// two rotations by tiny angles it is a product of two input numbers below 2^(P+8) m, where the
+// policy allows FE_UNDERFLOW (docs/safety.md, section 4). The other families meet the stricter
+// rule checked here: no underflow unless a result component is that small.
 const std::string same_axis_family = "product: same-axis, rotation2";
 
 template <class T>
 struct checker {
   std::map<std::string, tally> t;
   bool poisoned = false;
+  bool tiny_angles = false;
   template <class F>
   void operator()(const std::string& family, F&& f) {
     outputs<T> o;
@@ -135,7 +138,7 @@ struct checker {
     const int raised = std::fetestexcept(all_but_inexact);
     int allowed = 0;
     if (poisoned) allowed = FE_INVALID;
-    else if (o.has_small()) allowed = FE_UNDERFLOW;
+    else if (o.has_small() || (tiny_angles && family == same_axis_family)) allowed = FE_UNDERFLOW;
     tally& x = t[family];
     ++x.runs;
     if ((raised & ~allowed) != 0) {
@@ -302,6 +305,7 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
 template <class T>
 void check_valid(const char* what, T tiny_angle, std::uint64_t seed) {
   checker<T> ck;
+  ck.tiny_angles = tiny_angle > T(0);
   std::mt19937_64 g(seed);
   std::normal_distribution<double> n(0, 1);
   std::uniform_real_distribution<double> u(0, 1);

@@ -106,7 +106,7 @@ class axis_rotation {
 
   /// Same-axis composition stays an axis rotation; the angles add.
   constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
-    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);  // no spurious FE_UNDERFLOW
+    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);
     return axis_rotation{r.cos, r.sin};
   }
 

@@ -86,7 +86,7 @@ class rotation2 {
 
   /// Composition: (A * B) p = A (B p); the angles add. Same arithmetic as the matrix product.
   constexpr rotation2 operator*(const rotation2& b) const noexcept {
-    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);  // no spurious FE_UNDERFLOW
+    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);
     return rotation2{r.cos, r.sin};
   }
 
