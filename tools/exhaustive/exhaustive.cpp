@@ -9,6 +9,11 @@
 //              host, soft: the correctly rounded kernel's double-hardware path and its float-only
 //              path (rotkit::math::detail::sinf_cr.hpp, both compiled into this program);
 //              glibc: sinf, cosf, sincosf (a control). Default current.
+//   --hard-scan  instead of the check: over the range, counts the inputs where the correctly
+//              rounded kernel's rounding tests fail (the double path's, which then takes the
+//              float-only path, and the float-only path's, which then looks the input up in
+//              sinf_cr_hard), and prints each float-only failure with the kernel's guess and MPFR's
+//              value (the entries of sinf_cr_hard)
 //   --from, --to  the first and last bit pattern (inclusive; default 0 .. ffffffff)
 //   --stride S every S-th pattern from --from (default 1)
 //
@@ -208,6 +213,7 @@ struct options {
   unsigned threads = 2;
   std::size_t examples = 10;
   bool flags = true;
+  bool hard_scan = false;
 };
 
 constexpr int kSin = 0, kCos = 1, kScS = 2, kScC = 3, kFuncs = 4;
@@ -279,6 +285,62 @@ void work(const options& o, std::uint64_t lo, std::uint64_t hi, stats (&st)[kFun
   }
 }
 
+#if defined(ROTKIT_EXHAUSTIVE_HAVE_CR)
+// --hard-scan: the rounding tests of the correctly rounded kernel.
+int hard_scan(const options& o) {
+  const std::uint64_t n = (o.to - o.from) / o.stride + 1;
+  std::atomic<std::uint64_t> next{0}, dbl_hard[2] = {0, 0};
+  std::mutex mu;
+  std::vector<std::uint32_t> soft_hard[2];
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < o.threads; ++t)
+    pool.emplace_back([&] {
+      std::uint64_t dh[2] = {0, 0};
+      std::vector<std::uint32_t> sh[2];
+      for (;;) {
+        const std::uint64_t lo = next.fetch_add(65536);
+        if (lo >= n) break;
+        const std::uint64_t hi = lo + 65536 < n ? lo + 65536 : n;
+        for (std::uint64_t k = lo; k < hi; ++k) {
+          const std::uint32_t u = static_cast<std::uint32_t>(o.from + k * o.stride), ax = u & 0x7fffffffu;
+          if (ax < 0x39800000u || ax >= 0x7f800000u) continue;
+          const float x = from_u(u);
+          const rotkit::detail::sinf_cr_frac f = rotkit::detail::sinf_cr_reduce(ax);
+          bool h0 = false, h1 = false;
+          rotkit::detail::sinf_cr_kernel<0>(f, h0);
+          rotkit::detail::sinf_cr_kernel<1>(f, h1);
+          if (h0) sh[0].push_back(u);
+          if (h1) sh[1].push_back(u);
+          const rotkit::detail::sinf_cr_dred red =
+              ax <= 0x3f490fdbu ? rotkit::detail::sinf_cr_dred{static_cast<double>(x), 0u} : rotkit::detail::sinf_cr_dreduce(x, ax);
+          const double z = red.r * red.r;
+          for (unsigned out = 0; out < 2; ++out)
+            if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpick(red.r, z, red.q + out))) ++dh[out];
+        }
+      }
+      std::lock_guard<std::mutex> g(mu);
+      for (int out = 0; out < 2; ++out) {
+        dbl_hard[out] += dh[out];
+        soft_hard[out].insert(soft_hard[out].end(), sh[out].begin(), sh[out].end());
+      }
+    });
+  for (auto& th : pool) th.join();
+  for (int out = 0; out < 2; ++out) {
+    std::printf("%s: double path's test fails on %" PRIu64 " inputs; float-only path's on %zu\n", out == 0 ? "sin" : "cos",
+                dbl_hard[out].load(), soft_hard[out].size());
+    for (std::uint32_t u : soft_hard[out]) {
+      bool h = false;
+      const std::uint32_t guess = out == 0 ? rotkit::detail::sinf_cr_kernel<0>(rotkit::detail::sinf_cr_reduce(u & 0x7fffffffu), h)
+                                           : rotkit::detail::sinf_cr_kernel<1>(rotkit::detail::sinf_cr_reduce(u & 0x7fffffffu), h);
+      const float want = mpfr_ref(from_u(u & 0x7fffffffu), out == 1);
+      std::printf("  x = %a (0x%08x): kernel 0x%08x, correctly rounded %a (0x%08x)%s\n", static_cast<double>(from_u(u)), u, guess,
+                  static_cast<double>(want), to_u(want), guess == to_u(want) ? "" : "  <- differs");
+    }
+  }
+  return 0;
+}
+#endif
+
 int spot_check() {
   // 2^16 inputs spread over all binades: the filtered reference against MPFR directly.
   std::uint64_t calls = 0;
@@ -328,6 +390,8 @@ int main(int argc, char** argv) {
     } else if (a == "--examples" && v) {
       std::uint64_t t = 0;
       ok = parse_u64(v, t, 0), o.examples = t, ++i;
+    } else if (a == "--hard-scan") {
+      o.hard_scan = true;
     } else if (a == "--no-flags") {
       o.flags = false;
     } else {
@@ -338,6 +402,9 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+#if defined(ROTKIT_EXHAUSTIVE_HAVE_CR)
+  if (o.hard_scan) return hard_scan(o);
+#endif
   if (spot_check() != 0) return 2;
   const std::uint64_t n = (o.to - o.from) / o.stride + 1;
   std::printf("impl %s, inputs 0x%08" PRIx64 " .. 0x%08" PRIx64 " stride %" PRIu64 " (%" PRIu64 " inputs), %u threads\n",

@@ -1,0 +1,71 @@
+// tools/gen_sinf_cr/gen.cpp — prints the integer constants of include/rotkit/math/detail/sinf_cr.hpp
+// (MPFR at 256 bits): the nodes sin and cos of (pi/2) j/32, j = 1 .. 31, as round(v 2^64); pi/2 as
+// round(pi/2 2^63); the Taylor coefficients 1/n! in the fixed-point formats the kernel uses.
+//   tools/gen_sinf_cr/run.sh
+#include <mpfr.h>
+
+#include <cstdint>
+#include <cstdio>
+
+namespace {
+// round(v * 2^q) as an unsigned 64-bit integer (v >= 0, v 2^q < 2^64).
+std::uint64_t fixed(mpfr_t v, int q) {
+  mpfr_t t;
+  mpfr_init2(t, 256);
+  mpfr_mul_2si(t, v, q, MPFR_RNDN);
+  mpfr_rint(t, t, MPFR_RNDN);
+  // 64 bits as two halves (mpfr_get_ui may be 32-bit).
+  mpfr_t h;
+  mpfr_init2(h, 256);
+  mpfr_div_2ui(h, t, 32, MPFR_RNDN);
+  mpfr_rint_floor(h, h, MPFR_RNDN);
+  const std::uint64_t hi = mpfr_get_ui(h, MPFR_RNDN);
+  mpfr_mul_2ui(h, h, 32, MPFR_RNDN);
+  mpfr_sub(h, t, h, MPFR_RNDN);
+  const std::uint64_t lo = mpfr_get_ui(h, MPFR_RNDN);
+  mpfr_clear(h);
+  mpfr_clear(t);
+  return (hi << 32) | lo;
+}
+}  // namespace
+
+int main() {
+  mpfr_t pi2, a, s, c;
+  mpfr_inits2(256, pi2, a, s, c, static_cast<mpfr_ptr>(nullptr));
+  mpfr_const_pi(pi2, MPFR_RNDN);
+  mpfr_div_2ui(pi2, pi2, 1, MPFR_RNDN);
+  std::printf("// pi/2 * 2^63\ninline constexpr std::uint64_t sinf_cr_pi_2_q63 = 0x%016llxu;\n",
+              static_cast<unsigned long long>(fixed(pi2, 63)));
+  std::printf("// {sin, cos} of (pi/2) j/32 times 2^64, j = 0 .. 31 (j = 0 unused)\n");
+  for (int j = 0; j < 32; ++j) {
+    mpfr_mul_ui(a, pi2, static_cast<unsigned long>(j), MPFR_RNDN);
+    mpfr_div_ui(a, a, 32, MPFR_RNDN);
+    mpfr_sin_cos(s, c, a, MPFR_RNDN);
+    const std::uint64_t sv = j == 0 ? 0 : fixed(s, 64), cv = j == 0 ? 0 : fixed(c, 64);
+    std::printf("    {0x%016llxu, 0x%016llxu},  // %d\n", static_cast<unsigned long long>(sv), static_cast<unsigned long long>(cv), j);
+  }
+  // 1/n! in the formats of the kernel: {n, q}.
+  const int coef[][2] = {{3, 66}, {5, 56}, {7, 46}, {9, 36}, {4, 68}, {6, 58}, {8, 48}};
+  for (const auto& nq : coef) {
+    mpfr_set_ui(a, 1, MPFR_RNDN);
+    for (int k = 2; k <= nq[0]; ++k) mpfr_div_ui(a, a, static_cast<unsigned long>(k), MPFR_RNDN);
+    std::printf("// 1/%d! * 2^%d\n0x%016llxu\n", nq[0], nq[1], static_cast<unsigned long long>(fixed(a, nq[1])));
+  }
+  // Cody-Waite pieces of pi/2 for the double path: P1, P2 truncated to 33 bits each (P1 on the
+  // grid 2^-32, P2 on 2^-65), P3 = RN(pi/2 - P1 - P2) in double.
+  mpfr_mul_2ui(a, pi2, 32, MPFR_RNDN);
+  mpfr_rint_floor(a, a, MPFR_RNDN);
+  mpfr_div_2ui(a, a, 32, MPFR_RNDN);
+  mpfr_sub(s, pi2, a, MPFR_RNDN);
+  std::printf("// Cody-Waite pi/2 = P1 + P2 + P3\nP1 %a\n", mpfr_get_d(a, MPFR_RNDN));
+  mpfr_mul_2ui(c, s, 65, MPFR_RNDN);
+  mpfr_rint_floor(c, c, MPFR_RNDN);
+  mpfr_div_2ui(c, c, 65, MPFR_RNDN);
+  std::printf("P2 %a\n", mpfr_get_d(c, MPFR_RNDN));
+  mpfr_sub(s, s, c, MPFR_RNDN);
+  std::printf("P3 %a\nRN(pi/2) %a\n", mpfr_get_d(s, MPFR_RNDN), mpfr_get_d(pi2, MPFR_RNDN));
+  mpfr_ui_div(a, 1, pi2, MPFR_RNDN);
+  std::printf("RN(2/pi) %a\n", mpfr_get_d(a, MPFR_RNDN));
+  mpfr_clears(pi2, a, s, c, static_cast<mpfr_ptr>(nullptr));
+  return 0;
+}
