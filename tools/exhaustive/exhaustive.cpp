@@ -312,10 +312,10 @@ int hard_scan(const options& o) {
           if (h0) sh[0].push_back(u);
           if (h1) sh[1].push_back(u);
           const rotkit::detail::sinf_cr_dred red =
-              ax <= 0x3f490fdbu ? rotkit::detail::sinf_cr_dred{static_cast<double>(x), 0u} : rotkit::detail::sinf_cr_dreduce(x, ax);
-          const double z = red.r * red.r;
-          for (unsigned out = 0; out < 2; ++out)
-            if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpick(red.r, z, red.q + out))) ++dh[out];
+              ax < 0x44800000u ? rotkit::detail::sinf_cr_dreduce_small(x) : rotkit::detail::sinf_cr_dreduce_large(x, ax);
+          const double z = red.f * red.f;
+          if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpoly<0>(red.f, z, red.n))) ++dh[0];
+          if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpoly<1>(red.f, z, red.n))) ++dh[1];
         }
       }
       std::lock_guard<std::mutex> g(mu);

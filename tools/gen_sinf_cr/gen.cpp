@@ -66,6 +66,53 @@ int main() {
   std::printf("P3 %a\nRN(pi/2) %a\n", mpfr_get_d(s, MPFR_RNDN), mpfr_get_d(pi2, MPFR_RNDN));
   mpfr_ui_div(a, 1, pi2, MPFR_RNDN);
   std::printf("RN(2/pi) %a\n", mpfr_get_d(a, MPFR_RNDN));
+  // The double path: RN(sin(k pi/32)), k = 0 .. 63; pi/32 = Q1 + Q2 + Q3 with Q1, Q2 of 29 bits
+  // (Q1 on the grid 2^-32, Q2 on 2^-61), Q3 = RN(the rest); RN(32/pi).
+  std::printf("// RN(sin(k pi/32)), k = 0 .. 63\n");
+  for (int k = 0; k < 64; ++k) {
+    mpfr_mul_ui(a, pi2, static_cast<unsigned long>(k), MPFR_RNDN);
+    mpfr_div_ui(a, a, 16, MPFR_RNDN);
+    mpfr_sin(s, a, MPFR_RNDN);
+    if (k % 32 == 0) mpfr_set_ui(s, 0, MPFR_RNDN);  // sin 0 = sin pi = 0 exactly
+    std::printf("%a,%s", mpfr_get_d(s, MPFR_RNDN), k % 4 == 3 ? "\n" : " ");
+  }
+  mpfr_t q;
+  mpfr_init2(q, 256);
+  mpfr_div_ui(q, pi2, 16, MPFR_RNDN);  // pi/32
+  mpfr_mul_2ui(a, q, 32, MPFR_RNDN);
+  mpfr_rint_floor(a, a, MPFR_RNDN);
+  mpfr_div_2ui(a, a, 32, MPFR_RNDN);
+  mpfr_sub(s, q, a, MPFR_RNDN);
+  std::printf("Q1 %a\n", mpfr_get_d(a, MPFR_RNDN));
+  mpfr_mul_2ui(c, s, 61, MPFR_RNDN);
+  mpfr_rint_floor(c, c, MPFR_RNDN);
+  mpfr_div_2ui(c, c, 61, MPFR_RNDN);
+  std::printf("Q2 %a\n", mpfr_get_d(c, MPFR_RNDN));
+  mpfr_sub(s, s, c, MPFR_RNDN);
+  std::printf("Q3 %a\n", mpfr_get_d(s, MPFR_RNDN));
+  mpfr_ui_div(a, 1, q, MPFR_RNDN);
+  std::printf("RN(32/pi) %a\n", mpfr_get_d(a, MPFR_RNDN));
+  // 32/pi = K1 + K2 + K3: K1, K2 of 29 bits (K1 on the grid 2^-25, K2 on 2^-54), K3 = RN(rest).
+  mpfr_mul_2ui(c, a, 25, MPFR_RNDN);
+  mpfr_rint_floor(c, c, MPFR_RNDN);
+  mpfr_div_2ui(c, c, 25, MPFR_RNDN);
+  std::printf("K1 %a\n", mpfr_get_d(c, MPFR_RNDN));
+  mpfr_sub(a, a, c, MPFR_RNDN);
+  std::printf("RN(32/pi - K1) %a\n", mpfr_get_d(a, MPFR_RNDN));
+  mpfr_mul_2ui(c, a, 54, MPFR_RNDN);
+  mpfr_rint_floor(c, c, MPFR_RNDN);
+  mpfr_div_2ui(c, c, 54, MPFR_RNDN);
+  std::printf("K2 %a\n", mpfr_get_d(c, MPFR_RNDN));
+  mpfr_sub(a, a, c, MPFR_RNDN);
+  std::printf("K3 %a\nRN(pi/32) %a\n", mpfr_get_d(a, MPFR_RNDN), mpfr_get_d(q, MPFR_RNDN));
+  // Taylor coefficients of sin((pi/32) f) and cos((pi/32) f) - 1 in f: RN((pi/32)^k / k!) with sign.
+  for (int kk = 1; kk <= 6; ++kk) {
+    mpfr_pow_ui(a, q, static_cast<unsigned long>(kk), MPFR_RNDN);
+    for (int j = 2; j <= kk; ++j) mpfr_div_ui(a, a, static_cast<unsigned long>(j), MPFR_RNDN);
+    if (kk % 4 == 2 || kk % 4 == 3) mpfr_neg(a, a, MPFR_RNDN);
+    std::printf("%s%d %a\n", kk % 2 != 0 ? "A" : "B", kk, mpfr_get_d(a, MPFR_RNDN));
+  }
+  mpfr_clear(q);
   mpfr_clears(pi2, a, s, c, static_cast<mpfr_ptr>(nullptr));
   return 0;
 }

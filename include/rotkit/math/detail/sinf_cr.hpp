@@ -143,10 +143,9 @@ constexpr sinf_cr_frac sinf_cr_reduce(std::uint32_t ax) noexcept {
   const std::uint64_t m = (ax & 0x7fffffu) | 0x800000u;
   // W starts at bit i0 = e - 1 = E - 151 of 2/pi, bit g0 = E - 88 in [27, 166] of sinf_cr_limbs.
   const std::uint32_t g0 = E - 88u, J = g0 >> 5, sh = g0 & 31u;
-  const std::uint32_t(&L)[12] = sinf_cr_limbs.v;
   // 32 bits of the array from bit g0 + 32 k (J + k + 1 <= 10).
-  const auto w = [&L, J, sh](std::uint32_t k) -> std::uint64_t {
-    return ((((std::uint64_t{L[J + k]} << 32) | L[J + k + 1]) << sh) >> 32) & 0xffffffffu;
+  const auto w = [J, sh](std::uint32_t k) -> std::uint64_t {
+    return ((((std::uint64_t{sinf_cr_limbs.v[J + k]} << 32) | sinf_cr_limbs.v[J + k + 1]) << sh) >> 32) & 0xffffffffu;
   };
   const std::uint64_t p3 = m * w(0), p2 = m * w(1), p1 = m * w(2), p0 = m * w(3);
   const std::uint64_t t1 = (p0 >> 32) + (p1 & 0xffffffffu), t2 = (p1 >> 32) + (p2 & 0xffffffffu) + (t1 >> 32);
@@ -264,72 +263,138 @@ constexpr std::uint32_t sinf_cr_soft_bits(std::uint32_t ux, bool& hard) noexcept
 
 // ---- the double path ----
 struct sinf_cr_dbl {
-  // Sun fdlibm 5.3, k_sin.c S1..S6 and k_cos.c C1..C6 (hexadecimal spellings of its constants).
-  static constexpr double s1 = -0x1.5555555555549p-3, s2 = 0x1.111111110f8a6p-7, s3 = -0x1.a01a019c161d5p-13,
-                          s4 = 0x1.71de357b1fe7dp-19, s5 = -0x1.ae5e68a2b9cebp-26, s6 = 0x1.5d93a5acfd57cp-33;
-  static constexpr double c1 = 0x1.555555555554cp-5, c2 = -0x1.6c16c16c15177p-10, c3 = 0x1.a01a019cb1590p-16,
-                          c4 = -0x1.27e4f809c52adp-22, c5 = 0x1.1ee9ebdb4b1c4p-29, c6 = -0x1.8fae9be8838d4p-37;
-  // Cody-Waite pieces of pi/2 (tools/gen_sinf_cr/run.sh), RN(pi/2), RN(2/pi).
-  static constexpr double p1 = 0x1.921fb544p+0, p2 = 0x1.0b4611a6p-34, p3 = 0x1.3198a2e037073p-69;
-  static constexpr double pi_2 = 0x1.921fb54442d18p+0, two_over_pi = 0x1.45f306dc9c883p-1;
+  // 32/pi = k1 + k2 + k3: k1 on the grid 2^-25 and k2 on 2^-54, each of at most 29 bits, k3 = RN of
+  // the rest; k2r = RN(32/pi - k1); RN(pi/2) (tools/gen_sinf_cr/run.sh, MPFR).
+  static constexpr double k1 = 0x1.45f306dp+3, k2 = 0x1.9391054p-26, k3 = 0x1.4fe13abe8fa9ap-55, k2r = 0x1.9391054a7f09dp-26;
+  static constexpr double pi_2 = 0x1.921fb54442d18p+0;
+  // sin((pi/32) f) = a1 f + a3 f^3 + a5 f^5 + ...: RN((pi/32)^k / k!) with its sign (same tool);
+  // the first term left out, (pi/32)^7 f^7 / 7!, is below 2^-42.7 and 2^-38.4 of sin((pi/32) f).
+  // cos((pi/32) f) - 1 ~ b2 f^2 + b4 f^4: minimax for the absolute error on |f| <= 0.50005, below
+  // 2^-40.28 with these coefficients (tools/gen_sinf_cr/remez_cos.py).
+  static constexpr double a1 = 0x1.921fb54442d18p-4, a3 = -0x1.4abbce625be53p-13, a5 = 0x1.466bc6775aae2p-24;
+  static constexpr double b2 = -0x1.3bd3cc7711148p-8, b4 = 0x1.03ba80828289ap-18;
+  static constexpr double n32_over_pi = 0x1.45f306dc9c883p+3;  // RN(32/pi)
 };
+// RN(sin(k pi/32)), k = 0 .. 63 (sin 0 = sin pi = 0 exactly; tools/gen_sinf_cr/run.sh, MPFR).
+inline constexpr double sinf_cr_dnodes[64] = {
+    0x0p+0, 0x1.917a6bc29b42cp-4, 0x1.8f8b83c69a60bp-3, 0x1.294062ed59f06p-2,
+    0x1.87de2a6aea963p-2, 0x1.e2b5d3806f63bp-2, 0x1.1c73b39ae68c8p-1, 0x1.44cf325091dd6p-1,
+    0x1.6a09e667f3bcdp-1, 0x1.8bc806b151741p-1, 0x1.a9b66290ea1a3p-1, 0x1.c38b2f180bdb1p-1,
+    0x1.d906bcf328d46p-1, 0x1.e9f4156c62ddap-1, 0x1.f6297cff75cbp-1, 0x1.fd88da3d12526p-1,
+    0x1p+0, 0x1.fd88da3d12526p-1, 0x1.f6297cff75cbp-1, 0x1.e9f4156c62ddap-1,
+    0x1.d906bcf328d46p-1, 0x1.c38b2f180bdb1p-1, 0x1.a9b66290ea1a3p-1, 0x1.8bc806b151741p-1,
+    0x1.6a09e667f3bcdp-1, 0x1.44cf325091dd6p-1, 0x1.1c73b39ae68c8p-1, 0x1.e2b5d3806f63bp-2,
+    0x1.87de2a6aea963p-2, 0x1.294062ed59f06p-2, 0x1.8f8b83c69a60bp-3, 0x1.917a6bc29b42cp-4,
+    0x0p+0, -0x1.917a6bc29b42cp-4, -0x1.8f8b83c69a60bp-3, -0x1.294062ed59f06p-2,
+    -0x1.87de2a6aea963p-2, -0x1.e2b5d3806f63bp-2, -0x1.1c73b39ae68c8p-1, -0x1.44cf325091dd6p-1,
+    -0x1.6a09e667f3bcdp-1, -0x1.8bc806b151741p-1, -0x1.a9b66290ea1a3p-1, -0x1.c38b2f180bdb1p-1,
+    -0x1.d906bcf328d46p-1, -0x1.e9f4156c62ddap-1, -0x1.f6297cff75cbp-1, -0x1.fd88da3d12526p-1,
+    -0x1p+0, -0x1.fd88da3d12526p-1, -0x1.f6297cff75cbp-1, -0x1.e9f4156c62ddap-1,
+    -0x1.d906bcf328d46p-1, -0x1.c38b2f180bdb1p-1, -0x1.a9b66290ea1a3p-1, -0x1.8bc806b151741p-1,
+    -0x1.6a09e667f3bcdp-1, -0x1.44cf325091dd6p-1, -0x1.1c73b39ae68c8p-1, -0x1.e2b5d3806f63bp-2,
+    -0x1.87de2a6aea963p-2, -0x1.294062ed59f06p-2, -0x1.8f8b83c69a60bp-3, -0x1.917a6bc29b42cp-4};
 
-constexpr double sinf_cr_dsin(double r, double z) noexcept {
-  using k = sinf_cr_dbl;
-  const double p = k::s1 + ROTKIT_MUL(z, k::s2 + ROTKIT_MUL(z, k::s3 + ROTKIT_MUL(z, k::s4 + ROTKIT_MUL(z, k::s5 + ROTKIT_MUL(z, k::s6)))));
-  return r + ROTKIT_MUL(ROTKIT_MUL(r, z), p);
-}
-constexpr double sinf_cr_dcos(double z) noexcept {
-  using k = sinf_cr_dbl;
-  const double p = k::c1 + ROTKIT_MUL(z, k::c2 + ROTKIT_MUL(z, k::c3 + ROTKIT_MUL(z, k::c4 + ROTKIT_MUL(z, k::c5 + ROTKIT_MUL(z, k::c6)))));
-  return (1.0 - ROTKIT_MUL(0.5, z)) + ROTKIT_MUL(ROTKIT_MUL(z, z), p);
-}
-
-// x = q pi/2 + r for finite |x| > RN(pi/4); r in double (see the top), q mod 4. Negative x:
-// Cody-Waite reduces x itself; the integer reduction reduces |x| and negates r and q.
-struct sinf_cr_dred {
-  double r;
-  unsigned q;
+// Per node k, sin((pi/32)(k + f)) ~ S + C a1 f + S b2 f^2 + C a3 f^3 + S b4 f^4 + C a5 f^5,
+// S = sin(k pi/32), C = cos(k pi/32) = sin((k + 16) pi/32): the products, each rounded.
+struct sinf_cr_dnode {
+  double s, t1, t2, t3, t4, t5;
 };
-constexpr sinf_cr_dred sinf_cr_dreduce(float x, std::uint32_t ax) noexcept {
+struct sinf_cr_dnode_table {
+  sinf_cr_dnode v[64];
+};
+inline constexpr sinf_cr_dnode_table sinf_cr_dtable = [] {
   using k = sinf_cr_dbl;
-  const double xd = x;
-  if (ax < 0x49800000u) {  // |x| < 2^20
-    const double sh = ROTKIT_MUL(xd, k::two_over_pi) + 0x1.8p52, n = sh - 0x1.8p52;
-    const double r = ((xd - ROTKIT_MUL(n, k::p1)) - ROTKIT_MUL(n, k::p2)) - ROTKIT_MUL(n, k::p3);
-    return {r, static_cast<unsigned>(__builtin_bit_cast(std::uint64_t, sh)) & 3u};
+  sinf_cr_dnode_table t{};
+  for (unsigned i = 0; i < 64; ++i) {
+    const double sn = sinf_cr_dnodes[i], cn = sinf_cr_dnodes[(i + 16u) & 63u];
+    t.v[i] = {sn, cn * k::a1, sn * k::b2, cn * k::a3, sn * k::b4, cn * k::a5};
   }
-  const sinf_cr_frac f = sinf_cr_reduce(ax);
-  const std::uint64_t top = (std::uint64_t{f.f2} << 32) | f.f1;
-  // t = f (or f - 1 above one half, with the next quadrant): the signed reading of top.
-  const double t = ROTKIT_MUL(static_cast<double>(static_cast<std::int64_t>(top)), 0x1p-64) + ROTKIT_MUL(static_cast<double>(f.f0), 0x1p-96);
-  const double r = ROTKIT_MUL(t, k::pi_2);
-  const unsigned q = (f.q + static_cast<unsigned>(top >> 63)) & 3u;
-  return x < 0 ? sinf_cr_dred{-r, (0u - q) & 3u} : sinf_cr_dred{r, q};
+  return t;
+}();
+
+// x (32/pi) = n + f, |f| <= 1/2 (plus rounding), for finite |x| >= 2^-12: f in double (see the top),
+// n mod 64.
+struct sinf_cr_dred {
+  double f;
+  unsigned n;
+};
+// 2^-12 <= |x| < 2^10: u1 = x k1 exact (24 + 29 bits), n = round(u1) (the shifter), u1 - n exact,
+// x k2r rounded: f to 2^-52 relative plus |x| 2^-78 absolute; |f| <= 1/2 + |x| (32/pi - k1) <
+// 0.500025.
+constexpr sinf_cr_dred sinf_cr_dreduce_small(float x) noexcept {
+  using k = sinf_cr_dbl;
+  const double xd = static_cast<double>(x), u1 = ROTKIT_MUL(xd, k::k1), sh = u1 + 0x1.8p52, n = sh - 0x1.8p52;
+  return {(u1 - n) + ROTKIT_MUL(xd, k::k2r), static_cast<unsigned>(__builtin_bit_cast(std::uint64_t, sh)) & 63u};
+}
+// 2^10 <= |x| < Inf.
+constexpr sinf_cr_dred sinf_cr_dreduce_large(float x, std::uint32_t ax) noexcept {
+  using k = sinf_cr_dbl;
+  if (ax < 0x49800000u) {
+    // Below 2^20: x k2 is exact too; f to 2^-52 relative plus 2^-86 absolute. n is rounded from
+    // x RN(32/pi), so that |f| <= 1/2 + 2^-29 (u1 alone would leave |x| (32/pi - k1) < 2^-5.3
+    // more); u1 - n is still exact (|u1 - n| < 1, u1 >= 1).
+    const double xd = static_cast<double>(x), sh = ROTKIT_MUL(xd, k::n32_over_pi) + 0x1.8p52, n = sh - 0x1.8p52;
+    return {((ROTKIT_MUL(xd, k::k1) - n) + ROTKIT_MUL(xd, k::k2)) + ROTKIT_MUL(xd, k::k3),
+            static_cast<unsigned>(__builtin_bit_cast(std::uint64_t, sh)) & 63u};
+  }
+  const sinf_cr_frac fr = sinf_cr_reduce(ax);
+  // i = round(16 fr) (fr in quarter turns); 16 fr - i as the signed 64 bits top 2^-60 plus f0 2^-92.
+  const std::uint32_t i = ((fr.f2 >> 27) + 1u) >> 1;
+  const std::uint64_t top = ((std::uint64_t{fr.f2} << 32) | fr.f1) - (std::uint64_t{i} << 60);
+  const double f = ROTKIT_MUL(static_cast<double>(static_cast<std::int64_t>(top)), 0x1p-60) + ROTKIT_MUL(static_cast<double>(fr.f0), 0x1p-92);
+  const unsigned n = (16u * fr.q + i) & 63u;
+  return x < 0 ? sinf_cr_dred{-f, (64u - n) & 63u} : sinf_cr_dred{f, n};
 }
 
-// The double path's result for a finite x with |x| >= 2^-12 as a double y = +-sin or +-cos of
-// r; hard when y is within 64 ULP of a float midpoint.
-constexpr bool sinf_cr_dhard(double y) noexcept {
-  return ((__builtin_bit_cast(std::uint64_t, y) + (64u - 0x10000000u)) & 0x1fffffffu) <= 128u;
+// sin((pi/32)(n + f)) for Out = 0, cos for Out = 1 (node n + 16): the node's polynomial in f,
+// odd and even parts (Estrin).
+template <int Out>
+constexpr double sinf_cr_dpoly(double f, double z, unsigned n) noexcept {
+  const sinf_cr_dnode& t = sinf_cr_dtable.v[(n + 16u * static_cast<unsigned>(Out)) & 63u];
+  const double o = t.t1 + ROTKIT_MUL(z, t.t3 + ROTKIT_MUL(z, t.t5)), e = t.t2 + ROTKIT_MUL(z, t.t4);
+  return t.s + (ROTKIT_MUL(f, o) + ROTKIT_MUL(z, e));
 }
-constexpr double sinf_cr_dpick(double r, double z, unsigned p) noexcept {
-  const double v = (p & 1u) != 0 ? sinf_cr_dcos(z) : sinf_cr_dsin(r, z);
-  return (p & 2u) != 0 ? -v : v;
+
+// True when y is within 2^17 ULP (2^-36 relative) of a float midpoint: the 29 bits of y below
+// float's rounding position within 2^17 of 2^28.
+constexpr bool sinf_cr_dhard(double y) noexcept {
+  return ((__builtin_bit_cast(std::uint64_t, y) + (0x20000u - 0x10000000u)) & 0x1fffffffu) <= 0x40000u;
+}
+
+// The float-only path behind the double path's rounding test (about 2^-12 of the inputs): out
+// of line at run time, so that the fast path keeps its registers.
+template <int Out>
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline, cold))
+#endif
+constexpr float sinf_cr_soft_slow(std::uint32_t ux) noexcept {
+  bool hard = false;
+  return __builtin_bit_cast(float, sinf_cr_soft_bits<Out>(ux, hard)) + 0x1p-100f;
+}
+
+// |x| < 2^-12, |x| >= 2^10, NaN and Inf: out of line at run time, so that the common range is one
+// compare and keeps its registers.
+template <int Out>
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+constexpr float sinf_cr_host_rare(float x) noexcept {
+  const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
+  if (ax < 0x39800000u) return sinf_cr_tiny<Out>(x, ax);
+  if (ax >= 0x7f800000u) return sinf_cr_nan(ux, ax);
+  const sinf_cr_dred red = sinf_cr_dreduce_large(x, ax);
+  const double y = sinf_cr_dpoly<Out>(red.f, ROTKIT_MUL(red.f, red.f), red.n);
+  return sinf_cr_dhard(y) ? sinf_cr_soft_slow<Out>(ux) : static_cast<float>(y);
 }
 
 template <int Out>
 constexpr float sinf_cr_host(float x) noexcept {
-  const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
-  if (ax < 0x39800000u) return sinf_cr_tiny<Out>(x, ax);
-  if (ax >= 0x7f800000u) return sinf_cr_nan(ux, ax);
-  const sinf_cr_dred red = ax <= 0x3f490fdbu ? sinf_cr_dred{static_cast<double>(x), 0u} : sinf_cr_dreduce(x, ax);
-  const double y = sinf_cr_dpick(red.r, ROTKIT_MUL(red.r, red.r), red.q + static_cast<unsigned>(Out));
-  if (sinf_cr_dhard(y)) {
-    bool hard = false;
-    return __builtin_bit_cast(float, sinf_cr_soft_bits<Out>(ux, hard)) + 0x1p-100f;
-  }
-  return static_cast<float>(y);
+  const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x);
+  // 2^-12 <= |x| < 2^10 in one unsigned compare.
+  if ((ux & 0x7fffffffu) - 0x39800000u >= 0x44800000u - 0x39800000u) return sinf_cr_host_rare<Out>(x);
+  const sinf_cr_dred red = sinf_cr_dreduce_small(x);
+  const double y = sinf_cr_dpoly<Out>(red.f, ROTKIT_MUL(red.f, red.f), red.n);
+  return sinf_cr_dhard(y) ? sinf_cr_soft_slow<Out>(ux) : static_cast<float>(y);
 }
 
 template <int Out>
@@ -351,12 +416,35 @@ constexpr float sinf_cr(float x) noexcept {
   }
 }
 
-template <bool Soft>
-constexpr sincosf_cr_result sincosf_cr(float x) noexcept {
+// Both results of the double path from a reduced argument, with the polynomials shared:
+// sin = S + (S (cos theta - 1) + C sin theta), cos = C + (C (cos theta - 1) - S sin theta), theta =
+// (pi/32) f, the same polynomials as sinf_cr_dtable's (their coefficients not multiplied by S and
+// C), so the same truncation errors; the roundings stay below 2^-50 relative. The doubles differ
+// from sinf_cr_host's in the last bits, the floats do not (both are correctly rounded).
+constexpr sincosf_cr_result sincosf_cr_host_from(std::uint32_t ux, sinf_cr_dred red) noexcept {
+  using k = sinf_cr_dbl;
+  const double f = red.f, z = ROTKIT_MUL(f, f), sn = sinf_cr_dnodes[red.n], cn = sinf_cr_dnodes[(red.n + 16u) & 63u],
+               st = ROTKIT_MUL(f, k::a1 + ROTKIT_MUL(z, k::a3 + ROTKIT_MUL(z, k::a5))), cm = ROTKIT_MUL(z, k::b2 + ROTKIT_MUL(z, k::b4)),
+               ys = sn + (ROTKIT_MUL(sn, cm) + ROTKIT_MUL(cn, st)), yc = cn + (ROTKIT_MUL(cn, cm) - ROTKIT_MUL(sn, st));
+  return {sinf_cr_dhard(ys) ? sinf_cr_soft_slow<0>(ux) : static_cast<float>(ys), sinf_cr_dhard(yc) ? sinf_cr_soft_slow<1>(ux) : static_cast<float>(yc)};
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+constexpr sincosf_cr_result sincosf_cr_host_rare(float x) noexcept {
   const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
   if (ax < 0x39800000u) return {sinf_cr_tiny<0>(x, ax), sinf_cr_tiny<1>(x, ax)};
   if (ax >= 0x7f800000u) return {sinf_cr_nan(ux, ax), sinf_cr_nan(ux, ax)};
+  return sincosf_cr_host_from(ux, sinf_cr_dreduce_large(x, ax));
+}
+
+template <bool Soft>
+constexpr sincosf_cr_result sincosf_cr(float x) noexcept {
+  const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
   if constexpr (Soft) {
+    if (ax < 0x39800000u) return {sinf_cr_tiny<0>(x, ax), sinf_cr_tiny<1>(x, ax)};
+    if (ax >= 0x7f800000u) return {sinf_cr_nan(ux, ax), sinf_cr_nan(ux, ax)};
     const sinf_cr_frac f = sinf_cr_reduce(ax);
     bool hs = false, hc = false;
     std::uint32_t s = sinf_cr_kernel<0>(f, hs), c = sinf_cr_kernel<1>(f, hc);
@@ -364,12 +452,8 @@ constexpr sincosf_cr_result sincosf_cr(float x) noexcept {
     if (hc) c = sinf_cr_lookup<1>(ax, c);
     return {__builtin_bit_cast(float, s ^ (ux & 0x80000000u)) + 0x1p-100f, __builtin_bit_cast(float, c) + 0x1p-100f};
   } else {
-    const sinf_cr_dred red = ax <= 0x3f490fdbu ? sinf_cr_dred{static_cast<double>(x), 0u} : sinf_cr_dreduce(x, ax);
-    const double z = ROTKIT_MUL(red.r, red.r), ys = sinf_cr_dpick(red.r, z, red.q), yc = sinf_cr_dpick(red.r, z, red.q + 1u);
-    bool hard = false;
-    const float s = sinf_cr_dhard(ys) ? __builtin_bit_cast(float, sinf_cr_soft_bits<0>(ux, hard)) + 0x1p-100f : static_cast<float>(ys);
-    const float c = sinf_cr_dhard(yc) ? __builtin_bit_cast(float, sinf_cr_soft_bits<1>(ux, hard)) + 0x1p-100f : static_cast<float>(yc);
-    return {s, c};
+    if (ax - 0x39800000u >= 0x44800000u - 0x39800000u) return sincosf_cr_host_rare(x);
+    return sincosf_cr_host_from(ux, sinf_cr_dreduce_small(x));
   }
 }
 
