@@ -44,21 +44,31 @@
 //        used: 12 units, times 2 if the result needs one more normalisation shift.
 // 3. Rounding test: the significand normalised to 64 bits keeps 24; the other 40 bits are
 //    compared with the midpoint 2^39. If they are within the bound of it the result cannot be
-//    rounded from this approximation ("hard"); such inputs are looked up in sinf_cr_hard (found by
-//    trying every float with tools/exhaustive; see there for how many).
+//    rounded from this approximation ("hard"); such inputs would be looked up in sinf_cr_hard.
+//    Over all 2^32 floats the test fails for none, for sin and for cos (tools/exhaustive
+//    --hard-scan), so the list is empty: every result of this path is decided by its test.
 //
 // ---- Double path ----
-// r = x for |x| <= RN(pi/4); Cody-Waite for |x| < 2^20: n = round(x 2/pi), r = ((x - n P1) - n P2)
-// - n P3 with P1, P2 of 33 bits (n < 2^20: n P1, n P2 exact; x - n P1 exact), P3 = RN(the rest)
-// (tools/gen_sinf_cr/run.sh): r to 2^-52 relative (|r| >= 2^-29.2); above, the integer reduction
-// of step 1, the fraction converted as (double)(64 signed bits) 2^-64 + (double)(32 bits) 2^-96
-// and multiplied by RN(pi/2): r to 2^-51 relative. Then Sun fdlibm 5.3's kernels (k_sin.c S1..S6:
-// |sin r / r - (1 + S1 r^2 + ... + S6 r^12)| <= 2^-58; k_cos.c C1..C6: |cos r - (1 - r^2/2 + r^4
-// (C1 + ... + C6 r^10))| <= 2^-58, for |r| <= pi/4), evaluated in double: sin to 2^-50.8
-// relative, cos to 2^-50.5 (the rounding of r, r^2, the Horner steps and the final sums). The
-// rounding test takes 2^-47 relative, i.e. 64 units in the last place of the double y: if the 29
-// bits of y below float's rounding position are within 64 of the midpoint 2^28, the float-only
-// path's result is returned instead (about 2^-22 of the inputs).
+// 1. x 32/pi = n + f, |f| <= 0.50005, in double. 2^-12 <= |x| < 2^10: u1 = x k1 exact (k1 = 32/pi
+//    truncated to 29 bits), n = round(u1), f = (u1 - n) + x RN(32/pi - k1): f to 2^-52 relative
+//    plus |x| 2^-78 <= 2^-68 absolute. 2^10 <= |x| < 2^20: the same with 32/pi in three pieces (two
+//    exact products): 2^-52 relative plus 2^-86. Above: the integer reduction of the float-only
+//    path, the fraction converted as (double)(64 signed bits) 2^-60 + (double)(32 bits) 2^-92:
+//    2^-52 relative plus 2^-92. Every float has |f| >= 2^-25.85 (|x - k pi/2| >= 2^-29.21 for
+//    every float and k, detail/reduce.hpp), so f is within 2^-51.9 of its value, relatively.
+// 2. sin((pi/32)(n + f)) = S + (C a1 f + C a3 f^3 + C a5 f^5) + (S b2 f^2 + S b4 f^4), with S, C
+//    = RN(sin, cos (k pi/32)), k = n mod 64 (+ 16 for cos), the products tabulated per node
+//    (sinf_cr_dtable), a_i = RN((pi/32)^i / i!) with sign (Taylor), b2, b4 minimax for cos((pi/32)f)
+//    - 1 on |f| <= 0.50005 (tools/gen_sinf_cr/remez_cos.py: error below 2^-40.28). Truncation: the
+//    odd part leaves C (pi/32)^7 f^7 / 7! < 2^-42.7 (at most 2^-38.4 of the result when S = 0), the
+//    even part S 2^-40.28, and |S| <= 2 |result| for every node with S != 0, |result| >= 2^-4.35
+//    there: 2^-37.8 relative in all. The roundings (f, the tabulated products, the Estrin
+//    evaluation, the two final sums) stay below 2^-49 relative. Bound: 2^-37.7 relative.
+// 3. Rounding test with 2^-36 relative (factor 3.2 above the bound): if the 29 bits of the double y
+//    below float's rounding position are within 2^17 of the midpoint 2^28, the float-only path's
+//    result is returned instead (2^-11.9 of all floats: 1152142 for sin, 1147356 for cos, counted
+//    by tools/exhaustive --hard-scan). sincos evaluates the same two polynomials once, without the
+//    products by S and C tabulated (same truncation, roundings below 2^-49), and the same test.
 #ifndef ROTKIT_MATH_DETAIL_SINF_CR_HPP
 #define ROTKIT_MATH_DETAIL_SINF_CR_HPP
 
@@ -217,8 +227,9 @@ constexpr std::uint32_t sinf_cr_kernel(const sinf_cr_frac& r, bool& hard) noexce
 }
 
 // Inputs where the float-only path's rounding test fails, with their correctly rounded results:
-// {bits of |x|, bits of the result for |x|} (sin: odd, so the sign of x is applied after). Found
-// by tools/exhaustive over every float. The entry {0, 0} ends the list (x = 0 never gets here).
+// {bits of |x|, bits of the result for |x|} (sin: odd, so the sign of x is applied after). There
+// are none (tools/exhaustive --hard-scan over every float); the entry {0, 0} (x = 0 never gets
+// here) keeps the arrays non-empty, and the lookup in place for a kernel change that needs it.
 struct sinf_cr_exception {
   std::uint32_t x, r;
 };
