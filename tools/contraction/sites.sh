@@ -30,7 +30,7 @@ done
 # The fma_exact_product line itself is left out (its __builtin_fmaf is the intended fusion).
 exact_line="$(grep -n '__builtin_fmaf' "$root/include/rotkit/detail/double_word.hpp" | cut -d: -f1 | head -n1)"
 grep -h -o -E '\[[^]]*include/rotkit/[^]:]*:[0-9]+:[0-9]+\] [^=]*= \.(FMA|FMS|FNMA|FNMS)' "$tmp"/*/*widening_mul 2>/dev/null \
-  | sed -E 's|^\[[^]]*include/rotkit/|include/rotkit/|; s|\] .*= \.| |; s|/[a-z_]+/\.\./|/|' \
+  | sed -E 's|^\[[^]]*include/rotkit/|include/rotkit/|; s|\] .*= \.| |; :a; s|/[a-z_]+/\.\./|/|; ta' \
   | grep -v -E "^include/rotkit/detail/double_word.hpp:${exact_line}:" | sort -u > "$tmp/sites" || true
 if [[ -s "$tmp/sites" ]]; then
   sort -t: -k1,1 -k2,2n -u "$tmp/sites"
