@@ -5,7 +5,8 @@
 //   exhaustive [--impl current|host|soft|glibc] [--from HEX] [--to HEX] [--stride S]
 //              [--threads N] [--examples K] [--no-flags]
 //
-//   --impl     current: rotkit::math::sin/cos/sincos<float> (the public functions);
+//   --impl     a comma-separated list, checked in one pass (one reference per input), of
+//              current: rotkit::math::sin/cos/sincos<float> (the public functions);
 //              host, soft: the correctly rounded kernel's double-hardware path and its float-only
 //              path (rotkit::math::detail::sinf_cr.hpp, both compiled into this program);
 //              glibc: sinf, cosf, sincosf (a control). Default current.
@@ -172,10 +173,14 @@ float reference(float x, double y, bool cos, std::uint64_t& mpfr_calls) {
   return mpfr_ref(x, cos);
 }
 
-double ulp_of(double y) {  // float ULP in y's binade (y finite), subnormal spacing at least
-  int e = 0;
-  std::frexp(y, &e);  // |y| in [2^(e-1), 2^e)
-  return std::ldexp(1.0, e - 24 < -149 ? -149 : e - 24);
+double ulp_of(double y) {  // float ULP in y's binade (y finite, nonzero), subnormal spacing at least
+  // |y| in [2^(e-1), 2^e) with e - 1 = the unbiased exponent of y (y normal in double).
+  const int e = static_cast<int>((to_u64(y) >> 52) & 0x7ffu) - 1023 + 1;
+  const int k = e - 24 < -149 ? -149 : e - 24;
+  const std::uint64_t b = static_cast<std::uint64_t>(k + 1023) << 52;
+  double r;
+  std::memcpy(&r, &b, 8);
+  return r;
 }
 
 struct stats {
@@ -207,8 +212,10 @@ void merge(stats& a, const stats& b, std::size_t keep) {
     if (a.examples.size() < keep) a.examples.push_back(u);
 }
 
+constexpr int kMaxImpl = 4;
 struct options {
-  const impl* im = &impls[0];
+  const impl* ims[kMaxImpl] = {&impls[0]};
+  int nim = 1;
   std::uint64_t from = 0, to = 0xffffffffu, stride = 1;
   unsigned threads = 2;
   std::size_t examples = 10;
@@ -218,6 +225,28 @@ struct options {
 
 constexpr int kSin = 0, kCos = 1, kScS = 2, kScC = 3, kFuncs = 4;
 const char* const func_names[kFuncs] = {"sin", "cos", "sincos.sin", "sincos.cos"};
+
+// The exception flags, read and cleared directly in MXCSR on x86 (glibc's fetestexcept and
+// feclearexcept also go through the x87 environment, about 50 times slower); <cfenv> elsewhere.
+// Every operation of the functions under test is SSE on x86-64, so MXCSR holds all their flags.
+#if defined(__x86_64__)
+constexpr int kInvalid = 1, kDivByZero = 4, kOverflow = 8, kUnderflow = 16, kInexact = 32;
+inline void flags_clear() {
+  unsigned m = 0;
+  __asm__ volatile("stmxcsr %0" : "=m"(m));
+  m &= ~0x3fu;
+  __asm__ volatile("ldmxcsr %0" : : "m"(m));
+}
+inline int flags_get() {
+  unsigned m = 0;
+  __asm__ volatile("stmxcsr %0" : "=m"(m));
+  return static_cast<int>(m & 0x3fu);
+}
+#else
+constexpr int kInvalid = FE_INVALID, kDivByZero = FE_DIVBYZERO, kOverflow = FE_OVERFLOW, kUnderflow = FE_UNDERFLOW, kInexact = FE_INEXACT;
+inline void flags_clear() { std::feclearexcept(FE_ALL_EXCEPT); }
+inline int flags_get() { return std::fetestexcept(FE_ALL_EXCEPT); }
+#endif
 
 // One result: compares, and accounts its flags.
 void account(stats& st, std::uint32_t u, float got, float want, double y, int fl, bool flags, std::size_t keep) {
@@ -242,23 +271,23 @@ void account(stats& st, std::uint32_t u, float got, float want, double y, int fl
   }
   if (!flags) return;
   const bool snan = x_nan && (u & 0x00400000u) == 0;
-  if ((fl & FE_UNDERFLOW) != 0) {
+  if ((fl & kUnderflow) != 0) {
     ++st.uf;
     if (std::isfinite(got) && std::fabs(got) >= 0x1p-126f) {
       ++st.uf_spurious;
       if (!st.has_uf_spurious) st.first_uf_spurious = u, st.has_uf_spurious = true;
     }
   }
-  if ((fl & FE_OVERFLOW) != 0) ++st.of;
-  if ((fl & FE_DIVBYZERO) != 0) ++st.dz;
-  if ((fl & FE_INVALID) != 0 && !snan && !std::isinf(x)) ++st.inv;
-  if (finite && (u & 0x7fffffffu) != 0 && (fl & FE_INEXACT) == 0) {
+  if ((fl & kOverflow) != 0) ++st.of;
+  if ((fl & kDivByZero) != 0) ++st.dz;
+  if ((fl & kInvalid) != 0 && !snan && !std::isinf(x)) ++st.inv;
+  if (finite && (u & 0x7fffffffu) != 0 && (fl & kInexact) == 0) {
     ++st.no_inexact;
     if (!st.has_no_inexact) st.first_no_inexact = u, st.has_no_inexact = true;
   }
 }
 
-void work(const options& o, std::uint64_t lo, std::uint64_t hi, stats (&st)[kFuncs]) {
+void work(const options& o, std::uint64_t lo, std::uint64_t hi, stats (&sts)[kMaxImpl][kFuncs]) {
   for (std::uint64_t k = lo; k < hi; ++k) {
     const std::uint32_t u = static_cast<std::uint32_t>(o.from + k * o.stride);
     const float x = from_u(u);
@@ -266,22 +295,26 @@ void work(const options& o, std::uint64_t lo, std::uint64_t hi, stats (&st)[kFun
     float ws = 0, wc = 0;
     if (std::isfinite(x)) {
       ::sincos(static_cast<double>(x), &ys, &yc);
-      ws = reference(x, ys, false, st[kSin].mpfr_calls);
-      wc = reference(x, yc, true, st[kCos].mpfr_calls);
+      ws = reference(x, ys, false, sts[0][kSin].mpfr_calls);
+      wc = reference(x, yc, true, sts[0][kCos].mpfr_calls);
     }
-    int fl = 0;
-    if (o.flags) std::feclearexcept(FE_ALL_EXCEPT);
-    const float s = o.im->sin(x);
-    if (o.flags) fl = std::fetestexcept(FE_ALL_EXCEPT), std::feclearexcept(FE_ALL_EXCEPT);
-    account(st[kSin], u, s, ws, ys, fl, o.flags, o.examples);
-    const float c = o.im->cos(x);
-    if (o.flags) fl = std::fetestexcept(FE_ALL_EXCEPT), std::feclearexcept(FE_ALL_EXCEPT);
-    account(st[kCos], u, c, wc, yc, fl, o.flags, o.examples);
-    const pair sc = o.im->sincos(x);
-    if (o.flags) fl = std::fetestexcept(FE_ALL_EXCEPT);
-    // sincos's flags are those of both halves; account them once, on the sine.
-    account(st[kScS], u, sc.s, ws, ys, fl, o.flags, o.examples);
-    account(st[kScC], u, sc.c, wc, yc, 0, false, o.examples);
+    for (int m = 0; m < o.nim; ++m) {
+      const impl& im = *o.ims[m];
+      stats(&st)[kFuncs] = sts[m];
+      int fl = 0;
+      if (o.flags) flags_clear();
+      const float s = im.sin(x);
+      if (o.flags) fl = flags_get(), flags_clear();
+      account(st[kSin], u, s, ws, ys, fl, o.flags, o.examples);
+      const float c = im.cos(x);
+      if (o.flags) fl = flags_get(), flags_clear();
+      account(st[kCos], u, c, wc, yc, fl, o.flags, o.examples);
+      const pair sc = im.sincos(x);
+      if (o.flags) fl = flags_get();
+      // sincos's flags are those of both halves; account them once, on the sine.
+      account(st[kScS], u, sc.s, ws, ys, fl, o.flags, o.examples);
+      account(st[kScC], u, sc.c, wc, yc, 0, false, o.examples);
+    }
   }
 }
 
@@ -373,10 +406,19 @@ int main(int argc, char** argv) {
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
     bool ok = true;
     if (a == "--impl" && v) {
-      o.im = nullptr;
-      for (const impl& m : impls)
-        if (std::strcmp(m.name, v) == 0) o.im = &m;
-      ok = o.im != nullptr;
+      // A comma-separated list: every implementation is checked in the same pass.
+      o.nim = 0;
+      std::string list = v;
+      for (std::size_t p0 = 0; ok && p0 <= list.size();) {
+        const std::size_t p1 = list.find(',', p0) == std::string::npos ? list.size() : list.find(',', p0);
+        const std::string name = list.substr(p0, p1 - p0);
+        const impl* found = nullptr;
+        for (const impl& m : impls)
+          if (name == m.name) found = &m;
+        ok = found != nullptr && o.nim < kMaxImpl;
+        if (ok) o.ims[o.nim++] = found;
+        p0 = p1 + 1;
+      }
       ++i;
     } else if (a == "--from" && v) {
       ok = parse_u64(v, o.from, 16), ++i;
@@ -407,31 +449,35 @@ int main(int argc, char** argv) {
 #endif
   if (spot_check() != 0) return 2;
   const std::uint64_t n = (o.to - o.from) / o.stride + 1;
-  std::printf("impl %s, inputs 0x%08" PRIx64 " .. 0x%08" PRIx64 " stride %" PRIu64 " (%" PRIu64 " inputs), %u threads\n",
-              o.im->name, o.from, o.to, o.stride, n, o.threads);
+  std::printf("inputs 0x%08" PRIx64 " .. 0x%08" PRIx64 " stride %" PRIu64 " (%" PRIu64 " inputs), %u threads\n", o.from, o.to,
+              o.stride, n, o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   // Work is handed out in blocks of 2^16 inputs.
   constexpr std::uint64_t block = 65536;
   std::atomic<std::uint64_t> next{0};
   std::mutex mu;
-  stats total[kFuncs];
+  static stats totals[kMaxImpl][kFuncs];
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < o.threads; ++t)
     pool.emplace_back([&] {
-      stats st[kFuncs];
+      static thread_local stats st[kMaxImpl][kFuncs];
       for (;;) {
         const std::uint64_t lo = next.fetch_add(block);
         if (lo >= n) break;
         work(o, lo, lo + block < n ? lo + block : n, st);
       }
       std::lock_guard<std::mutex> g(mu);
-      for (int f = 0; f < kFuncs; ++f) merge(total[f], st[f], o.examples);
+      for (int m = 0; m < o.nim; ++m)
+        for (int f = 0; f < kFuncs; ++f) merge(totals[m][f], st[m][f], o.examples);
     });
   for (auto& th : pool) th.join();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::uint64_t bad = 0;
+  for (int m = 0; m < o.nim; ++m)
   for (int f = 0; f < kFuncs; ++f) {
-    const stats& s = total[f];
+    const impl* const im = o.ims[m];
+    if (f == 0) std::printf("impl %s (MPFR calls are counted with the first implementation)\n", im->name);
+    const stats& s = totals[m][f];
     bad += s.misrounded;
     std::printf("%-11s checked %" PRIu64 ", misrounded %" PRIu64 ", max %.4f ULP (at %a), MPFR calls %" PRIu64 "\n", func_names[f],
                 s.checked, s.misrounded, s.max_ulp, static_cast<double>(from_u(s.max_ulp_at)), s.mpfr_calls);
@@ -444,7 +490,7 @@ int main(int argc, char** argv) {
     }
     for (std::uint32_t u : s.examples) {
       const float x = from_u(u);
-      const float got = (f == kSin) ? o.im->sin(x) : (f == kCos) ? o.im->cos(x) : (f == kScS) ? o.im->sincos(x).s : o.im->sincos(x).c;
+      const float got = (f == kSin) ? im->sin(x) : (f == kCos) ? im->cos(x) : (f == kScS) ? im->sincos(x).s : im->sincos(x).c;
       const float want = std::isfinite(x) ? mpfr_ref(x, f == kCos || f == kScC) : NAN;
       std::printf("  %s(%a) = %a, correctly rounded %a\n", func_names[f], static_cast<double>(x), static_cast<double>(got),
                   static_cast<double>(want));
