@@ -96,13 +96,16 @@ struct sincosf_cr_result {
   float cos;
 };
 
-#if defined(__SIZEOF_INT128__)
+// ROTKIT_DETAIL_SINF_CR_NO_INT128 (internal, for tests): the 32-bit form of sinf_cr_mulhi on a
+// host that has a 128-bit integer type (the form a 32-bit core such as the Cortex-M4 compiles).
+#if defined(__SIZEOF_INT128__) && !defined(ROTKIT_DETAIL_SINF_CR_NO_INT128)
+#define ROTKIT_DETAIL_SINF_CR_INT128 1
 __extension__ typedef unsigned __int128 sinf_cr_u128;
 #endif
 
-// floor(a b / 2^64).
+// floor(a b / 2^64), exact in both forms.
 constexpr std::uint64_t sinf_cr_mulhi(std::uint64_t a, std::uint64_t b) noexcept {
-#if defined(__SIZEOF_INT128__)
+#if defined(ROTKIT_DETAIL_SINF_CR_INT128)
   return static_cast<std::uint64_t>((static_cast<sinf_cr_u128>(a) * b) >> 64);
 #else
   const std::uint64_t al = a & 0xffffffffu, ah = a >> 32, bl = b & 0xffffffffu, bh = b >> 32;
