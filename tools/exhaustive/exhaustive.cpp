@@ -2,20 +2,21 @@
 // correctly rounded value (round to nearest-even) over all 2^32 inputs, or a range or stride of
 // them, and reports the floating-point exceptions each call raised.
 //
-//   exhaustive [--impl current|host|soft|glibc] [--from HEX] [--to HEX] [--stride S]
-//              [--threads N] [--examples K] [--no-flags]
+//   exhaustive [--impl LIST] [--from HEX] [--to HEX] [--stride S] [--threads N] [--examples K]
+//              [--no-flags] [--hard-scan]
 //
 //   --impl     a comma-separated list, checked in one pass (one reference per input), of
 //              current: rotkit::math::sin/cos/sincos<float> (the public functions);
 //              host, soft: the correctly rounded kernel's double-hardware path and its float-only
-//              path (rotkit::math::detail::sinf_cr.hpp, both compiled into this program);
+//              path (rotkit/math/detail/sinf_cr.hpp, namespace rotkit::detail, both compiled into
+//              this program);
 //              glibc: sinf, cosf, sincosf (a control). Default current.
 //   --hard-scan  instead of the check: over the range, counts the inputs where the correctly
 //              rounded kernel's rounding tests fail (the double path's, which then takes the
 //              float-only path, and the float-only path's, which then looks the input up in
 //              sinf_cr_hard), and prints each float-only failure with the kernel's guess and MPFR's
 //              value (the entries of sinf_cr_hard)
-//   --from, --to  the first and last bit pattern (inclusive; default 0 .. ffffffff)
+//   --from, --to  the first and last bit pattern (inclusive, hexadecimal; default 0 .. ffffffff)
 //   --stride S every S-th pattern from --from (default 1)
 //
 // Reference. For every finite input the double y = glibc sin((double)x) (cos, sincos) is
@@ -30,8 +31,9 @@
 // inputs must give a quiet NaN. A spot check of the filter runs first (MPFR for 2^16 inputs
 // spread over all binades; exit status 2 if the filtered reference disagrees with MPFR).
 //
-// Exceptions (on by default): feclearexcept before and fetestexcept after each call, through a
-// function pointer the compiler cannot see into. Reported: FE_UNDERFLOW with a normal result
+// Exceptions (on by default): the flags cleared before and read after each call (MXCSR directly on
+// x86-64, <cfenv> elsewhere), the call made through a function pointer the compiler cannot see
+// into. Reported: FE_UNDERFLOW with a normal result
 // (|result| >= 2^-126, "spurious underflow"), FE_UNDERFLOW at all, FE_OVERFLOW, FE_DIVBYZERO,
 // FE_INVALID on a non-signalling input, and inputs whose inexact result did not raise
 // FE_INEXACT (every finite nonzero input: sin x and cos x are irrational there; sin(+-0) and
@@ -440,7 +442,7 @@ int main(int argc, char** argv) {
       ok = false;
     }
     if (!ok || o.from > o.to || o.to > 0xffffffffu) {
-      std::fprintf(stderr, "usage: exhaustive [--impl current|host|soft|glibc] [--from HEX] [--to HEX] [--stride S] [--threads N] [--examples K] [--no-flags]\n");
+      std::fprintf(stderr, "usage: exhaustive [--impl current,host,soft,glibc (any of them, comma-separated)] [--from HEX] [--to HEX] [--stride S] [--threads N] [--examples K] [--no-flags] [--hard-scan]\n");
       return 1;
     }
   }
