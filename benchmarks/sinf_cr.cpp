@@ -1,4 +1,4 @@
-// Throughput of the correctly rounded float sin, cos and sincos (math/detail/sinf_cr.hpp, both
+// Throughput of the correctly rounded float sin, cos and sincos (detail/sinf_cr.hpp, both
 // paths) against glibc's sinf, cosf, sincosf and rotkit's current float functions, on the same
 // inputs: 4096 inputs repeated (branch predictors trained) and 2^20 fresh ones, uniform in
 // [-pi, pi] and [-1e5, 1e5], fixed seed (as benchmarks/math.cpp).
@@ -7,7 +7,7 @@
 //       --benchmark_repetitions=10 --benchmark_report_aggregates_only=true   (one line)
 //
 // Ratios are taken between the medians of one such run (the benchmarks interleaved).
-#include <rotkit/math/detail/sinf_cr.hpp>
+#include <rotkit/detail/sinf_cr.hpp>
 #include <rotkit/math/sincos.hpp>
 
 #include <benchmark/benchmark.h>

@@ -1,9 +1,9 @@
 // tools/exhaustive/constexpr_check.cpp — the correctly rounded float sin/cos/sincos
-// (math/detail/sinf_cr.hpp) in constant evaluation: tables of both paths computed by the compiler
+// (detail/sinf_cr.hpp) in constant evaluation: tables of both paths computed by the compiler
 // equal the run-time results bit for bit, and the two paths equal each other.
 //   g++ (or clang++-19) -std=c++17 -O2 -Iinclude tools/exhaustive/constexpr_check.cpp && ./a.out
 // tools/exhaustive/flag_check.sh builds and runs it under many option sets (and on the M4F).
-#include <rotkit/math/detail/sinf_cr.hpp>
+#include <rotkit/detail/sinf_cr.hpp>
 
 #include <cstdint>
 #include <cstdio>

@@ -8,7 +8,7 @@
 //   --impl     a comma-separated list, checked in one pass (one reference per input), of
 //              current: rotkit::math::sin/cos/sincos<float> (the public functions);
 //              host, soft: the correctly rounded kernel's double-hardware path and its float-only
-//              path (rotkit/math/detail/sinf_cr.hpp, namespace rotkit::detail, both compiled into
+//              path (rotkit/detail/sinf_cr.hpp, namespace rotkit::detail, both compiled into
 //              this program);
 //              glibc: sinf, cosf, sincosf (a control). Default current.
 //   --hard-scan  instead of the check: over the range, counts the inputs where the correctly
@@ -45,8 +45,8 @@
 // the exception counts. Exit status 0 if no result was misrounded, 3 otherwise, 1 on a usage
 // error, 2 if the spot check failed.
 #include <rotkit/math/sincos.hpp>
-#if __has_include(<rotkit/math/detail/sinf_cr.hpp>)
-#include <rotkit/math/detail/sinf_cr.hpp>
+#if __has_include(<rotkit/detail/sinf_cr.hpp>)
+#include <rotkit/detail/sinf_cr.hpp>
 #define ROTKIT_EXHAUSTIVE_HAVE_CR 1
 #endif
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds tools/exhaustive/constexpr_check.cpp (math/detail/sinf_cr.hpp: both paths, constant
+# Builds tools/exhaustive/constexpr_check.cpp (detail/sinf_cr.hpp: both paths, constant
 # evaluation against run time) under {g++, clang++-19} x {-O0 -O1 -O2 -O3 -Os} x
 # {-ffp-contract=off, fast} x {-march=x86-64, x86-64-v3}, and for the Cortex-M4F (-O0, -O2, -Os,
 # -ffp-contract=fast, run under QEMU), with the project's warnings; prints one line per build and
@@ -33,7 +33,7 @@ if [[ "$mode" == m4f || "$mode" == all ]]; then
   cpu=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard)
   # The object of the three entry points (sinf_cr_auto, which is the float-only path there) may
   # reference no soft-double helper and no libm function.
-  printf '%s\n' '#include <rotkit/math/detail/sinf_cr.hpp>' \
+  printf '%s\n' '#include <rotkit/detail/sinf_cr.hpp>' \
     'extern "C" float cr_sinf(float x) { return rotkit::detail::sinf_cr_auto<0>(x); }' \
     'extern "C" float cr_cosf(float x) { return rotkit::detail::sinf_cr_auto<1>(x); }' \
     'extern "C" void cr_sincosf(float x, float* s, float* c) { const auto r = rotkit::detail::sincosf_cr_auto(x); *s = r.sin; *c = r.cos; }' \

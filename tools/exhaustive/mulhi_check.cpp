@@ -2,7 +2,7 @@
 // compiles) against a 128-bit product, on 2^30 random pairs and the edge values (0, 1, 2^32 - 1,
 // 2^32, 2^63, 2^64 - 1 and their neighbours, pairwise).
 //   g++ -std=c++17 -O2 -Iinclude -DROTKIT_DETAIL_SINF_CR_NO_INT128 tools/exhaustive/mulhi_check.cpp && ./a.out
-#include <rotkit/math/detail/sinf_cr.hpp>
+#include <rotkit/detail/sinf_cr.hpp>
 
 #include <cstdint>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// tools/gen_sinf_cr/gen.cpp — prints the integer constants of include/rotkit/math/detail/sinf_cr.hpp
+// tools/gen_sinf_cr/gen.cpp — prints the integer constants of include/rotkit/detail/sinf_cr.hpp
 // (MPFR at 256 bits): the nodes sin and cos of (pi/2) j/32, j = 1 .. 31, as round(v 2^64); pi/2 as
 // round(pi/2 2^63); the Taylor coefficients 1/n! in the fixed-point formats the kernel uses.
 //   tools/gen_sinf_cr/run.sh

@@ -1,5 +1,5 @@
 # tools/gen_sinf_cr/remez_cos.py — the even polynomial of the double path of
-# include/rotkit/math/detail/sinf_cr.hpp: c2 f^2 + c4 f^4 minimax (absolute error, Remez exchange)
+# include/rotkit/detail/sinf_cr.hpp: c2 f^2 + c4 f^4 minimax (absolute error, Remez exchange)
 # for cos((pi/32) f) - 1 on |f| <= 0.50005, and its error with the coefficients rounded to double,
 # on a grid of 200001 points (the error's derivative is below 2^-36, so between grid points it
 # moves by less than 2^-53). Needs python3-mpmath.   python3 tools/gen_sinf_cr/remez_cos.py

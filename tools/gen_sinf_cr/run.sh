@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds and runs tools/gen_sinf_cr/gen.cpp: the constants of include/rotkit/math/detail/sinf_cr.hpp.
+# Builds and runs tools/gen_sinf_cr/gen.cpp: the constants of include/rotkit/detail/sinf_cr.hpp.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 mkdir -p "${root}/build/gen_sinf_cr"

@@ -1,11 +1,11 @@
 // tools/m4_icount/icount.cpp — instructions per call of the float-only path of
-// math/detail/sinf_cr.hpp on the Cortex-M4F, counted under QEMU with -icount shift=0 (one
+// detail/sinf_cr.hpp on the Cortex-M4F, counted under QEMU with -icount shift=0 (one
 // instruction per virtual nanosecond) by SysTick on the 25 MHz system clock (one tick per 40
 // instructions). The counter is validated first on 40,000 NOPs (expected 1,000 ticks plus the
 // loop's own instructions). Per function and input range: 1024 inputs, the time of the loop of
 // calls minus that of the same loop calling an empty out-of-line function, divided by 1024.
 //   tools/m4_icount/run.sh
-#include <rotkit/math/detail/sinf_cr.hpp>
+#include <rotkit/detail/sinf_cr.hpp>
 #include <rotkit/math/sincos.hpp>
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// rotkit/math/detail/sinf_cr.hpp — correctly rounded float sin, cos and sincos of radians
+// rotkit/detail/sinf_cr.hpp — correctly rounded float sin, cos and sincos of radians
 // (round to nearest-even), constexpr, in two code paths that give the same bits.
 //
 // sinf_cr<Out, Soft>(x): Out = 0 sin, 1 cos; sincosf_cr<Soft>(x) both. Soft = false is the path for
@@ -69,13 +69,13 @@
 //    result is returned instead (2^-11.9 of all floats: 1152142 for sin, 1147356 for cos, counted
 //    by tools/exhaustive --hard-scan). sincos evaluates the same two polynomials once, without the
 //    products by S and C tabulated (same truncation, roundings below 2^-49), and the same test.
-#ifndef ROTKIT_MATH_DETAIL_SINF_CR_HPP
-#define ROTKIT_MATH_DETAIL_SINF_CR_HPP
+#ifndef ROTKIT_DETAIL_SINF_CR_HPP
+#define ROTKIT_DETAIL_SINF_CR_HPP
 
 #include <cstdint>
 
-#include "../../detail/constants.hpp"
-#include "../../detail/fence.hpp"
+#include "constants.hpp"
+#include "fence.hpp"
 
 // ROTKIT_DETAIL_SOFT_DOUBLE: double arithmetic is done in software on this target (32-bit Arm
 // without a double-precision FPU, RISC-V without the D extension), so float functions take the
@@ -481,4 +481,4 @@ constexpr sincosf_cr_result sincosf_cr_auto(float x) noexcept {
 
 }  // namespace rotkit::detail
 
-#endif  // ROTKIT_MATH_DETAIL_SINF_CR_HPP
+#endif  // ROTKIT_DETAIL_SINF_CR_HPP
