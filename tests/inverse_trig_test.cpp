@@ -526,7 +526,7 @@ TEST_CASE("constants: tan and asin constants against MPFR", "[accuracy][constant
   mpfr_sub_d(v, v, static_cast<double>(s1.hi), MPFR_RNDN);
   CHECK(s1.lo == rotkit_test::round_to<float>(v));
   // the double's cubic coefficient is fdlibm's S1 itself (the polynomial was fitted with it)
-  CHECK(rotkit::detail::tan_constants<double>::s1.hi == rotkit::detail::trig_coefficients<double>::sin[0]);
+  CHECK(rotkit::detail::tan_constants<double>::s1.hi == rotkit::detail::tan_constants<double>::sin[0]);
   CHECK(rotkit::detail::tan_constants<double>::s1.lo == 0.0);
   // the references of static_tests/tan_asin.cpp marked MPFR
   mp xm(64);

@@ -53,6 +53,7 @@
 #ifndef ROTKIT_MATH_TAN_HPP
 #define ROTKIT_MATH_TAN_HPP
 
+#include <cstddef>
 #include <cstdint>
 
 #include "../detail/constants.hpp"
@@ -67,10 +68,20 @@ namespace detail {
 template <class T>
 struct tan_constants;
 
+// tan_constants<T>: the coefficients of sin_dword and cos_dword (sin[] from r^3, cos[] from
+// r^4), sin's cubic coefficient as a double-word, and the exact values at 30 and 60 degrees.
 template <>
 struct tan_constants<double> {
+  // Sun fdlibm 5.3, k_sin.c S1..S6 and k_cos.c C1..C6 (as hexadecimal literals; the decimal and
+  // bit-pattern spellings in fdlibm's source agree with these): minimax on [-pi/4, pi/4].
+  static constexpr double sin[6] = {-0x1.5555555555549p-3, 0x1.111111110f8a6p-7,
+                                    -0x1.a01a019c161d5p-13, 0x1.71de357b1fe7dp-19,
+                                    -0x1.ae5e68a2b9cebp-26, 0x1.5d93a5acfd57cp-33};
+  static constexpr double cos[6] = {0x1.555555555554cp-5, -0x1.6c16c16c15177p-10,
+                                    0x1.a01a019cb1590p-16, -0x1.27e4f809c52adp-22,
+                                    0x1.1ee9ebdb4b1c4p-29, -0x1.8fae9be8838d4p-37};
   // sin's cubic coefficient as a double-word: fdlibm's S1 is a double, used exactly.
-  static constexpr dword<double> s1{trig_coefficients<double>::sin[0], 0.0};
+  static constexpr dword<double> s1{sin[0], 0.0};
   static constexpr double tiny_floor = 0x1p-80;               // below it r^3/3 is below u^2 |r|
   static constexpr double sqrt3 = 0x1.bb67ae8584caap+0;       // RN(sqrt 3), MPFR (checked by the tests)
   static constexpr double inv_sqrt3 = 0x1.279a74590331cp-1;   // RN(1/sqrt 3), MPFR (checked by the tests)
@@ -78,6 +89,12 @@ struct tan_constants<double> {
 
 template <>
 struct tan_constants<float> {
+  // Taylor: sin r = r - r^3/3! + ..., cos r = 1 - r^2/2! + r^4/4! - ...; every n! here is exact in
+  // float, so each coefficient is correctly rounded.
+  static constexpr float sin[5] = {-1.0f / 6.0f, 1.0f / 120.0f, -1.0f / 5040.0f, 1.0f / 362880.0f,
+                                   -1.0f / 39916800.0f};
+  static constexpr float cos[5] = {1.0f / 24.0f, -1.0f / 720.0f, 1.0f / 40320.0f,
+                                   -1.0f / 3628800.0f, 1.0f / 479001600.0f};
   // -1/6 = hi + lo exactly to 2^-50 (hi = RN(-1/6), lo = RN(-1/6 - hi); checked by the tests):
   // float's Taylor coefficient -1/6 rounded to float would cost up to 0.08 ULP here.
   static constexpr dword<float> s1{-0x1.555556p-3f, 0x1.555556p-28f};
@@ -86,10 +103,18 @@ struct tan_constants<float> {
   static constexpr float inv_sqrt3 = 0x1.279a74p-1f;  // RN(1/sqrt 3), MPFR
 };
 
+// c[first] + z (c[first + 1] + z (... + z c[N - 1])).
+template <class T, std::size_t N>
+constexpr T horner(const T (&c)[N], std::size_t first, T z) noexcept {
+  T p = c[N - 1];
+  for (std::size_t i = N - 1; i-- > first;) p = c[i] + ROTKIT_MUL(z, p);
+  return p;
+}
+
 // sin(r) as a double-word, for tiny <= |r.hi| <= pi/4 (no underflow in any product there).
 template <class T>
 constexpr dword<T> sin_dword(dword<T> r) noexcept {
-  using k = trig_coefficients<T>;
+  using k = tan_constants<T>;
   const dword<T> z = two_prod(r.hi, r.hi);  // r.hi^2 exactly
   dword<T> r3 = two_prod(z.hi, r.hi);
   r3.lo += ROTKIT_MUL(z.lo, r.hi) + ROTKIT_MUL(T(3) * z.hi, r.lo);  // r^3 = r.hi^3 + 3 r.hi^2 r.lo + O(r.lo^2)
@@ -104,7 +129,7 @@ constexpr dword<T> sin_dword(dword<T> r) noexcept {
 // left unevaluated.
 template <class T>
 constexpr dword<T> cos_dword(dword<T> r) noexcept {
-  using k = trig_coefficients<T>;
+  using k = tan_constants<T>;
   const dword<T> z = two_prod(r.hi, r.hi);
   const T hz = ROTKIT_MUL(T(0.5), z.hi);
   const T w = T(1) - hz;
@@ -126,9 +151,8 @@ constexpr T div_dword(dword<T> n, dword<T> d) noexcept {
 // tan(r) (odd = false) or -cot(r) (odd = true) for |r| <= pi/4 (plus rounding), r a double-word.
 template <class T>
 constexpr T tan_kernel(dword<T> r, bool odd) noexcept {
-  using k = trig_coefficients<T>;
   using tc = tan_constants<T>;
-  if (abs(r.hi) < k::tiny) {
+  if (abs(r.hi) < trig_coefficients<T>::tiny) {
     if (!odd) {
       // tan r = r + r^3/3 + ...: below tiny, r^3/3 is under 0.17 ULP of r, and under 2^-80 |r|
       // below tiny_floor. r.lo == 0 (an unreduced input, possibly subnormal) returns r itself:
