@@ -1,7 +1,7 @@
 // Prints the numeric constants that rotkit's math kernels use, computed with MPFR at 2048 bits and
 // rounded once to the target format. Run: tools/gen_constants/run.sh
 // The output is pasted into include/rotkit/detail/constants.hpp (and the sin/cos node table into
-// include/rotkit/math/sincos.hpp); tests/constants_test.cpp and tests/sincos_table_test.cpp
+// include/rotkit/detail/sincos_table.hpp); tests/constants_test.cpp and tests/sincos_table_test.cpp
 // re-derive every value with MPFR at test time, so a wrong paste fails the test run.
 #include <mpfr.h>
 #include <cstdio>
@@ -37,7 +37,7 @@ void print_short_split(mpfr_t v) {
   mpfr_clears(hi, t, static_cast<mpfr_ptr>(nullptr));
 }
 
-// The node table of the double sin/cos kernel (include/rotkit/math/sincos.hpp): for
+// The node table of the double sin/cos kernel (include/rotkit/detail/sincos_table.hpp): for
 // x_k = k/128, k = 0 .. 101 (every |r| <= pi/4 + 2^-10 rounds to k <= 101), {sin hi, sin lo, cos hi, cos lo, RN(sin),
 // RN(cos)} with the short split above. Printed as C++ initialisers, one node per line.
 void print_sincos_nodes() {

@@ -176,7 +176,7 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
 // so that k * piece is exact for the first two and pi/2 is carried to about 2^-148: one
 // error-free sum fewer than cody_waite. This is the range of most arguments (and of every table
 // over a turn); reduce_half_pi evaluates it inline, and math::sin/cos/sincos<double> evaluate the
-// same expressions inside their kernel (detail::sincos_core in math/sincos.hpp, compared with
+// same expressions inside their kernel (detail::sincos_core in detail/sincos_double.hpp, compared with
 // reduce_half_pi bit for bit by tests/sincos_table_test.cpp): a change here must be made there too.
 inline constexpr double cody_waite_small_limit = 0x1p6;
 inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48,
@@ -312,7 +312,7 @@ constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
 
 // Float, finite x with |x| > pi/4: x = q pi/2 + r.hi + r.lo where the pair is NOT renormalised
 // below 2^6 (|r.lo| <= 2^-25 |r.hi| + 2^-38.6 <= 2^-11.9 |r.hi|, since |r.hi| >= 2^-26.6 there):
-// the float sin and cos polynomials accept such a pair (math/sincos.hpp) and save the three
+// the float sin and cos polynomials accept such a pair (detail/sincos_float.hpp) and save the three
 // operations; reduce_half_pi below renormalises it for every other caller.
 // Returns q mod 4 and stores r, as payne_hanek_float_into does, rather than returning a
 // quadrant_reduced<float> ({unsigned, float, float}): when the call is not inlined, that struct goes
