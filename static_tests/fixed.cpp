@@ -1,5 +1,6 @@
 // Compile-time suite: Q15/Q31 fixed point, fixed_rotation2, Clarke / Park / inverse Park.
 // covers: REQ-ACC-10, REQ-ACC-11, REQ-FW-1, REQ-FW-3
+#include <rotkit/clarke_park.hpp>
 #include <rotkit/fixed.hpp>
 
 #include <cstdint>

@@ -8,6 +8,7 @@
 //     to nearest-even and saturated (MPFR, exact);
 //   * Park / inverse Park against the exact angle, with the correctly rounded (cos, sin) of the
 //     4096-entry tables: max error <= 0.5 + 0.5 (|x| + |y|) LSB; the measured maxima are printed.
+#include <rotkit/clarke_park.hpp>
 #include <rotkit/fixed.hpp>
 #include <rotkit/lut.hpp>
 

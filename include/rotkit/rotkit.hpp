@@ -22,6 +22,7 @@
 #include "rotation_cast.hpp"
 #include "nearest_rotation.hpp"
 #include "fixed.hpp"
+#include "clarke_park.hpp"
 #include "lut.hpp"
 
 #endif  // ROTKIT_ROTKIT_HPP
