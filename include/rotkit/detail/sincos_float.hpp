@@ -71,8 +71,8 @@ constexpr float sin_poly(dword<float> r) noexcept {
 }
 
 // cos(r.hi + r.lo), float; same precondition, the same absence of a tiny test and the same
-// LowWord. r.hi^2 = a + b: h is r.hi with the low 12 bits of its significand cleared (a bit mask:
-// cheaper than Veltkamp's split), l = r.hi - h exact, a = h^2 exact (at most 24 significant
+// LowWord. r.hi^2 = a + b: h is r.hi with the low 12 bits of its significand cleared (a bit mask,
+// not Veltkamp's split), l = r.hi - h exact, a = h^2 exact (at most 24 significant
 // bits), b = l (h + r.hi) = 2hl + l^2 with one rounding of h + r.hi (relative 2^-24 of b, and
 // |b| <= 2^-11 a: below 2^-34 of the result). w = RN(1 - a/2) and its error (1 - w) - a/2 is
 // exact (Sterbenz: w >= 1/2), so the leading term loses nothing.
