@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds tools/accuracy/accuracy.cpp with g++ -O2 and runs it; arguments are passed on, e.g.
+# Builds the accuracy tool (tools/accuracy/*.cpp) with g++ -O2 and runs it; arguments are passed on, e.g.
 #   tools/accuracy/run.sh                                  # default: 1e6 samples per row
 #   tools/accuracy/run.sh --samples 1e5 --histogram sin_hist.csv
 #   tools/accuracy/run.sh --samples 0 --exhaustive-float   # only the 2^32 float sin/cos rows
@@ -15,5 +15,5 @@ g++ -std=c++17 -O2 \
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion \
   -Wold-style-cast -Werror \
   -I"${root}/include" -I"${root}/tests" -pthread \
-  "${root}/tools/accuracy/accuracy.cpp" -o "${out}/accuracy" -lmpfr -lgmp
+  "${root}"/tools/accuracy/*.cpp -o "${out}/accuracy" -lmpfr -lgmp
 exec "${out}/accuracy" "$@"
