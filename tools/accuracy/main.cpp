@@ -89,6 +89,7 @@
 // violation stops the program with exit status 2). --exhaustive-strict sends every input to MPFR
 // instead.
 #include <chrono>
+#include <cstddef>
 #include <cstdio>
 
 #include "exhaustive.hpp"
