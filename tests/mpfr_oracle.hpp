@@ -1,7 +1,7 @@
 // tests/mpfr_oracle.hpp — MPFR reference values and ULP errors for rotkit's tests and tools.
 //
 // Test-only (needs <mpfr.h>, link -lmpfr -lgmp). Used by tests/trig_accuracy_test.cpp,
-// tests/constants_test.cpp and tools/accuracy/accuracy.cpp.
+// tests/constants_test.cpp and tools/accuracy/ (checks.hpp, exhaustive.cpp, random_rows.cpp).
 //
 // Definitions (T = float or double, p = 24 or 53 significand bits):
 //   * ulp(v) for a real v != 0 is the ULP of T in v's binade: if 2^(e-1) <= |v| < 2^e then
