@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (p.in_degrees) {
-    const double n = p.deg.normalized().value();  // exact, in [-180, 180)
+    const double n = p.deg.wrapped().value();  // exact, in [-180, 180)
     const bool whole = n == static_cast<double>(static_cast<long>(n));
     const std::size_t idx = whole ? static_cast<std::size_t>((static_cast<long>(n) + 360) % 360) : 0;
     std::printf("rotkit demo: theta = %.17g deg (normalised exactly to %.17g deg)\n\n", p.deg.value(), n);

@@ -261,7 +261,7 @@ bool sincos_underflows(A a) {
   std::feclearexcept(FE_ALL_EXCEPT);
   const auto f = rotkit::sincos(a);
   const auto h = rotkit::sincos(A{a.value() / 2});
-  const auto n = rotkit::sincos(a.normalized());  // the angle as a same-kind cast reduces it
+  const auto n = rotkit::sincos(a.wrapped());  // the angle as a same-kind cast reduces it
   volatile double sink = static_cast<double>(f.sin + f.cos + h.sin + h.cos + n.sin + n.cos);
   static_cast<void>(sink);
   return std::fetestexcept(FE_UNDERFLOW) != 0;
@@ -375,10 +375,10 @@ void run(reader& in, unsigned kind, decode_mode mode, unsigned target, bool to_d
       for (T& c : v) c = decode<T>(in, mode, T(1));
     }
     const mat3<T> m{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]};
-    const bool valid = rotkit::rotation3<T>::try_from_matrix(m).has_value();
+    const bool valid = rotkit::rotation3<T>::try_make(m).has_value();
     g_what = kind == 0 ? "mat3" : "rotation3::from_matrix";
     if (kind == 0) return check_targets(m, valid, true, target, to_double);
-    return check_targets(rotkit::rotation3<T>::from_matrix(m), valid, true, target, to_double);
+    return check_targets(rotkit::rotation3<T>{m}, valid, true, target, to_double);
   }
   if (kind <= 3) {  // quaternions: the checked constructor, or from_unnormalized
     for (int i = 0; i < 4; ++i) v[i] = decode<T>(in, mode == decode_mode::near_multiple ? decode_mode::moderate : mode, T(1));

@@ -3,7 +3,7 @@
 // huge, tiny, and matrices/quaternions a few to a few thousand epsilon off a rotation, where the
 // tolerance decides). Each must return nothing or an object satisfying its documented invariant:
 //
-//   rotation3<T>::try_from_matrix(m[, tol])  returned: the matrix stored unchanged (bits) and
+//   rotation3<T>::try_make(m[, tol])  returned: the matrix stored unchanged (bits) and
 //       finite; empty: a non-finite entry, or not a rotation within tol. Checked against the
 //       exact M M^T - I and det M (MPFR, 256 bits): a matrix that is clearly a rotation within tol
 //       must be accepted and one clearly outside rejected, "clearly" meaning beyond the rounding
@@ -338,8 +338,8 @@ void fuzz_from_matrix(rotkit_fuzz::reader& in, mode md, bool custom_tol) {
   for (std::size_t k = 0; k < 9; ++k) rec[k] = m(k / 3, k % 3);
   rec[9] = tol;
   record("rotation3::try_from_matrix(m, tol) [m row-major, tol]", rec, 10);
-  const std::optional<rotkit::rotation3<T>> r = custom_tol ? rotkit::rotation3<T>::try_from_matrix(m, tol)
-                                                           : rotkit::rotation3<T>::try_from_matrix(m);
+  const std::optional<rotkit::rotation3<T>> r = custom_tol ? rotkit::rotation3<T>::try_make(m, tol)
+                                                           : rotkit::rotation3<T>::try_make(m);
   if (!matrix_finite(m)) {
     require<T>(!r, "accepted a matrix with a non-finite entry");
     return;
@@ -535,7 +535,7 @@ void fuzz_cast(rotkit_fuzz::reader& in, mode md, unsigned variant) {
       record("try_rotation_cast<To>(mat3) [row-major]", rec, 9);
       cast_all(m, matrix_finite(m) && is_rotation_default(m), target);
       // The same matrix as a rotation3 (from_matrix: poisoned at run time when it is not one).
-      const rotkit::rotation3<T> r = rotkit::rotation3<T>::from_matrix(m);
+      const rotkit::rotation3<T> r = rotkit::rotation3<T>{m};
       cast_all(r, matrix_finite(m) && is_rotation_default(m), target + 1);
       break;
     }

@@ -118,25 +118,25 @@ static_assert(!can_scale<degrees<float>, double>::value);  // no silent double i
 // ---------------------------------------------------------------------------------------------
 // Normalisation into [-half turn, half turn): exact in the angle's own unit
 // ---------------------------------------------------------------------------------------------
-static_assert((370_deg).normalized() == 10_deg);
-static_assert((180_deg).normalized() == -180_deg);
-static_assert((-180_deg).normalized() == -180_deg);
-static_assert((540_deg).normalized() == -180_deg);
-static_assert((-190_deg).normalized() == 170_deg);
-static_assert((359.5_deg).normalized() == -0.5_deg);
-static_assert(degrees<double>{1e17}.normalized() == degrees<double>{-80});  // 10^17 = 280 (mod 360)
-static_assert(degrees<double>{1e17 + 80}.normalized().value() == 0);
-static_assert(degrees<double>{1e17 + 90}.normalized().value() == 16);  // 1e17 + 90 rounds to 1e17 + 96
-static_assert(degrees<double>{0x1p1000}.normalized().value() == 16);  // 2^1000 mod 360 = 16
-static_assert(degrees<float>{1e30f}.normalized().value() == 120.0f);  // 1e30f = 1000000015047466219876688855040
-static_assert((1.75_turn).normalized() == -0.25_turn);
-static_assert((0.5_turn).normalized() == -0.5_turn);
-static_assert((450_grad).normalized() == 50_grad);
-static_assert((-0.0_deg).normalized().value() == 0.0);
-static_assert(rotkit::detail::sign_bit((-0.0_deg).normalized().value()));  // sign of zero kept
-static_assert((3_rad).normalized() == 3_rad);
-static_assert((4_rad).normalized().value() == -0x1.243f6a8885a31p+1);  // RN(4 - 2 pi)
-static_assert((4_rad).normalized().value() < 0 && (4_rad).normalized().value() > -3);
-static_assert(rotkit::detail::is_nan(degrees<double>{std::numeric_limits<double>::infinity()}.normalized().value()));
+static_assert((370_deg).wrapped() == 10_deg);
+static_assert((180_deg).wrapped() == -180_deg);
+static_assert((-180_deg).wrapped() == -180_deg);
+static_assert((540_deg).wrapped() == -180_deg);
+static_assert((-190_deg).wrapped() == 170_deg);
+static_assert((359.5_deg).wrapped() == -0.5_deg);
+static_assert(degrees<double>{1e17}.wrapped() == degrees<double>{-80});  // 10^17 = 280 (mod 360)
+static_assert(degrees<double>{1e17 + 80}.wrapped().value() == 0);
+static_assert(degrees<double>{1e17 + 90}.wrapped().value() == 16);  // 1e17 + 90 rounds to 1e17 + 96
+static_assert(degrees<double>{0x1p1000}.wrapped().value() == 16);  // 2^1000 mod 360 = 16
+static_assert(degrees<float>{1e30f}.wrapped().value() == 120.0f);  // 1e30f = 1000000015047466219876688855040
+static_assert((1.75_turn).wrapped() == -0.25_turn);
+static_assert((0.5_turn).wrapped() == -0.5_turn);
+static_assert((450_grad).wrapped() == 50_grad);
+static_assert((-0.0_deg).wrapped().value() == 0.0);
+static_assert(rotkit::detail::sign_bit((-0.0_deg).wrapped().value()));  // sign of zero kept
+static_assert((3_rad).wrapped() == 3_rad);
+static_assert((4_rad).wrapped().value() == -0x1.243f6a8885a31p+1);  // RN(4 - 2 pi)
+static_assert((4_rad).wrapped().value() < 0 && (4_rad).wrapped().value() > -3);
+static_assert(rotkit::detail::is_nan(degrees<double>{std::numeric_limits<double>::infinity()}.wrapped().value()));
 
 }  // namespace

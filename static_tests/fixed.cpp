@@ -79,8 +79,8 @@ static_assert((minus * ex)[1].raw() == -16384 && (minus * rotkit::vec2<q15>{q15{
 constexpr R31 worst = R31::from_cos_sin(q31::min(), q31::min());  // not a rotation, but no UB
 static_assert((worst * rotkit::vec2<q31>{q31::min(), q31::min()})[1] == q31::max());
 static_assert((worst * rotkit::vec2<q31>{q31::min(), q31::min()})[0] == q31{});
-static_assert(R15::from_angle(rotkit::turns<double>{0.25}).sin() == q15::max() && R15::from_angle(rotkit::turns<double>{0.25}).cos() == q15{});
-static_assert(R31::from_angle(rotkit::turns<double>{0.125}).cos().raw() == 1518500250);  // RN(2^31 / sqrt 2)
+static_assert(R15{rotkit::turns<double>{0.25}}.sin() == q15::max() && R15{rotkit::turns<double>{0.25}}.cos() == q15{});
+static_assert(R31{rotkit::turns<double>{0.125}}.cos().raw() == 1518500250);  // RN(2^31 / sqrt 2)
 
 // ---------------------------------------------------------------------------------------------
 // Clarke, Park, inverse Park

@@ -106,6 +106,6 @@ static_assert(lut::is_valid_range({0, 1, std::int64_t{1} << 24}, (std::size_t{1}
 // a table at the limit compiles (it was lut_error_invalid_range): 1/(2^48 - 2) turn
 inline constexpr auto at_limit = lut::sincos_table<double, 2>({1, 2, two47 - 1});
 static_assert(at_limit[0].cos == 1.0 && at_limit[0].sin > 0 && at_limit[1].sin > at_limit[0].sin);
-static_assert(at_limit[0].sin == *lut::sin_entry<double>({1, 2, two47 - 1}, 2, 0));
+static_assert(at_limit[0].sin == *lut::try_sin_entry<double>({1, 2, two47 - 1}, 2, 0));
 
 }  // namespace

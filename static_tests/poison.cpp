@@ -41,7 +41,7 @@ struct good {
     using T = typename R::value_type;
     constexpr representation_kind k = kind_v<R>;
     if constexpr (k == representation_kind::rotation3) {
-      return R::from_matrix(mat3<T>{0, -1, 0, 1, 0, 0, 0, 0, 1});
+      return R{mat3<T>{0, -1, 0, 1, 0, 0, 0, 0, 1}};
     } else if constexpr (k == representation_kind::quaternion) {
       return R{T(0.5), T(0.5), T(0.5), T(0.5)};
     } else if constexpr (k == representation_kind::axis_angle) {
@@ -63,7 +63,7 @@ struct bad_public {
     constexpr T x = S % 2 == 0 ? nan_v<T> : std::numeric_limits<T>::infinity();
     constexpr representation_kind k = kind_v<R>;
     if constexpr (k == representation_kind::rotation3) {
-      return R::from_matrix(mat3<T>{1, 0, 0, 0, 1, 0, 0, 0, x});
+      return R{mat3<T>{1, 0, 0, 0, 1, 0, 0, 0, x}};
     } else if constexpr (k == representation_kind::quaternion) {
       return R{T(1), T(0), x, T(0)};
     } else if constexpr (k == representation_kind::axis_angle) {
@@ -85,16 +85,16 @@ struct bad_internal {
     constexpr T n = nan_v<T>;
     constexpr representation_kind k = kind_v<R>;
     if constexpr (k == representation_kind::rotation3) {
-      return detail::rotation_access::unchecked(mat3<T>{1, 0, 0, 0, n, 0, 0, 0, 1});
+      return detail::access::unchecked(mat3<T>{1, 0, 0, 0, n, 0, 0, 0, 1});
     } else if constexpr (k == representation_kind::quaternion) {
-      return detail::quaternion_access::unchecked(n, T(0), T(0), T(0));
+      return detail::access::unchecked(n, T(0), T(0), T(0));
     } else if constexpr (k == representation_kind::axis_angle) {
-      return detail::axis_angle_access::unchecked(vec3<T>{0, 0, 1}, typename R::angle_type{n});
+      return detail::access::unchecked(vec3<T>{0, 0, 1}, typename R::angle_type{n});
     } else if constexpr (k == representation_kind::euler) {
       using A = typename R::angle_type;
-      return detail::euler_access::unchecked<R>(A{T(0)}, A{T(0)}, A{n});
+      return detail::access::unchecked<R>(A{T(0)}, A{T(0)}, A{n});
     } else {
-      return detail::rotation_access::from_cos_sin<R>(n, n);
+      return detail::access::from_cos_sin<R>(n, n);
     }
   }
 };
@@ -108,7 +108,7 @@ struct makes_constant<Maker, std::void_t<std::integral_constant<bool, (Maker::ma
 template <class To, class Maker, class = void>
 struct casts_constant : std::false_type {};
 template <class To, class Maker>
-struct casts_constant<To, Maker, std::void_t<std::integral_constant<bool, (rotation_cast<To>(Maker::make()), true)>>>
+struct casts_constant<To, Maker, std::void_t<std::integral_constant<bool, (static_cast<void>(rotation_cast<To>(Maker::make())), true)>>>
     : std::true_type {};
 
 template <class To, class Maker, class = void>

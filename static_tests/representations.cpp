@@ -80,7 +80,7 @@ static_assert(cube_is_complete(), "24 distinct exact quarter-turn rotations");
 // ---------------------------------------------------------------------------------------------
 constexpr bool quaternion_round_trips() {
   for (const auto& m : cube.m) {
-    const rotation3<double> R = rotation3<double>::from_matrix(m);
+    const rotation3<double> R = rotation3<double>{m};
     const quaternion<double> q = rotation_cast<quaternion<double>>(R);
     if (rotation_cast<rotation3<double>>(q) != R) return false;      // exact
     if (!(q.w() >= 0)) return false;                                   // canonical
@@ -105,7 +105,7 @@ constexpr bool euler_round_trips() {
                        std::conditional_t<std::is_same_v<typename E::order, intrinsic>, extrinsic, intrinsic>,
                        double, rotkit::degree>;
   for (const auto& m : cube.m) {
-    const rotation3<double> R = rotation3<double>::from_matrix(m);
+    const rotation3<double> R = rotation3<double>{m};
     const E e = rotation_cast<E>(R);
     if (e.matrix() != m) return false;  // R -> euler -> R exact
     // every angle is an exact multiple of 90 degrees, within the documented ranges
@@ -153,7 +153,7 @@ ROTKIT_EULER_ROUND_TRIPS(z, y, z)
 constexpr bool axis_angle_round_trips() {
   int exact = 0;
   for (const auto& m : cube.m) {
-    const rotation3<double> R = rotation3<double>::from_matrix(m);
+    const rotation3<double> R = rotation3<double>{m};
     const auto r = rotation_cast<axis_angle<double, rotkit::degree>>(R);
     const double a = r.angle().value();
     if (!(a >= 0 && a <= 180)) return false;  // documented range [0, half turn]
@@ -374,7 +374,7 @@ constexpr bool float_cube_round_trips() {
     mat3<float> m;
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t j = 0; j < 3; ++j) m(i, j) = static_cast<float>(md(i, j));
-    const rotation3<float> R = rotation3<float>::from_matrix(m);
+    const rotation3<float> R = rotation3<float>{m};
     const quaternion<float> q = rotation_cast<quaternion<float>>(R);
     for (float c : {q.w(), q.x(), q.y(), q.z()})
       if (!(c == 0 || c == 0.5f || c == -0.5f || c == hf || c == -hf || c == 1)) return false;

@@ -1,4 +1,4 @@
-// Compile-time suite: rotation2, axis_rotation, rotation3 (types, composition, checks, from_matrix).
+// Compile-time suite: rotation2, axis_rotation, rotation3 (types, composition, checks, the checked constructor).
 // covers: REQ-API-9, REQ-API-10, REQ-API-12, REQ-DER-7, REQ-API-20
 #include <rotkit/rotkit.hpp>
 
@@ -37,7 +37,8 @@ static_assert(std::is_trivially_copyable_v<rotation3<double>> && std::is_trivial
 // no construction from plain numbers
 static_assert(!std::is_constructible_v<rotkit::rotation2<double>, double>);
 static_assert(!std::is_constructible_v<rotkit::axis_rotation<rotkit::axis::z, double>, double>);
-static_assert(!std::is_constructible_v<rotation3<double>, mat3<double>>);  // only through the checks
+// a mat3 only through the checked constructor, which is explicit
+static_assert(std::is_constructible_v<rotation3<double>, mat3<double>> && !std::is_convertible_v<mat3<double>, rotation3<double>>);
 
 // ---------------------------------------------------------------------------------------------
 // Composition = matrix product; same-axis angles add
@@ -82,17 +83,17 @@ static_assert(rotkit::is_rotation(rotkit::rotation2(33_degf).matrix()) && rotkit
 static_assert(rotkit::is_rotation((rotkit::rot_x(0.1_radf) * rotkit::rot_y(0.2_radf) * rotkit::rot_z(0.3_radf)).matrix()));
 
 // ---------------------------------------------------------------------------------------------
-// rotation3::from_matrix / try_from_matrix / from_rows
+// rotation3(m) / try_make / from_rows / try_from_rows
 // ---------------------------------------------------------------------------------------------
-static_assert(rotation3<double>::from_matrix(rotkit::rot_x(90_deg).matrix()) == rotation3<double>(rotkit::rot_x(90_deg)));
-static_assert(rotation3<double>::try_from_matrix(R.matrix()).has_value());
-static_assert(!rotation3<double>::try_from_matrix(reflection).has_value());
-static_assert(!rotation3<double>::try_from_matrix(skewed).has_value());
-static_assert(rotation3<double>::try_from_matrix(skewed, 0.01).has_value());
-static_assert(!rotation3<double>::try_from_matrix(mat3<double>{std::numeric_limits<double>::infinity(), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(rotation3<double>{rotkit::rot_x(90_deg).matrix()} == rotation3<double>(rotkit::rot_x(90_deg)));
+static_assert(rotation3<double>::try_make(R.matrix()).has_value());
+static_assert(!rotation3<double>::try_make(reflection).has_value());
+static_assert(!rotation3<double>::try_make(skewed).has_value());
+static_assert(rotation3<double>::try_make(skewed, 0.01).has_value());
+static_assert(!rotation3<double>::try_make(mat3<double>{std::numeric_limits<double>::infinity(), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
 static_assert(rotation3<double>::from_rows({1, 0, 0}, {0, 0, 1}, {0, -1, 0}).matrix() == rotkit::rot_x(-90_deg).matrix());
-static_assert(!rotation3<double>::try_from_matrix(rotkit::from_rows(vec3<double>{1, 0, 0}, vec3<double>{0, 1, 0}, vec3<double>{0, 0, -1})).has_value());
-static_assert(rotation3<double>{} == rotation3<double>::from_matrix(rotkit::identity<double, 3>()));
+static_assert(!rotation3<double>::try_make(rotkit::from_rows(vec3<double>{1, 0, 0}, vec3<double>{0, 1, 0}, vec3<double>{0, 0, -1})).has_value());
+static_assert(rotation3<double>{} == rotation3<double>{rotkit::identity<double, 3>()});
 // inverse of a composition is the reversed composition of inverses
 static_assert((rotkit::rot_x(90_deg) * rotkit::rot_z(90_deg)).inverse() == rotkit::rot_z(90_deg).inverse() * rotkit::rot_x(90_deg).inverse());
 
@@ -101,7 +102,7 @@ static_assert((rotkit::rot_x(90_deg) * rotkit::rot_z(90_deg)).inverse() == rotki
 static_assert(rotkit::rot_z(90_deg).normalized() == rotkit::rot_z(90_deg));
 static_assert(rotkit::rot_x(-180_deg).normalized() == rotkit::rot_x(-180_deg));
 static_assert(rotkit::rotation2(270_deg).normalized() == rotkit::rotation2(270_deg));
-constexpr auto drifted2 = rotkit::detail::rotation_access::from_cos_sin<rotkit::rotation2<double>>(0.6 * (1 + 0x1p-20), 0.8 * (1 + 0x1p-20));
+constexpr auto drifted2 = rotkit::detail::access::from_cos_sin<rotkit::rotation2<double>>(0.6 * (1 + 0x1p-20), 0.8 * (1 + 0x1p-20));
 constexpr double eps2 = 0x1p-52;
 static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() + drifted2.normalized().sin() * drifted2.normalized().sin() - 1 <= 4 * eps2);
 static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() + drifted2.normalized().sin() * drifted2.normalized().sin() - 1 >= -4 * eps2);

@@ -10,7 +10,7 @@
 //     c * Inf - s * Inf): Clang rejects every floating-point operation whose result is NaN;
 //   * the floating-point exception flags themselves, which constant evaluation has not.
 // Every other row is here. rotkit makes its NaNs and infinities from bits and tests NaN before
-// any arithmetic, which is why sin(Inf), sqrt(-1), atan2(NaN, x), hypot(Inf, NaN), normalized()
+// any arithmetic, which is why sin(Inf), sqrt(-1), atan2(NaN, x), hypot(Inf, NaN), wrapped()
 // of Inf and the poisoned try_ results are constant expressions at all.
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>
@@ -139,7 +139,7 @@ static_assert(math::hypot(big, tiny) == big && math::hypot(mn, mn) == 0x1.6a09e6
 static_assert(math::hypot(bigf, 1.0f) == bigf && math::hypot(-inff, nanf) == inff);
 
 // =============================================================================================
-// Unit conversions, angle_cast, normalized(), comparisons
+// Unit conversions, angle_cast, wrapped(), comparisons
 // =============================================================================================
 static_assert(same(radians<double>(degrees<double>{-0.0}).value(), -0.0));
 static_assert(radians<double>(degrees<double>{inf}).value() == inf && is_nan(degrees<double>(radians<double>{nan}).value()));
@@ -148,10 +148,10 @@ static_assert(degrees<double>(turns<double>{tiny}).value() == 360 * tiny);  // e
 static_assert(degrees<double>(radians<double>{big / 64}).value() > big / 64);
 static_assert(angle_cast<degrees<float>>(degrees<double>{tiny}).value() == 0);
 static_assert(angle_cast<degrees<float>>(degrees<double>{-inf}).value() == -inff);
-static_assert(is_nan(degrees<double>{inf}.normalized().value()) && is_nan(radians<double>{-inf}.normalized().value()));
-static_assert(same(degrees<double>{-0.0}.normalized().value(), -0.0) && degrees<double>{big}.normalized().value() >= -180);
-static_assert(turns<double>{0x1.0000000000001p-1}.normalized().value() == -0x1.ffffffffffffep-2);  // exact
-static_assert(radians<double>{0x1.921fb54442d19p+1}.normalized().value() < 0);  // just above pi wraps
+static_assert(is_nan(degrees<double>{inf}.wrapped().value()) && is_nan(radians<double>{-inf}.wrapped().value()));
+static_assert(same(degrees<double>{-0.0}.wrapped().value(), -0.0) && degrees<double>{big}.wrapped().value() >= -180);
+static_assert(turns<double>{0x1.0000000000001p-1}.wrapped().value() == -0x1.ffffffffffffep-2);  // exact
+static_assert(radians<double>{0x1.921fb54442d19p+1}.wrapped().value() < 0);  // just above pi wraps
 static_assert(!(degrees<double>{nan} == degrees<double>{nan}) && degrees<double>{nan} != degrees<double>{nan});
 static_assert(degrees<double>{-0.0} == degrees<double>{0.0} && !(degrees<double>{nan} <= degrees<double>{nan}));
 
@@ -185,15 +185,15 @@ static_assert(rot_x(degrees<double>{tiny}).cos() == 1 && rot_y(turns<double>{-mn
 static_assert((rot_z(degrees<double>{90}) * vec3<double>{tiny, -tiny, big})[0] == tiny);  // exact 0/1 matrix
 static_assert((rot_z(degrees<double>{90}) * vec3<double>{big, 0, 0})[1] == big);
 static_assert((rotation2<double>(degrees<double>{90}) * vec2<double>{-0.0, 0.0})[1] == 0);
-static_assert(!rotation3<double>::try_from_matrix(mat3<double>{nan, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
-static_assert(!rotation3<double>::try_from_matrix(mat3<double>{inf, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
-static_assert(!rotation3<double>::try_from_matrix(mat3<double>{tiny, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
-static_assert(!rotation3<double>::try_from_matrix(mat3<double>{-1, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
-static_assert(rotation3<double>::try_from_matrix(mat3<double>{1, tiny, 0, -tiny, 1, 0, 0, 0, 1}).has_value());
+static_assert(!rotation3<double>::try_make(mat3<double>{nan, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(!rotation3<double>::try_make(mat3<double>{inf, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(!rotation3<double>::try_make(mat3<double>{tiny, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(!rotation3<double>::try_make(mat3<double>{-1, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(rotation3<double>::try_make(mat3<double>{1, tiny, 0, -tiny, 1, 0, 0, 0, 1}).has_value());
 // Huge entries are decided before any product (|entry| > 2: not orthonormal for tol < 3), so
 // these are constant expressions now (the squares used to overflow, which constant evaluation
 // rejects); tiny products are dropped where they cannot change the answer.
-static_assert(!rotation3<double>::try_from_matrix(mat3<double>{big, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(!rotation3<double>::try_make(mat3<double>{big, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
 static_assert(!is_rotation(mat3<double>{1, 0, 0, 0, 1, -big, 0, big, 1}) && !is_orthonormal(mat3<float>{bigf, 0, 0, 0, 1, 0, 0, 0, 1}));
 static_assert(is_rotation(mat3<double>{1, 0x1p-600, 0, -0x1p-600, 1, 0, 0, 0, 1}) && is_rotation(mat2<float>{1, tinyf, -tinyf, 1}));
 // tol below sqrt_min: the plain formulas, exact at the underflow level (tiny . 1 counts)

@@ -119,12 +119,12 @@ TEST_CASE("coverage: from_matrix at run time gives the all-NaN rotation for each
                                        {1, 0.5, 0, 0, 1, 0, 0, 0, 1},  // not orthonormal
                                        {1, 0, 0, 0, 1, 0, 0, 0, -1}};  // reflection
   for (const auto& m : bad) {
-    CHECK(all_nan(R::from_matrix(m).matrix()));
-    CHECK_FALSE(R::try_from_matrix(m).has_value());
-    CHECK_FALSE(rotkit::is_rotation(R::from_matrix(m).matrix()));
+    CHECK(all_nan(R{m}.matrix()));
+    CHECK_FALSE(R::try_make(m).has_value());
+    CHECK_FALSE(rotkit::is_rotation(R{m}.matrix()));
   }
   CHECK(all_nan(R::from_rows({1, 0, 0}, {0, 1, 0}, {0, 0, -1}).matrix()));  // left-handed frame
-  CHECK(R::from_matrix(rotkit::identity<double, 3>()) == R{});
+  CHECK(R{rotkit::identity<double, 3>()} == R{});
   // Unequal rotations, element by element (operator== of mat3 stops at the first difference).
   for (std::size_t k = 0; k < 9; ++k) {
     rotkit::mat3<double> a = rotkit::identity<double, 3>(), b = a;
@@ -227,25 +227,25 @@ TEST_CASE("coverage: huge arguments (Payne-Hanek) and both wraps of the periodic
     CHECK(rotkit_test::ulp_error(rotkit::math::cos(-xf), cf) < 1.0);
   }
   // wrap_period: r >= half goes down a turn, r < -half up a turn; exact results.
-  CHECK(rotkit::degrees<double>{540}.normalized().value() == -180);
-  CHECK(rotkit::degrees<double>{-540.5}.normalized().value() == 179.5);
-  CHECK(rotkit::degrees<double>{190}.normalized().value() == -170);
-  CHECK(rotkit::degrees<double>{-190}.normalized().value() == 170);
-  CHECK(rotkit::turns<double>{0x1p60 + 0.75 * 0x1p8}.normalized().value() == 0);   // an integer: 0 turns
-  CHECK(rotkit::gradians<float>{-0x1.8p+20f}.normalized().value() == -64);  // -1572864 = -3932 * 400 - 64
-  CHECK(rotkit::degrees<double>{1e300}.normalized().value() >= -180);
+  CHECK(rotkit::degrees<double>{540}.wrapped().value() == -180);
+  CHECK(rotkit::degrees<double>{-540.5}.wrapped().value() == 179.5);
+  CHECK(rotkit::degrees<double>{190}.wrapped().value() == -170);
+  CHECK(rotkit::degrees<double>{-190}.wrapped().value() == 170);
+  CHECK(rotkit::turns<double>{0x1p60 + 0.75 * 0x1p8}.wrapped().value() == 0);   // an integer: 0 turns
+  CHECK(rotkit::gradians<float>{-0x1.8p+20f}.wrapped().value() == -64);  // -1572864 = -3932 * 400 - 64
+  CHECK(rotkit::degrees<double>{1e300}.wrapped().value() >= -180);
   // wrap_radians at and around +-RN(pi): RN(pi) < pi for double, so RN(pi) stays.
   const double pi = 0x1.921fb54442d18p+1;
-  CHECK(rotkit::radians<double>{pi}.normalized().value() == pi);
-  CHECK(rotkit::radians<double>{-pi}.normalized().value() < 0);
+  CHECK(rotkit::radians<double>{pi}.wrapped().value() == pi);
+  CHECK(rotkit::radians<double>{-pi}.wrapped().value() < 0);
   for (double x : {3 * pi, -3 * pi, 5 * pi}) {  // odd multiples: next to +-pi, inside [-pi, pi)
-    const double w = rotkit::radians<double>{x}.normalized().value();
+    const double w = rotkit::radians<double>{x}.wrapped().value();
     CHECK((w >= -pi && w <= pi));
     CHECK(std::fabs(std::fabs(w) - pi) < 1e-14);
   }
-  CHECK(rotkit::radians<double>{1e300}.normalized().value() < pi);
-  CHECK(std::isnan(rotkit::radians<double>{std::numeric_limits<double>::infinity()}.normalized().value()));
-  CHECK(std::isnan(rotkit::degrees<float>{std::numeric_limits<float>::quiet_NaN()}.normalized().value()));
+  CHECK(rotkit::radians<double>{1e300}.wrapped().value() < pi);
+  CHECK(std::isnan(rotkit::radians<double>{std::numeric_limits<double>::infinity()}.wrapped().value()));
+  CHECK(std::isnan(rotkit::degrees<float>{std::numeric_limits<float>::quiet_NaN()}.wrapped().value()));
 }
 
 namespace {

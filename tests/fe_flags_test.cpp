@@ -176,7 +176,7 @@ rotkit::quaternion<T> random_rotation(std::mt19937_64& g, T tiny_angle) {
 
 template <class T>
 rotkit::quaternion<T> opaque_q(const rotkit::quaternion<T>& q) {
-  return rotkit::detail::quaternion_access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
+  return rotkit::detail::access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
 }
 template <class T>
 rotkit::mat3<T> opaque_m(const rotkit::mat3<T>& m) {
@@ -218,13 +218,13 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(E{rotkit::radians<T>{opaque(ang)}, rotkit::radians<T>{opaque(ea.second().value())}, rotkit::radians<T>{opaque(ang)}});
   });
   ck("construct: rotation3::from_matrix, try_from_matrix", [&](outputs<T>& o) {
-    o.add(R3::from_matrix(opaque_m(ra.matrix())));
-    const auto m = R3::try_from_matrix(opaque_m(ra.matrix()));
+    o.add(R3{opaque_m(ra.matrix())});
+    const auto m = R3::try_make(opaque_m(ra.matrix()));
     if (m) o.add(*m);
   });
   ck("product: quaternion * quaternion", [&](outputs<T>& o) { o.add(opaque_q(qa) * opaque_q(qb)); });
   ck("product: rotation3 * rotation3", [&](outputs<T>& o) {
-    o.add(R3::from_matrix(opaque_m(ra.matrix())) * R3::from_matrix(opaque_m(rb.matrix())));
+    o.add(R3{opaque_m(ra.matrix())} * R3{opaque_m(rb.matrix())});
   });
   ck("product: other-axis", [&](outputs<T>& o) {
     o.add(rotkit::rot_x(rotkit::radians<T>{opaque(ang)}) * rotkit::rot_y(rotkit::radians<T>{opaque(ang)}));
@@ -241,13 +241,13 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(q2.inverse() * r2);
   });
   ck("product: mixed types", [&](outputs<T>& o) {
-    o.add(opaque_q(qa) * R3::from_matrix(opaque_m(rb.matrix())));
+    o.add(opaque_q(qa) * R3{opaque_m(rb.matrix())});
     o.add(rotkit::rot_z(rotkit::radians<T>{opaque(ang)}) * opaque_q(qb));
   });
   ck("apply: quaternion * vec3", [&](outputs<T>& o) { o.add(opaque_q(qa) * rotkit::vec3<T>{opaque(pv[0]), pv[1], pv[2]}); });
   ck("apply: rotation3, axis_rotation, rotation2", [&](outputs<T>& o) {
     const rotkit::vec3<T> p{opaque(pv[0]), opaque(pv[1]), opaque(pv[2])};
-    o.add(R3::from_matrix(opaque_m(ra.matrix())) * p);
+    o.add(R3{opaque_m(ra.matrix())} * p);
     o.add(rotkit::rot_y(rotkit::radians<T>{opaque(ang)}) * p);
     o.add(rotkit::rotation2<T>(rotkit::radians<T>{opaque(ang)}) * rotkit::vec2<T>{p[0], p[1]});
   });
@@ -258,7 +258,7 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(rotkit::rotation_cast<E>(q));
   });
   ck("convert: rotation3 -> quaternion, axis_angle, euler", [&](outputs<T>& o) {
-    const R3 r = R3::from_matrix(opaque_m(ra.matrix()));
+    const R3 r = R3{opaque_m(ra.matrix())};
     o.add(rotkit::rotation_cast<Q>(r));
     o.add(rotkit::rotation_cast<AA>(r));
     o.add(rotkit::rotation_cast<E>(r));
@@ -294,10 +294,10 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(rotkit::nlerp(opaque_q(qa), opaque_q(qb), opaque(t)));
     o.add(rotkit::slerp(opaque_q(qa), opaque_q(qb), opaque(T(3) - t)));
   });
-  ck("angles: angle(), normalized()", [&](outputs<T>& o) {
+  ck("angles: angle(), wrapped()", [&](outputs<T>& o) {
     o.add(rotkit::rotation2<T>(rotkit::radians<T>{opaque(ang)}).angle().value());
     o.add(rotkit::rot_x(rotkit::radians<T>{opaque(ang)}).angle().value());
-    o.add(rotkit::radians<T>{opaque(ang) * T(7)}.normalized().value());
+    o.add(rotkit::radians<T>{opaque(ang) * T(7)}.wrapped().value());
   });
   static_cast<void>(an);
 }
@@ -323,7 +323,7 @@ void check_poisoned(const char* what) {
   checker<T> ck;
   ck.poisoned = true;
   const T nan = std::numeric_limits<T>::quiet_NaN();
-  const auto bad = rotkit::detail::quaternion_access::poisoned<T>();
+  const auto bad = rotkit::detail::access::poisoned<rotkit::quaternion<T>>();
   const auto good = rotkit::quaternion<T>::from_unnormalized(T(0.3), T(0.2), T(-0.5), T(0.7));
   // a poisoned end, a NaN angle, a NaN vector: in every family
   families<T>(ck, bad, good, rotkit::vec3<T>{nan, nan, nan}, nan, nan);

@@ -269,10 +269,10 @@ TEST_CASE("fixed: Park and inverse Park against the exact angle (q15)", "[REQ-AC
 TEST_CASE("fixed: Park and inverse Park against the exact angle (q31)", "[REQ-ACC-11]") { park_against_angle<q31>(11); }
 
 TEST_CASE("fixed: compile time equals run time", "[REQ-DET-3]") {
-  constexpr auto r = rotkit::fixed_rotation2<q15>::from_angle(rotkit::turns<double>{0.1});
+  constexpr auto r = rotkit::fixed_rotation2<q15>{rotkit::turns<double>{0.1}};
   constexpr auto c = rotkit::park(rotkit::alpha_beta<q15>{q15::from_double(0.3), q15::from_double(-0.7)}, r);
   volatile double a = 0.3, b = -0.7, t = 0.1;
-  const auto rr = rotkit::fixed_rotation2<q15>::from_angle(rotkit::turns<double>{t});
+  const auto rr = rotkit::fixed_rotation2<q15>{rotkit::turns<double>{t}};
   const auto cr = rotkit::park(rotkit::alpha_beta<q15>{q15::from_double(a), q15::from_double(b)}, rr);
   CHECK(r == rr);
   CHECK(c.d == cr.d);

@@ -198,7 +198,7 @@ quaternion<T> plain_slerp(const quaternion<T>& a, const quaternion<T>& b, T t) {
   const T ca = rotkit::math::sin((T(1) - t) * omega) / so;
   const T cb = rotkit::math::sin(t * omega) / so;
   const rotkit::vec<T, 4> r = p * ca + q * cb;
-  return rotkit::detail::quaternion_access::unchecked(r[0], r[1], r[2], r[3]);
+  return rotkit::detail::access::unchecked(r[0], r[1], r[2], r[3]);
 }
 template <class T>
 quaternion<T> plain_nlerp(const quaternion<T>& a, const quaternion<T>& b, T t) {
@@ -248,8 +248,8 @@ void check_unchanged_bits(std::uint64_t seed) {
 TEST_CASE("interpolation: a poisoned end or a non-finite t gives the poisoned quaternion", "[interpolation][slerp][REQ-REP-13][REQ-BAD-4]") {
   using Q = quaternion<double>;
   const Q a = Q::from_unnormalized(0.3, 0.2, -0.5, 0.7), b = Q::from_unnormalized(-0.1, 0.9, 0.2, 0.3);
-  const Q bad = rotkit::detail::quaternion_access::poisoned<double>();
-  const Q half_bad = rotkit::detail::quaternion_access::unchecked(opaque(1.0), std::nan(""), 0.0, 0.0);
+  const Q bad = rotkit::detail::access::poisoned<rotkit::quaternion<double>>();
+  const Q half_bad = rotkit::detail::access::unchecked(opaque(1.0), std::nan(""), 0.0, 0.0);
   const double inf = std::numeric_limits<double>::infinity();
   for (const double t : {0.0, 0.5, 1.0, 2.0, -1e300}) {
     // the issue's case: slerp(a, poisoned, t) returned a
@@ -269,8 +269,8 @@ TEST_CASE("interpolation: a poisoned end or a non-finite t gives the poisoned qu
   // poison also with equal ends (the path that used to return a before any check)
   CHECK(rotkit::detail::is_poisoned(rotkit::slerp(bad, bad, opaque(0.5))));
   const quaternion<float> fa = quaternion<float>::from_unnormalized(0.3f, 0.2f, -0.5f, 0.7f);
-  CHECK(rotkit::detail::is_poisoned(rotkit::slerp(fa, rotkit::detail::quaternion_access::poisoned<float>(), opaque(0.25f))));
-  CHECK(rotkit::detail::is_poisoned(rotkit::nlerp(rotkit::detail::quaternion_access::poisoned<float>(), fa, opaque(0.25f))));
+  CHECK(rotkit::detail::is_poisoned(rotkit::slerp(fa, rotkit::detail::access::poisoned<rotkit::quaternion<float>>(), opaque(0.25f))));
+  CHECK(rotkit::detail::is_poisoned(rotkit::nlerp(rotkit::detail::access::poisoned<rotkit::quaternion<float>>(), fa, opaque(0.25f))));
 }
 
 TEST_CASE("interpolation: every finite t gives a unit quaternion on the great circle, double", "[interpolation][slerp][property][REQ-REP-13]") {
@@ -309,14 +309,14 @@ TEST_CASE("interpolation: poisoned input to slerp, nlerp and canonical raises no
   // They test the ends on the bits before any arithmetic, so the poisoned result comes without
   // FE_INVALID (the general policy only promises "at most FE_INVALID": tests/fe_flags_test.cpp).
   using Q = quaternion<double>;
-  const Q bad = rotkit::detail::quaternion_access::poisoned<double>();
+  const Q bad = rotkit::detail::access::poisoned<rotkit::quaternion<double>>();
   const Q a = Q::from_unnormalized(0.3, 0.2, -0.5, 0.7);
   std::feclearexcept(FE_ALL_EXCEPT);
   const Q s1 = rotkit::slerp(a, bad, opaque(0.5));
   const Q s2 = rotkit::slerp(bad, a, opaque(2.0));
   const Q n1 = rotkit::nlerp(a, bad, opaque(0.5));
   const Q n2 = rotkit::nlerp(bad, bad, opaque(-7.0));
-  const Q c1 = rotkit::detail::quaternion_access::unchecked(opaque(std::nan("")), 0.0, 0.0, 0.0).canonical();
+  const Q c1 = rotkit::detail::access::unchecked(opaque(std::nan("")), 0.0, 0.0, 0.0).canonical();
   const Q s3 = rotkit::slerp(a, a, opaque(std::nan("")));
   const int flags = std::fetestexcept(FE_ALL_EXCEPT);
   for (const Q& q : {s1, s2, n1, n2, c1, s3}) CHECK(rotkit::detail::is_poisoned(q));

@@ -99,8 +99,8 @@ void check_entries_at(lut::turn_range rg, std::size_t n) {
   for (std::size_t k : {std::size_t{0}, std::size_t{1}, n / 3, n / 2, n - 1}) {
     if (k >= n) continue;
     const long m = rg.first * ln + static_cast<long>(k) * (rg.last - rg.first);
-    const auto s = lut::sin_entry<V>(rg, n, k);
-    const auto c = lut::cos_entry<V>(rg, n, k);
+    const auto s = lut::try_sin_entry<V>(rg, n, k);
+    const auto c = lut::try_cos_entry<V>(rg, n, k);
     if (!s || !c || !same(*s, reference<V>(m, d, false)) || !same(*c, reference<V>(m, d, true))) ++bad;
     ++checked;
   }
@@ -136,7 +136,7 @@ TEST_CASE("lut: the range limit is den N < 2^48, and entries at the limit are co
   };
   for (const at_limit& r : refused) {
     CHECK_FALSE(lut::is_valid_range(r.rg, r.n));
-    CHECK_FALSE(lut::sin_entry<double>(r.rg, r.n, 0).has_value());
+    CHECK_FALSE(lut::try_sin_entry<double>(r.rg, r.n, 0).has_value());
   }
 }
 

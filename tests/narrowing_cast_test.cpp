@@ -182,8 +182,8 @@ TEST_CASE("casts: the issue-19 poison cases give the poisoned axis_angle and all
   const auto all_nan_euler = [](const auto& e) {
     return std::isnan(e.first().value()) && std::isnan(e.second().value()) && std::isnan(e.third().value());
   };
-  // a bad mat3 through from_matrix at run time ({1, ..., 9} became the identity)
-  const rotation3<double> bad = rotation3<double>::from_matrix(mat3<double>{1, 2, 3, 4, 5, 6, 7, 8, opaque(9.0)});
+  // a bad mat3 through rotation3(m) at run time ({1, ..., 9} became the identity)
+  const rotation3<double> bad = rotation3<double>{mat3<double>{1, 2, 3, 4, 5, 6, 7, 8, opaque(9.0)}};
   CHECK(poisoned_aa(rotation_cast<axis_angle<double>>(bad)));
   CHECK(poisoned_aa(rotation_cast<axis_angle<float>>(bad)));
   CHECK(all_nan_euler(rotation_cast<rotkit::yaw_pitch_roll<double>>(bad)));  // was (NaN, NaN, 0)

@@ -3,7 +3,7 @@
 // the library defines and checks complete — and every operation on it, a poisoned or non-finite
 // input gives the poisoned output (all NaN) or an empty optional, never a finite rotation:
 //
-//   * constructors and factories (checked constructor, from_matrix, from_unnormalized, the try_
+//   * constructors and factories (checked constructors, from_rows, from_unnormalized, the try_
 //     forms; axis_rotation from an angle, which has no try_ form and holds NaN (cos, sin));
 //   * every rotation_cast / try_rotation_cast pair, float and double on both sides, every unit
 //     on both sides, and a mat3 source: the poisoned target, and an empty optional;
@@ -206,7 +206,7 @@ R make_bad(T bad, int slot) {
   if constexpr (k == representation_kind::rotation3) {
     mat3<T> m = rotkit::identity<T, 3>();
     m(static_cast<std::size_t>(slot / 3), static_cast<std::size_t>(slot % 3)) = b;
-    return R::from_matrix(m);
+    return R{m};
   } else if constexpr (k == representation_kind::quaternion) {
     T c[4] = {1, 0, 0, 0};
     c[slot] = b;
@@ -256,7 +256,7 @@ void check_constructors(tally& t) {
     for (const T b : bad_values<T>) {
       const T x = opaque(b);
       if constexpr (k == representation_kind::rotation3) {
-        t(!R::try_from_matrix(mat3<T>{x, 0, 0, 0, 1, 0, 0, 0, 1}).has_value(), "try_from_matrix", name);
+        t(!R::try_make(mat3<T>{x, 0, 0, 0, 1, 0, 0, 0, 1}).has_value(), "rotation3::try_make", name);
         t(is_poisoned_value(R::from_rows({1, 0, 0}, {0, x, 0}, {0, 0, 1})), "from_rows", name);
       } else if constexpr (k == representation_kind::quaternion) {
         t(!R::try_make(T(1), x, T(0), T(0)).has_value(), "try_make", name);
@@ -293,7 +293,7 @@ void check_cast_pairs(tally& t, long& pairs) {
       }
     });
   });
-  // mat3 sources (checked like from_matrix)
+  // mat3 sources (checked like rotation3(m))
   for_each_type(rotkit::rotation_types<TT, UT>{}, [&](auto* to_tag) {
     using To = std::remove_pointer_t<decltype(to_tag)>;
     if constexpr (is_target_v<To>) {

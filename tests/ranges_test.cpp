@@ -89,7 +89,7 @@ void check_radians_ranges() {
   range_count<T> norm, r2, axr, atan2c;
   for (const T x : radian_inputs<T>(7)) {
     const rotkit::radians<T> a{opaque(x)};
-    norm.add(a.normalized().value(), -ph, ph);
+    norm.add(a.wrapped().value(), -ph, ph);
     r2.add(rotkit::rotation2<T>(a).angle().value(), -ph, ph);
     axr.add(rotkit::rot_y(a).angle().value(), -ph, ph);
   }
@@ -98,7 +98,7 @@ void check_radians_ranges() {
                     std::numeric_limits<T>::min(), -std::numeric_limits<T>::min(), T(1e-30), T(-1e-30)})
     for (const T x : {T(-1), T(-1e30), -std::numeric_limits<T>::max(), -std::numeric_limits<T>::min()})
       atan2c.add(rotkit::math::atan2(opaque(y), opaque(x)), -ph, ph);
-  INFO("normalized(): " << norm.checked << " inputs, " << norm.at_minus << " at -RN(pi), " << norm.at_plus
+  INFO("wrapped(): " << norm.checked << " inputs, " << norm.at_minus << " at -RN(pi), " << norm.at_plus
                         << " at +RN(pi); rotation2 angle(): " << r2.at_minus << " / " << r2.at_plus);
   CHECK(norm.outside == 0);
   CHECK(r2.outside == 0);
@@ -165,15 +165,15 @@ void check_periodic_ranges() {
   long outside = 0;
   for (int i = 0; i < 20000; ++i) {
     const T x = static_cast<T>(std::pow(10.0, lg(gen))) * (i % 2 == 0 ? T(1) : T(-1));
-    const T d = rotkit::degrees<T>{opaque(x)}.normalized().value();
-    const T g = rotkit::gradians<T>{opaque(x)}.normalized().value();
-    const T t = rotkit::turns<T>{opaque(x)}.normalized().value();
+    const T d = rotkit::degrees<T>{opaque(x)}.wrapped().value();
+    const T g = rotkit::gradians<T>{opaque(x)}.wrapped().value();
+    const T t = rotkit::turns<T>{opaque(x)}.wrapped().value();
     if (!(d >= T(-180) && d < T(180))) ++outside;
     if (!(g >= T(-200) && g < T(200))) ++outside;
     if (!(t >= T(-0.5) && t < T(0.5))) ++outside;
   }
   CHECK(outside == 0);
-  CHECK(rotkit::degrees<T>{opaque(T(180))}.normalized().value() == T(-180));
+  CHECK(rotkit::degrees<T>{opaque(T(180))}.wrapped().value() == T(-180));
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ void check_random_pairs() {
     const rotkit::rotation2<T> r(rotkit::radians<T>{static_cast<T>(ang(gen))});
     // a drifted pair: the same angle, scaled by 1 + k eps (as a chain of products leaves it)
     const T k = static_cast<T>(1.0 + drift(gen) * eps);
-    const rotkit::rotation2<T> d = rotkit::detail::rotation_access::from_cos_sin<rotkit::rotation2<T>>(r.cos() * k, r.sin() * k);
+    const rotkit::rotation2<T> d = rotkit::detail::access::from_cos_sin<rotkit::rotation2<T>>(r.cos() * k, r.sin() * k);
     const rotkit::rotation2<T> n = d.normalized();
     worst_circle = std::max(worst_circle, circle_error(n));
     const double da = std::abs(static_cast<double>(n.angle().value()) - static_cast<double>(d.angle().value()));

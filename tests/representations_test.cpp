@@ -464,7 +464,7 @@ TEST_CASE("representations: bad input at run time: poisoned values and empty opt
   CHECK(std::isnan(rotkit::slerp(quaternion<double>{}, quaternion<double>{}, opaque(nan)).w()));
   // a drifted quaternion is refused by try_rotation_cast
   quaternion<double> p = rotation_cast<quaternion<double>>(rotkit::rot_x(rotkit::radians<double>{opaque(0.1)}));
-  for (int i = 0; i < 10; ++i) p = rotkit::detail::quaternion_access::unchecked(p.w() * 1.01, p.x() * 1.01, p.y(), p.z());
+  for (int i = 0; i < 10; ++i) p = rotkit::detail::access::unchecked(p.w() * 1.01, p.x() * 1.01, p.y(), p.z());
   CHECK_FALSE(rotkit::try_rotation_cast<rotation3<double>>(p).has_value());
   CHECK(rotkit::try_rotation_cast<rotation3<double>>(p.normalized()).has_value());
   // axis_angle
@@ -485,12 +485,12 @@ TEST_CASE("representations: bad input at run time: poisoned values and empty opt
   const mat3<double> skew{1, opaque(0.01), 0, 0, 1, 0, 0, 0, 1};
   CHECK_FALSE(rotkit::try_rotation_cast<quaternion<double>>(skew).has_value());
   CHECK_FALSE(rotkit::try_rotation_cast<rotkit::yaw_pitch_roll<double>>(mat3<double>{opaque(-1.0), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
-  CHECK(std::isnan(rotation_cast<quaternion<double>>(skew).w()));  // through from_matrix: poisoned
+  CHECK(std::isnan(rotation_cast<quaternion<double>>(skew).w()));  // through rotation3(m): poisoned
   CHECK_FALSE(rotkit::try_nearest_rotation(mat3<double>{opaque(nan), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
   CHECK(std::isnan(rotkit::nearest_rotation(mat3<double>{opaque(nan), 0, 0, 0, 1, 0, 0, 0, 1}).matrix()(2, 2)));
   CHECK(rotkit::try_nearest_rotation(skew).has_value());
   // a drifted rotation3 is refused by try_rotation_cast, its projection accepted
-  const rotation3<double> drifted = rotkit::detail::rotation_access::unchecked(skew);
+  const rotation3<double> drifted = rotkit::detail::access::unchecked(skew);
   CHECK_FALSE(rotkit::try_rotation_cast<quaternion<double>>(drifted).has_value());
   CHECK(rotkit::try_rotation_cast<quaternion<double>>(rotkit::nearest_rotation(drifted.matrix())).has_value());
 }

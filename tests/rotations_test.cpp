@@ -112,17 +112,17 @@ TEST_CASE("random float rotations stay rotations", "[property][float][REQ-ACC-12
 TEST_CASE("rotation3 from matrices at run time", "[rotation3][REQ-API-12][REQ-BAD-4]") {
   const double e = opaque(0.01);
   const mat3<double> skewed{1, e, 0, 0, 1, 0, 0, 0, 1};
-  CHECK_FALSE(rotkit::rotation3<double>::try_from_matrix(skewed).has_value());
-  CHECK(rotkit::rotation3<double>::try_from_matrix(skewed, 0.1).has_value());
+  CHECK_FALSE(rotkit::rotation3<double>::try_make(skewed).has_value());
+  CHECK(rotkit::rotation3<double>::try_make(skewed, 0.1).has_value());
   const mat3<double> reflection{opaque(-1.0), 0, 0, 0, 1, 0, 0, 0, 1};
-  CHECK_FALSE(rotkit::rotation3<double>::try_from_matrix(reflection).has_value());
+  CHECK_FALSE(rotkit::rotation3<double>::try_make(reflection).has_value());
   const mat3<double> nan_m{opaque(std::numeric_limits<double>::quiet_NaN()), 0, 0, 0, 1, 0, 0, 0, 1};
-  CHECK_FALSE(rotkit::rotation3<double>::try_from_matrix(nan_m).has_value());
-  // from_matrix at run time with a bad matrix: all-NaN, rejected by every check (documented)
-  const auto poisoned = rotkit::rotation3<double>::from_matrix(skewed);
+  CHECK_FALSE(rotkit::rotation3<double>::try_make(nan_m).has_value());
+  // rotation3(m) at run time with a bad matrix: all-NaN, rejected by every check (documented)
+  const auto poisoned = rotkit::rotation3<double>{skewed};
   CHECK_FALSE(rotkit::is_rotation(poisoned.matrix()));
   CHECK(std::isnan(poisoned.matrix()(1, 1)));
-  const auto ok = rotkit::rotation3<double>::try_from_matrix(rotkit::rot_x(rotkit::radians<double>{opaque(0.3)}).matrix());
+  const auto ok = rotkit::rotation3<double>::try_make(rotkit::rot_x(rotkit::radians<double>{opaque(0.3)}).matrix());
   REQUIRE(ok.has_value());
   CHECK(ok->matrix() == rotkit::rot_x(0.3_rad).matrix());
 }
@@ -132,13 +132,13 @@ TEST_CASE("angles at run time: conversion and normalisation", "[angle][REQ-API-2
   std::uniform_real_distribution<double> mag(-1e6, 1e6);
   for (int i = 0; i < samples; ++i) {
     const double x = mag(gen);
-    const auto n = rotkit::degrees<double>{x}.normalized().value();
+    const auto n = rotkit::degrees<double>{x}.wrapped().value();
     REQUIRE(n >= -180.0);
     REQUIRE(n < 180.0);
     // exact: x - n is a multiple of 360 (checked exactly with fmod, which is exact too)
     const double back = std::fmod(x - n, 360.0);
     REQUIRE((back == 0.0 || std::abs(back) == 360.0));
-    const double r = rotkit::radians<double>{x}.normalized().value();
+    const double r = rotkit::radians<double>{x}.wrapped().value();
     REQUIRE(r >= -3.141592653589793);
     REQUIRE(r < 3.141592653589794);
     REQUIRE(std::abs(std::remainder(x, 2 * 3.14159265358979323846) - r) <= 1e-9);

@@ -87,7 +87,7 @@ std::string hex(T x) {
 }
 
 rotkit::quaternion<double> opaque_q(const rotkit::quaternion<double>& q) {
-  return rotkit::detail::quaternion_access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
+  return rotkit::detail::access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
 }
 
 template <class T>
@@ -402,7 +402,7 @@ TEST_CASE("special values: atan2 (Annex F), sqrt, hypot, atan", "[special][REQ-B
 }
 
 // ---------------------------------------------------------------------------------------------
-// Angle conversions, angle_cast, normalized(), comparisons.
+// Angle conversions, angle_cast, wrapped(), comparisons.
 
 template <class To, class From, class T>
 void check_conversion(T quarter, const char* what) {
@@ -439,10 +439,10 @@ TEST_CASE("special values: unit conversions, angle_cast, normalized, comparisons
     float r = 0;
     const int f = raised([&] { keep(r = angle_cast<degrees<float>>(degrees<double>{opaque(x)}).value()); });
     CHECK((f & ~allowed_for(r, std::isfinite(x))) == 0);  // overflow/underflow of the double->float rounding
-    // normalized(): exact for periodic units, in [-half, half); non-finite gives NaN, no flags.
+    // wrapped(): exact for periodic units, in [-half, half); non-finite gives NaN, no flags.
     double n = 0, nr = 0;
-    CHECK(raised([&] { keep(n = degrees<double>{opaque(x)}.normalized().value()); }) == 0);
-    const int fr = raised([&] { keep(nr = radians<double>{opaque(x)}.normalized().value()); });
+    CHECK(raised([&] { keep(n = degrees<double>{opaque(x)}.wrapped().value()); }) == 0);
+    const int fr = raised([&] { keep(nr = radians<double>{opaque(x)}.wrapped().value()); });
     CHECK((fr & ~allowed_for(nr, true)) == 0);
     if (std::isfinite(x)) {
       CHECK((n >= -180.0 && n < 180.0));
@@ -502,7 +502,7 @@ void check_rotations() {
   }
 }
 
-// try_from_matrix, from_matrix, is_orthonormal, is_rotation (3x3 and 2x2) with the special value
+// rotation3::try_make, rotation3(m), is_orthonormal, is_rotation (3x3 and 2x2) with the special value
 // in each of the nine places of the identity: the answer from the definition (an off-diagonal x
 // is accepted iff |x| <= tol, since then M M^T = I + x e_i e_j^T + x e_j e_i^T + O(x^2) and det
 // = 1 to rounding; a diagonal x is accepted for x = 1 only, which is not in the table) and no
@@ -524,18 +524,18 @@ void check_matrix_checks() {
       const int f = raised([&] {
         for (std::size_t i = 0; i < 3; ++i)
           for (std::size_t j = 0; j < 3; ++j) mo(i, j) = opaque(m(i, j));
-        keep(t = rotation3<T>::try_from_matrix(mo).has_value());
+        keep(t = rotation3<T>::try_make(mo).has_value());
         keep(o = is_orthonormal(mo));
         keep(r = is_rotation(mo));
         keep(r2 = is_rotation(mat2<T>{mo(0, 0), mo(0, 1), mo(1, 0), mo(1, 1)}));
-        fm = rotation3<T>::from_matrix(mo);
+        fm = rotation3<T>{mo};
         keep(fm.matrix()(0, 0));
       });
       CHECK(t == expect);
       CHECK(o == expect);
       CHECK(r == expect);
       CHECK(r2 == (place == 1 || place == 3 ? expect : place == 0 || place == 4 ? false : true));
-      CHECK(std::isnan(fm.matrix()(0, 0)) == !expect);  // from_matrix at run time: poisoned
+      CHECK(std::isnan(fm.matrix()(0, 0)) == !expect);  // rotation3(m) at run time: poisoned
       CHECK(f == 0);
     }
   }
@@ -544,12 +544,12 @@ void check_matrix_checks() {
 TEST_CASE("special values: rotation2, axis_rotation, rotation3 construction and apply", "[special][REQ-BAD-7]") {
   check_rotations<double>();
   check_rotations<float>();
-  // try_from_matrix refuses every special entry (only 1 in the (0,0) place is a rotation).
+  // rotation3::try_make refuses every special entry (only 1 in the (0,0) place is a rotation).
   for (double x : table<double>(0.0)) {
     INFO("m(0,0) = " << hex(x));
     bool ok = true;
     const int f = raised([&] {
-      keep(ok = rotkit::rotation3<double>::try_from_matrix(rotkit::mat3<double>{opaque(x), 0, 0, 0, 1, 0, 0, 0, 1})
+      keep(ok = rotkit::rotation3<double>::try_make(rotkit::mat3<double>{opaque(x), 0, 0, 0, 1, 0, 0, 0, 1})
                     .has_value());
     });
     CHECK_FALSE(ok);

@@ -8,7 +8,7 @@
 //   constexpr rotkit::degrees<double> a = 30_deg;
 //   constexpr rotkit::radians<double> b = a;            // same value type: implicit, rounded once
 //   static_assert(rotkit::angle_cast<rotkit::turns<double>>(90_deg).value() == 0.25);
-//   static_assert((370_deg).normalized() == 10_deg);     // exact, in the angle's own unit
+//   static_assert((370_deg).wrapped() == 10_deg);        // exact, in the angle's own unit
 //
 // Invariants and conventions (docs/conventions.md): positive angles turn counter-clockwise (2D)
 // or by the right-hand rule (3D). Degrees, turns and gradians are reduced exactly in their own
@@ -215,13 +215,18 @@ class angle {
   /// gradians (every finite value); for radians, x mod 2 pi (exact, in [-pi, pi)) rounded once,
   /// so in the closed range [-RN(pi), RN(pi)] (in float RN(pi) > pi, and -RN(pi) can occur;
   /// docs/conventions.md). NaN/Inf give NaN.
-  [[nodiscard]] constexpr angle normalized() const noexcept {
+  [[nodiscard]] constexpr angle wrapped() const noexcept {
     if constexpr (detail::unit_traits<Unit>::periodic) {
       if (!detail::is_finite(v_)) return angle{detail::is_nan(v_) ? v_ : detail::quiet_nan<T>()};
       return angle{detail::wrap_period(v_, Unit::period)};
     } else {
       return angle{detail::wrap_radians(v_)};
     }
+  }
+  /// Deprecated spelling of wrapped() (normalized() of the rotation types renormalises instead).
+  [[deprecated("use wrapped(): angle::normalized() wraps, the rotation types' normalized() renormalise")]]
+  [[nodiscard]] constexpr angle normalized() const noexcept {
+    return wrapped();
   }
 
   constexpr angle operator+() const noexcept { return *this; }
@@ -325,7 +330,7 @@ constexpr bool operator>=(angle<T, U> a, angle<T, U> b) noexcept {
 /// angle_error_conversion_overflows in a constant expression, on GCC and Clang alike, and +-Inf
 /// at run time (raising no floating-point exception).
 template <class To, class T, class U>
-constexpr To angle_cast(angle<T, U> a) noexcept {
+[[nodiscard]] constexpr To angle_cast(angle<T, U> a) noexcept {
   static_assert(is_angle_v<To>, "rotkit: angle_cast<To> needs an angle type, e.g. angle_cast<radians<float>>(a)");
   using T2 = typename To::value_type;
   using U2 = typename To::unit;

@@ -24,9 +24,12 @@ struct z {
 
 }  // namespace axis
 
+/// Is A one of the axis tags axis::x, axis::y, axis::z?
 template <class A>
-inline constexpr bool is_axis_v =
-    std::is_same_v<A, axis::x> || std::is_same_v<A, axis::y> || std::is_same_v<A, axis::z>;
+struct is_axis
+    : std::bool_constant<std::is_same_v<A, axis::x> || std::is_same_v<A, axis::y> || std::is_same_v<A, axis::z>> {};
+template <class A>
+inline constexpr bool is_axis_v = is_axis<A>::value;
 
 namespace detail {
 // The axes a positive rotation about A turns from (first) and toward (second).

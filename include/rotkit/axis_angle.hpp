@@ -19,7 +19,7 @@
 // constant expression that input is a compile error naming the problem; use try_make at run time).
 //
 // (n, a), (-n, -a) and (n, a + full turn) are the same rotation and different axis_angle values:
-// operator== compares the stored values, same_rotation (rotation_cast.hpp) compares rotations.
+// operator== compares the stored values, same_rotation (rotation_base.hpp) compares rotations.
 // Conversions to and from the other representations: rotation_cast (rotation_cast.hpp). From a
 // rotation, the axis-angle comes back with the angle in [0, half turn] and, for the identity,
 // the axis (1, 0, 0) (as Eigen's AngleAxis); it goes through Shepperd's quaternion, so it is
@@ -38,6 +38,7 @@
 #include "math/sqrt.hpp"
 #include "quaternion.hpp"
 #include "rotation3.hpp"
+#include "rotation_base.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
 
@@ -50,13 +51,11 @@ inline void axis_angle_error_angle_is_not_finite() noexcept {}
 
 enum class axis_angle_defect { none, axis_zero, axis_non_finite, angle_non_finite };
 
-struct axis_angle_access;
-
 }  // namespace detail
 
 /// axis_angle<T, Unit>: rotation by angle() (an angle<T, Unit>) about the unit vector axis().
 template <class T, class Unit = radian>
-class axis_angle {
+class axis_angle : public rotation_base<axis_angle<T, Unit>> {
   static_assert(detail::is_supported_float_v<T>, "rotkit: axis_angle<T, Unit> needs float or double");
 
  public:
@@ -111,15 +110,10 @@ class axis_angle {
             vxy + m(s, z),        diag(yy, xx + zz), vyz - m(s, x),
             vxz - m(s, y),        vyz + m(s, x),        diag(zz, xx + yy)};
   }
-  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
-  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+  // row(i), col(i), transpose(), ==, !=: rotation_base.
 
-  /// The inverse: the same axis, the opposite angle (exact).
-  [[nodiscard]] constexpr axis_angle inverse() const noexcept {
-    axis_angle r = *this;
-    r.a_ = -a_;
-    return r;
-  }
+  /// The inverse: the same axis, the opposite angle (exact); transpose() returns the same.
+  [[nodiscard]] constexpr axis_angle inverse() const noexcept { return axis_angle{detail::unchecked_t{}, n_, -a_}; }
 
   /// p' = R p, equal to matrix() * p (the trigonometry is evaluated on each call: convert to
   /// rotation3 or quaternion once when rotating many vectors).
@@ -128,17 +122,20 @@ class axis_angle {
   /// Composition is not closed in axis-angle form: the product is the rotation3 of the matrix
   /// product (rotkit's rule for every pair that has no exact closed form, see rotation_cast.hpp).
   constexpr rotation3<T> operator*(const axis_angle& b) const noexcept {
-    return detail::rotation_access::unchecked(detail::rotation_matrix_product(matrix(), b.matrix()));
+    return detail::access::unchecked(detail::rotation_matrix_product(matrix(), b.matrix()));
   }
-
-  /// Exact equality of the stored axis and angle (not of the rotations: see same_rotation).
-  friend constexpr bool operator==(const axis_angle& a, const axis_angle& b) noexcept {
-    return a.n_ == b.n_ && a.a_ == b.a_;
-  }
-  friend constexpr bool operator!=(const axis_angle& a, const axis_angle& b) noexcept { return !(a == b); }
 
  private:
-  friend struct detail::axis_angle_access;
+  friend struct detail::access;
+  constexpr axis_angle(detail::unchecked_t, const vec3<T>& unit_axis, angle_type finite_angle) noexcept
+      : n_(unit_axis), a_(finite_angle) {}
+  static constexpr axis_angle poisoned() noexcept {
+    const T n = detail::quiet_nan<T>();
+    return axis_angle{detail::unchecked_t{}, vec3<T>{n, n, n}, angle_type{n}};
+  }
+  // == (rotation_base): exact equality of the stored axis and angle (not of the rotations: see
+  // same_rotation).
+  constexpr bool stored_equal(const axis_angle& b) const noexcept { return n_ == b.n_ && a_ == b.a_; }
 
   constexpr detail::axis_angle_defect init(const vec3<T>& axis, angle_type a) noexcept {
     a_ = a;
@@ -168,17 +165,6 @@ axis_angle(vec3<T>, angle<T, U>) -> axis_angle<T, U>;
 
 namespace detail {
 
-struct axis_angle_access {
-  // axis known to be unit and angle finite (rotkit's own conversions).
-  template <class T, class U>
-  static constexpr axis_angle<T, U> unchecked(const vec3<T>& n, angle<T, U> a) noexcept {
-    axis_angle<T, U> r;
-    r.n_ = n;
-    r.a_ = a;
-    return r;
-  }
-};
-
 template <class T, class U>
 constexpr bool is_poisoned(const axis_angle<T, U>& r) noexcept {
   return !is_finite(r.angle().value()) || !is_finite(r.axis()[0]) || !is_finite(r.axis()[1]) ||
@@ -191,7 +177,7 @@ template <class T, class U>
 constexpr quaternion<T> quaternion_from_axis_angle(const axis_angle<T, U>& r) noexcept {
   const sincos_result<T> h = sincos(r.angle() / 2);
   const vec3<T>& n = r.axis();
-  return quaternion_access::unchecked(h.cos, ROTKIT_MUL(h.sin, n[0]), ROTKIT_MUL(h.sin, n[1]), ROTKIT_MUL(h.sin, n[2])).canonical();
+  return access::unchecked(h.cos, ROTKIT_MUL(h.sin, n[0]), ROTKIT_MUL(h.sin, n[1]), ROTKIT_MUL(h.sin, n[2])).canonical();
 }
 
 // The inverse map on the canonical quaternion (w >= 0): angle = 2 atan2(|v|, w) in [0, pi] and
@@ -206,21 +192,21 @@ template <class T>
 constexpr axis_angle<T, radian> axis_angle_from_quaternion(const quaternion<T>& q_in) noexcept {
   if (is_poisoned(q_in)) {
     const T nan = quiet_nan<T>();
-    return axis_angle_access::unchecked(vec3<T>{nan, nan, nan}, radians<T>{nan});
+    return access::unchecked(vec3<T>{nan, nan, nan}, radians<T>{nan});
   }
   const quaternion<T> q = q_in.canonical();
   const T v[3] = {q.x(), q.y(), q.z()};
   T m = T(0);
   for (T c : v)
     if (abs(c) > m) m = abs(c);
-  if (detail::exactly_equal(m, T(0))) return axis_angle_access::unchecked(vec3<T>{T(1), T(0), T(0)}, radians<T>{T(0)});
+  if (detail::exactly_equal(m, T(0))) return access::unchecked(vec3<T>{T(1), T(0), T(0)}, radians<T>{T(0)});
   const T r0 = v[0] / m, r1 = v[1] / m, r2 = v[2] / m;
   // One r_i is 1, so the sum is at least 1 and a square below the smallest normal (|r_i| <
   // sqrt_min) cannot change it ((A) and (C) of detail/rsqrt.hpp): dropped, no FE_UNDERFLOW.
   const T n = math::sqrt((square_unless_negligible(r0) + square_unless_negligible(r1)) +
                          square_unless_negligible(r2));  // in [1, sqrt 3]
   const T angle = ROTKIT_MUL(T(2), math::atan2(m * n, q.w()));
-  return axis_angle_access::unchecked(vec3<T>{r0 / n, r1 / n, r2 / n}, radians<T>{angle});
+  return access::unchecked(vec3<T>{r0 / n, r1 / n, r2 / n}, radians<T>{angle});
 }
 
 }  // namespace detail

@@ -15,6 +15,7 @@
 #ifndef ROTKIT_AXIS_ROTATION_HPP
 #define ROTKIT_AXIS_ROTATION_HPP
 
+#include <optional>
 #include <type_traits>
 
 #include "angle.hpp"
@@ -24,6 +25,7 @@
 #include "axis.hpp"
 #include "mat.hpp"
 #include "rotation3.hpp"
+#include "rotation_base.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
 
@@ -34,7 +36,7 @@ inline void axis_rotation_error_angle_is_not_finite() noexcept {}
 
 /// axis_rotation<Axis, T>: rotation about the principal axis Axis (axis::x, axis::y, axis::z).
 template <class Axis, class T>
-class axis_rotation {
+class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
   static_assert(is_axis_v<Axis>, "rotkit: axis_rotation<Axis, T> needs axis::x, axis::y or axis::z");
   static_assert(detail::is_supported_float_v<T>, "rotkit: axis_rotation<Axis, T> needs float or double");
   using plane = detail::axis_plane<Axis>;
@@ -54,6 +56,15 @@ class axis_rotation {
     if (detail::is_nan(c_)) detail::axis_rotation_error_angle_is_not_finite();
   }
 
+  /// The run-time form of the checked constructor: empty for a non-finite angle, otherwise
+  /// axis_rotation(a).
+  template <class U>
+  [[nodiscard]] static constexpr std::optional<axis_rotation> try_make(rotkit::angle<T, U> a) noexcept {
+    const axis_rotation r{sincos(a)};
+    if (detail::is_nan(r.c_)) return std::nullopt;
+    return r;
+  }
+
   /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
   [[nodiscard]] constexpr T cos() const noexcept { return c_; }
@@ -66,8 +77,8 @@ class axis_rotation {
     const T in[2] = {c_, s_};
     T out[2] = {};
     if (detail::normalize_into(in, out) != detail::scaled_status::ok)
-      return axis_rotation{detail::quiet_nan<T>(), detail::quiet_nan<T>()};
-    return axis_rotation{out[0], out[1]};
+      return poisoned();
+    return axis_rotation{detail::unchecked_t{}, out[0], out[1]};
   }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
 
@@ -84,11 +95,12 @@ class axis_rotation {
     m(plane::second, plane::second) = c_;
     return m;
   }
-  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
-  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+  // row(i), col(i), transpose(), ==, !=: rotation_base.
 
-  [[nodiscard]] constexpr axis_rotation inverse() const noexcept { return axis_rotation{c_, -s_}; }
-  [[nodiscard]] constexpr axis_rotation transpose() const noexcept { return inverse(); }
+  /// The opposite rotation about Axis, (cos, -sin), exact; transpose() returns the same.
+  [[nodiscard]] constexpr axis_rotation inverse() const noexcept {
+    return axis_rotation{detail::unchecked_t{}, c_, -s_};
+  }
 
   /// p' = R p, touching only the two coordinates of the rotation's plane (i, j as in the header
   /// comment): p'_i = c p_i - s p_j, p'_j = s p_i + c p_j (each product and sum rounded once),
@@ -107,25 +119,23 @@ class axis_rotation {
   /// Same-axis composition stays an axis rotation; the angles add.
   constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
     const auto r = detail::plane_product(c_, s_, b.c_, b.s_);
-    return axis_rotation{r.cos, r.sin};
+    return axis_rotation{detail::unchecked_t{}, r.cos, r.sin};
   }
 
   /// As a general rotation (exact: the same matrix).
   constexpr operator rotation3<T>() const noexcept {  // NOLINT(google-explicit-constructor)
-    return detail::rotation_access::unchecked(matrix());
-  }
-
-  friend constexpr bool operator==(const axis_rotation& a, const axis_rotation& b) noexcept {
-    return a.matrix() == b.matrix();
-  }
-  friend constexpr bool operator!=(const axis_rotation& a, const axis_rotation& b) noexcept {
-    return !(a == b);
+    return detail::access::unchecked(matrix());
   }
 
  private:
-  friend struct detail::rotation_access;
+  friend struct detail::access;
   constexpr explicit axis_rotation(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
-  constexpr axis_rotation(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
+  constexpr axis_rotation(detail::unchecked_t, T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
+  static constexpr axis_rotation poisoned() noexcept {
+    return axis_rotation{detail::unchecked_t{}, detail::quiet_nan<T>(), detail::quiet_nan<T>()};
+  }
+  // == (rotation_base): exact equality of the stored (cos, sin), compared as the matrices.
+  constexpr bool stored_equal(const axis_rotation& b) const noexcept { return matrix() == b.matrix(); }
   // c - c: +0 for every finite c (x - x is +0 in round to nearest, IEEE 754-2019 6.3), NaN for the
   // poisoned pair. Added to the constant entries of matrix() and subtracted from the fixed
   // coordinate in operator*, it leaves their bits unchanged and carries the poison into them.
@@ -142,15 +152,15 @@ class axis_rotation {
 
 /// Rotation about x by a (y toward z), about y (z toward x), about z (x toward y).
 template <class T, class U>
-constexpr axis_rotation<axis::x, T> rot_x(angle<T, U> a) noexcept {
+[[nodiscard]] constexpr axis_rotation<axis::x, T> rot_x(angle<T, U> a) noexcept {
   return axis_rotation<axis::x, T>{a};
 }
 template <class T, class U>
-constexpr axis_rotation<axis::y, T> rot_y(angle<T, U> a) noexcept {
+[[nodiscard]] constexpr axis_rotation<axis::y, T> rot_y(angle<T, U> a) noexcept {
   return axis_rotation<axis::y, T>{a};
 }
 template <class T, class U>
-constexpr axis_rotation<axis::z, T> rot_z(angle<T, U> a) noexcept {
+[[nodiscard]] constexpr axis_rotation<axis::z, T> rot_z(angle<T, U> a) noexcept {
   return axis_rotation<axis::z, T>{a};
 }
 
@@ -170,15 +180,15 @@ ROTKIT_DETAIL_NOT_AN_ANGLE(rot_z)
 /// Rotations about different axes compose to a general rotation.
 template <class A, class B, class T, class = std::enable_if_t<!std::is_same_v<A, B>>>
 constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const axis_rotation<B, T>& b) noexcept {
-  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
+  return detail::access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 template <class A, class T>
 constexpr rotation3<T> operator*(const rotation3<T>& a, const axis_rotation<A, T>& b) noexcept {
-  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
+  return detail::access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 template <class A, class T>
 constexpr rotation3<T> operator*(const axis_rotation<A, T>& a, const rotation3<T>& b) noexcept {
-  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
+  return detail::access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 
 }  // namespace rotkit

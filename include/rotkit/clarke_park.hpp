@@ -4,7 +4,7 @@
 //
 //   const rotkit::alpha_beta<rotkit::q15> ab = rotkit::clarke(rotkit::q15::from_double(0.5),
 //                                                             rotkit::q15::from_double(-0.25));
-//   const auto r = rotkit::fixed_rotation2<rotkit::q15>::from_angle(rotkit::turns<double>{0.125});
+//   const rotkit::fixed_rotation2<rotkit::q15> r{rotkit::turns<double>{0.125}};
 //   const rotkit::dq<rotkit::q15> x = rotkit::park(ab, r);            // inverse_park(x, r) ~ ab
 #ifndef ROTKIT_CLARKE_PARK_HPP
 #define ROTKIT_CLARKE_PARK_HPP
@@ -57,7 +57,7 @@ constexpr std::int64_t wide_mul(Q a, Q b) noexcept {
 /// Clarke transform of phase currents (a, b): alpha = a, beta = (a + 2b)/sqrt(3), saturated.
 /// Example: `rotkit::clarke(rotkit::q15::from_double(0.5), rotkit::q15::from_double(-0.25))`.
 template <class Q>
-constexpr alpha_beta<Q> clarke(Q a, Q b) noexcept {
+[[nodiscard]] constexpr alpha_beta<Q> clarke(Q a, Q b) noexcept {
   static_assert(is_fixed_v<Q>, "rotkit: clarke needs q15 or q31");
   const std::int64_t sum = std::int64_t{a.raw()} + 2 * std::int64_t{b.raw()};  // |sum| < 2^33
   return {a, Q::saturate_raw(detail::mul_round_shift(sum, detail::inv_sqrt3_q62, 62))};
@@ -66,14 +66,14 @@ constexpr alpha_beta<Q> clarke(Q a, Q b) noexcept {
 /// Park transform: (alpha, beta) -> (d, q) for the rotor angle whose (cos, sin) r holds.
 /// Computed on the exact products (no negated, saturated sin): each output rounded once.
 template <class Q>
-constexpr dq<Q> park(alpha_beta<Q> ab, const fixed_rotation2<Q>& r) noexcept {
+[[nodiscard]] constexpr dq<Q> park(alpha_beta<Q> ab, const fixed_rotation2<Q>& r) noexcept {
   using detail::wide_mul;
   return {detail::rounded_sum<Q>(wide_mul(r.cos(), ab.alpha), wide_mul(r.sin(), ab.beta)),
           detail::rounded_sum<Q>(wide_mul(r.cos(), ab.beta), -wide_mul(r.sin(), ab.alpha))};
 }
 /// Inverse Park: (d, q) -> (alpha, beta).
 template <class Q>
-constexpr alpha_beta<Q> inverse_park(dq<Q> x, const fixed_rotation2<Q>& r) noexcept {
+[[nodiscard]] constexpr alpha_beta<Q> inverse_park(dq<Q> x, const fixed_rotation2<Q>& r) noexcept {
   const vec2<Q> v = r * vec2<Q>{x.d, x.q};
   return {v[0], v[1]};
 }

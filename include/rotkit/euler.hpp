@@ -48,6 +48,7 @@
 #include "math/atan.hpp"
 #include "math/sqrt.hpp"
 #include "rotation3.hpp"
+#include "rotation_base.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
 
@@ -57,8 +58,11 @@ namespace rotkit {
 struct intrinsic {};
 struct extrinsic {};
 
+/// Is O one of the order tags intrinsic, extrinsic?
 template <class O>
-inline constexpr bool is_euler_order_v = std::is_same_v<O, intrinsic> || std::is_same_v<O, extrinsic>;
+struct is_euler_order : std::bool_constant<std::is_same_v<O, intrinsic> || std::is_same_v<O, extrinsic>> {};
+template <class O>
+inline constexpr bool is_euler_order_v = is_euler_order<O>::value;
 
 namespace detail {
 
@@ -67,19 +71,6 @@ inline void euler_error_angle_is_not_finite() noexcept {}
 // The second parameter of euler's deleted cross-convention constructor: never constructed by
 // anyone, it exists so that its name is the message of "use of deleted function".
 struct no_implicit_conversion_between_euler_conventions_write_rotation_cast_to_convert {};
-
-struct euler_access {
-  // Angles known to be finite (rotkit's own conversions); E is an euler<...>.
-  template <class E>
-  static constexpr E unchecked(typename E::angle_type a1, typename E::angle_type a2,
-                               typename E::angle_type a3) noexcept {
-    E e;
-    e.a_[0] = a1;
-    e.a_[1] = a2;
-    e.a_[2] = a3;
-    return e;
-  }
-};
 
 // The parity of (i, j, k) for three different axes: +1 for the cyclic x-y-z orders, -1 otherwise.
 constexpr int axis_parity(std::size_t i, std::size_t j) noexcept { return (j == (i + 1) % 3) ? 1 : -1; }
@@ -158,7 +149,7 @@ constexpr angles3<T> intrinsic_angles_from_matrix(const mat3<T>& R, std::size_t 
 /// euler<A1, A2, A3, Order, T, Unit>: three angles (of unit Unit, default radians) about the axes
 /// A1, A2, A3 (rotkit::axis::x / y / z), intrinsic or extrinsic (see the header comment).
 template <class A1, class A2, class A3, class Order, class T, class Unit = radian>
-class euler {
+class euler : public rotation_base<euler<A1, A2, A3, Order, T, Unit>> {
   static_assert(is_axis_v<A1> && is_axis_v<A2> && is_axis_v<A3>,
                 "rotkit: euler<A1, A2, A3, Order, T>: A1, A2, A3 must be rotkit::axis::x, axis::y or axis::z");
   static_assert(!std::is_same_v<A1, A2> && !std::is_same_v<A2, A3>,
@@ -245,13 +236,13 @@ class euler {
       return rotation_matrix_product(rotation_matrix_product(r3.matrix(), r2.matrix()), r1.matrix());
     }
   }
-  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
-  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+  // row(i), col(i), transpose(), ==, !=: rotation_base.
 
   /// The inverse rotation, exactly: the reversed axis sequence with the angles negated and
-  /// reversed (intrinsic R1 R2 R3 inverts to R3^-1 R2^-1 R1^-1, which is again intrinsic).
+  /// reversed (intrinsic R1 R2 R3 inverts to R3^-1 R2^-1 R1^-1, which is again intrinsic);
+  /// transpose() returns the same.
   [[nodiscard]] constexpr euler<A3, A2, A1, Order, T, Unit> inverse() const noexcept {
-    return detail::euler_access::unchecked<euler<A3, A2, A1, Order, T, Unit>>(-a_[2], -a_[1], -a_[0]);
+    return detail::access::unchecked<euler<A3, A2, A1, Order, T, Unit>>(-a_[2], -a_[1], -a_[0]);
   }
 
   /// p' = R p, by the three axis rotations in turn (4 multiplications each); equal to
@@ -270,17 +261,22 @@ class euler {
   /// Composition is not closed in Euler angles: the product is the rotation3 of the matrix
   /// product (the rule for every pair without an exact closed form, see rotation_cast.hpp).
   constexpr rotation3<T> operator*(const euler& b) const noexcept {
-    return detail::rotation_access::unchecked(detail::rotation_matrix_product(matrix(), b.matrix()));
+    return detail::access::unchecked(detail::rotation_matrix_product(matrix(), b.matrix()));
   }
-
-  /// Exact equality of the three angles (not of the rotations: see same_rotation).
-  friend constexpr bool operator==(const euler& a, const euler& b) noexcept {
-    return a.a_[0] == b.a_[0] && a.a_[1] == b.a_[1] && a.a_[2] == b.a_[2];
-  }
-  friend constexpr bool operator!=(const euler& a, const euler& b) noexcept { return !(a == b); }
 
  private:
-  friend struct detail::euler_access;
+  friend struct detail::access;
+  constexpr euler(detail::unchecked_t, angle_type first_angle, angle_type second_angle, angle_type third_angle) noexcept
+      : a_{first_angle, second_angle, third_angle} {}
+  static constexpr euler poisoned() noexcept {
+    const angle_type n{detail::quiet_nan<T>()};
+    return euler{detail::unchecked_t{}, n, n, n};
+  }
+  // == (rotation_base): exact equality of the three angles (not of the rotations: see
+  // same_rotation).
+  constexpr bool stored_equal(const euler& b) const noexcept {
+    return a_[0] == b.a_[0] && a_[1] == b.a_[1] && a_[2] == b.a_[2];
+  }
   constexpr bool finite() const noexcept {
     return detail::is_finite(a_[0].value()) && detail::is_finite(a_[1].value()) && detail::is_finite(a_[2].value());
   }
@@ -329,16 +325,16 @@ constexpr E euler_from_matrix(const mat3<typename E::value_type>& m) noexcept {
     for (std::size_t j = 0; j < 3; ++j)
       if (!is_finite(m(i, j))) {
         const angle<T, U> nan{quiet_nan<T>()};
-        return euler_access::unchecked<E>(nan, nan, nan);
+        return access::unchecked<E>(nan, nan, nan);
       }
   if constexpr (std::is_same_v<typename E::order, intrinsic>) {
     const angles3<T> r = intrinsic_angles_from_matrix(m, i1, i2, i3);
-    return euler_access::unchecked<E>(angle<T, U>{radians<T>{r.a}}, angle<T, U>{radians<T>{r.b}},
+    return access::unchecked<E>(angle<T, U>{radians<T>{r.a}}, angle<T, U>{radians<T>{r.b}},
                                       angle<T, U>{radians<T>{r.c}});
   } else {
     // extrinsic <A1, A2, A3> (a1, a2, a3) = intrinsic <A3, A2, A1> (a3, a2, a1)
     const angles3<T> r = intrinsic_angles_from_matrix(m, i3, i2, i1);
-    return euler_access::unchecked<E>(angle<T, U>{radians<T>{r.c}}, angle<T, U>{radians<T>{r.b}},
+    return access::unchecked<E>(angle<T, U>{radians<T>{r.c}}, angle<T, U>{radians<T>{r.b}},
                                       angle<T, U>{radians<T>{r.a}});
   }
 }

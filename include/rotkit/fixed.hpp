@@ -42,12 +42,15 @@ namespace rotkit {
 template <class Int, int FracBits>
 class fixed;
 
-namespace detail {
-
+/// Is Q a fixed-point type (q15, q31)?
 template <class Q>
 struct is_fixed : std::false_type {};
 template <class Int, int F>
 struct is_fixed<fixed<Int, F>> : std::true_type {};
+template <class Q>
+inline constexpr bool is_fixed_v = is_fixed<Q>::value;
+
+namespace detail {
 
 // floor(x / 2^s) and x - 2^s * floor(x / 2^s) for 0 <= s <= 62, without shifting a negative.
 struct floor_divmod {
@@ -220,9 +223,6 @@ class fixed {
 using q15 = fixed<std::int16_t, 15>;
 using q31 = fixed<std::int32_t, 31>;
 
-template <class Q>
-inline constexpr bool is_fixed_v = detail::is_fixed<Q>::value;
-
 // Mixing formats is refused with a message instead of "no match for operator+".
 #define ROTKIT_DETAIL_FIXED_MIX(op)                                                                  \
   template <class I1, int F1, class I2, int F2,                                                      \
@@ -240,7 +240,7 @@ ROTKIT_DETAIL_FIXED_MIX(*)
 /// fixed_cast<To>(x): q15 -> q31 is exact (raw * 2^16); q31 -> q15 rounds to nearest-even and
 /// saturates (0x7FFF8000 and above become 32767).
 template <class To, class I, int F>
-constexpr To fixed_cast(fixed<I, F> x) noexcept {
+[[nodiscard]] constexpr To fixed_cast(fixed<I, F> x) noexcept {
   static_assert(is_fixed_v<To>, "rotkit: fixed_cast<To> needs q15 or q31");
   constexpr int d = To::frac_bits - F;
   if constexpr (d >= 0) {
@@ -262,7 +262,7 @@ constexpr To fixed_cast(fixed<I, F> x) noexcept {
 /// range saturate (measured in tests/fixed_test.cpp).
 /// Precondition (not checked): c^2 + s^2 ~ 1; any pair is accepted and gives no UB.
 ///
-///   constexpr auto r = rotkit::fixed_rotation2<rotkit::q15>::from_angle(rotkit::turns<double>{0.125});
+///   constexpr rotkit::fixed_rotation2<rotkit::q15> r{rotkit::turns<double>{0.125}};
 ///   constexpr auto p = r * rotkit::vec2<rotkit::q15>{rotkit::q15::from_double(0.5), rotkit::q15{}};
 template <class Q>
 class fixed_rotation2 {
@@ -277,13 +277,18 @@ class fixed_rotation2 {
   /// From a cos/sin pair (the table entries of rotkit/lut.hpp, or a CORDIC's output).
   [[nodiscard]] static constexpr fixed_rotation2 from_cos_sin(Q c, Q s) noexcept { return fixed_rotation2(c, s); }
 
-  /// From an angle: rotkit's double sincos (< 1 ULP of double) rounded once to Q and saturated.
-  /// Not always the correctly rounded pair (a double result within 1 ULP of a Q midpoint may
-  /// round the wrong way); use rotkit/lut.hpp's generators for correctly rounded entries.
+  /// Rotation by `a`, as rotation2's constructor: rotkit's double sincos (< 1 ULP of double)
+  /// rounded once to Q and saturated. Not always the correctly rounded pair (a double result
+  /// within 1 ULP of a Q midpoint may round the wrong way); use rotkit/lut.hpp's generators for
+  /// correctly rounded entries. Unchecked: a non-finite angle gives (0, 0) (from_double of NaN).
   template <class U>
-  [[nodiscard]] static constexpr fixed_rotation2 from_angle(angle<double, U> a) noexcept {
-    const sincos_result<double> sc = sincos(a);
-    return fixed_rotation2(Q::from_double(sc.cos), Q::from_double(sc.sin));
+  constexpr explicit fixed_rotation2(angle<double, U> rotation_angle) noexcept : fixed_rotation2(sincos(rotation_angle)) {}
+
+  /// Deprecated spelling of the constructor fixed_rotation2(a).
+  template <class U>
+  [[deprecated("use the constructor fixed_rotation2<Q>{angle}")]] [[nodiscard]] static constexpr fixed_rotation2
+  from_angle(angle<double, U> a) noexcept {
+    return fixed_rotation2{a};
   }
 
   [[nodiscard]] constexpr Q cos() const noexcept { return c_; }
@@ -305,6 +310,8 @@ class fixed_rotation2 {
 
  private:
   constexpr fixed_rotation2(Q c, Q s) noexcept : c_(c), s_(s) {}
+  constexpr explicit fixed_rotation2(sincos_result<double> sin_cos) noexcept
+      : c_(Q::from_double(sin_cos.cos)), s_(Q::from_double(sin_cos.sin)) {}
   // RN(a*x + b*y) or RN(a*x - b*y), on the exact products (negating b itself would saturate at
   // b == min()). |products| <= 2^62: round_shift_sum never overflows.
   static constexpr Q dot2(Q a, Q x, Q b, Q y, bool subtract) noexcept {

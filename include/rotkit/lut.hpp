@@ -34,7 +34,7 @@
 // tests/lut_test.cpp checks every entry against MPFR (mpfr_sinu, 200 bits, one rounding) for
 // many N, four types and three ranges.
 //
-// Run-time N: sin_entry / cos_entry give entry k of an n-entry table for n known only at run time
+// Run-time N: try_sin_entry / try_cos_entry give entry k of an n-entry table for n known only at run time
 // (tools/rotkit-gen), computed by the same code as the templates, so bit for bit the same values.
 //
 // Cost in constant evaluation: a full-turn table with N divisible by 4 evaluates only the
@@ -289,7 +289,7 @@ constexpr entry_angle table_angle(lut::turn_range rg, std::int64_t n, std::int64
 }
 
 // The one definition of an entry, before saturation: RN of sin (or cos) of entry k. The
-// templates' general path and sin_entry/cos_entry call it; the full-turn path evaluates the same
+// templates' general path and try_sin_entry/try_cos_entry call it; the full-turn path evaluates the same
 // try_rounded_sin at the quarter-wave angles j / N (full_turn_sin) and obtains the others by
 // exact symmetry, which gives the same values (sin is odd and 1/2-periodic up to sign, and
 // negation commutes with round-to-nearest-even).
@@ -367,7 +367,7 @@ inline constexpr bool is_table_value_v = std::is_same_v<V, float> || std::is_sam
 // Build rotation2<T> / axis_rotation<A, T> from the stored (cos, sin) pair.
 template <class Rot, class T>
 constexpr Rot rotation_from(T c, T s) noexcept {
-  return rotkit::detail::rotation_access::template from_cos_sin<Rot>(c, s);
+  return rotkit::detail::access::template from_cos_sin<Rot>(c, s);
 }
 
 template <class Rot>
@@ -418,7 +418,7 @@ namespace lut {
 /// `static constexpr` table at namespace scope lands in .rodata.
 /// Example: `inline constexpr auto s = rotkit::lut::sin_table<rotkit::q15, 512>();`
 template <class V, std::size_t N>
-constexpr std::array<V, N> sin_table(turn_range rg = full_turn) noexcept {
+[[nodiscard]] constexpr std::array<V, N> sin_table(turn_range rg = full_turn) noexcept {
   static_assert(N > 0, "rotkit: a look-up table needs at least one entry (N > 0)");
   static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
   const auto raw = detail::make_raw<V, N>(rg, detail::which::sin);
@@ -429,7 +429,7 @@ constexpr std::array<V, N> sin_table(turn_range rg = full_turn) noexcept {
 
 /// N entries cos(a + k (b - a) / N), correctly rounded (see sin_table).
 template <class V, std::size_t N>
-constexpr std::array<V, N> cos_table(turn_range rg = full_turn) noexcept {
+[[nodiscard]] constexpr std::array<V, N> cos_table(turn_range rg = full_turn) noexcept {
   static_assert(N > 0, "rotkit: a look-up table needs at least one entry (N > 0)");
   static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
   const auto raw = detail::make_raw<V, N>(rg, detail::which::cos);
@@ -440,7 +440,7 @@ constexpr std::array<V, N> cos_table(turn_range rg = full_turn) noexcept {
 
 /// N pairs {sin, cos}, each member correctly rounded (see sin_table).
 template <class V, std::size_t N>
-constexpr std::array<sincos_result<V>, N> sincos_table(turn_range rg = full_turn) noexcept {
+[[nodiscard]] constexpr std::array<sincos_result<V>, N> sincos_table(turn_range rg = full_turn) noexcept {
   static_assert(N > 0, "rotkit: a look-up table needs at least one entry (N > 0)");
   static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
   const auto raw = detail::make_raw<V, N>(rg, detail::which::both);
@@ -453,7 +453,7 @@ constexpr std::array<sincos_result<V>, N> sincos_table(turn_range rg = full_turn
 /// or double) or fixed_rotation2<q15 / q31>; cos and sin correctly rounded as in sin_table.
 /// Example: `static_assert(rotkit::is_rotation(rotation_table<rotation2<double>, 16>()[3].matrix()));`
 template <class Rot, std::size_t N>
-constexpr std::array<Rot, N> rotation_table(turn_range rg = full_turn) noexcept {
+[[nodiscard]] constexpr std::array<Rot, N> rotation_table(turn_range rg = full_turn) noexcept {
   static_assert(N > 0, "rotkit: a look-up table needs at least one entry (N > 0)");
   using traits = detail::lut_rotation_traits<Rot>;
   static_assert(traits::known, "rotkit: rotation_table makes rotation2<T>, axis_rotation<Axis, T> or fixed_rotation2<Q>");
@@ -468,15 +468,15 @@ constexpr std::array<Rot, N> rotation_table(turn_range rg = full_turn) noexcept 
 /// checks at compile time, for callers that know n only at run time (e.g. tools/rotkit-gen).
 /// Never overflows, for any arguments.
 /// Example: `static_assert(is_valid_range(quarter_wave, 256) && !is_valid_range({1, 1, 4}, 8));`
-constexpr bool is_valid_range(turn_range rg, std::size_t n) noexcept { return detail::valid_range(rg, n); }
+[[nodiscard]] constexpr bool is_valid_range(turn_range rg, std::size_t n) noexcept { return detail::valid_range(rg, n); }
 
 /// Entry k of the n-entry sin table over rg, for n known only at run time: bit for bit the value
 /// sin_table<V, n>(rg)[k] (the same code computes both). Empty if !is_valid_range(rg, n), if
 /// k >= n, or if the rounding could not be decided (no case is known; the table templates stop
 /// with lut_error_rounding_undecided there).
-/// Example: `static_assert(sin_entry<q15>(full_turn, 1024, 256)->raw() == 32767);`
+/// Example: `static_assert(try_sin_entry<q15>(full_turn, 1024, 256)->raw() == 32767);`
 template <class V>
-constexpr std::optional<V> sin_entry(turn_range rg, std::size_t n, std::size_t k) noexcept {
+[[nodiscard]] constexpr std::optional<V> try_sin_entry(turn_range rg, std::size_t n, std::size_t k) noexcept {
   static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
   typename detail::grid<V>::rep out{};
   if (!detail::valid_range(rg, n) || k >= n ||
@@ -485,9 +485,9 @@ constexpr std::optional<V> sin_entry(turn_range rg, std::size_t n, std::size_t k
   return detail::grid<V>::finish(out);
 }
 
-/// Entry k of the n-entry cos table over rg (see sin_entry): cos_table<V, n>(rg)[k].
+/// Entry k of the n-entry cos table over rg (see try_sin_entry): cos_table<V, n>(rg)[k].
 template <class V>
-constexpr std::optional<V> cos_entry(turn_range rg, std::size_t n, std::size_t k) noexcept {
+[[nodiscard]] constexpr std::optional<V> try_cos_entry(turn_range rg, std::size_t n, std::size_t k) noexcept {
   static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
   typename detail::grid<V>::rep out{};
   if (!detail::valid_range(rg, n) || k >= n ||
@@ -496,10 +496,23 @@ constexpr std::optional<V> cos_entry(turn_range rg, std::size_t n, std::size_t k
   return detail::grid<V>::finish(out);
 }
 
+/// Deprecated spelling of try_sin_entry (it returns an optional).
+template <class V>
+[[deprecated("use try_sin_entry")]] [[nodiscard]] constexpr std::optional<V> sin_entry(turn_range rg, std::size_t n,
+                                                                                       std::size_t k) noexcept {
+  return try_sin_entry<V>(rg, n, k);
+}
+/// Deprecated spelling of try_cos_entry (it returns an optional).
+template <class V>
+[[deprecated("use try_cos_entry")]] [[nodiscard]] constexpr std::optional<V> cos_entry(turn_range rg, std::size_t n,
+                                                                                       std::size_t k) noexcept {
+  return try_cos_entry<V>(rg, n, k);
+}
+
 /// The entry nearest to the phase (a full-turn table of N entries; ties to the next entry).
 /// Precondition: `table` covers a full turn. Non-finite phase: NaN.
 template <class T, std::size_t N>
-constexpr T lookup_nearest(const std::array<T, N>& table, turns<T> phase) noexcept {
+[[nodiscard]] constexpr T lookup_nearest(const std::array<T, N>& table, turns<T> phase) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: interpolated look-up is for float and double tables");
   if (!detail::is_finite(phase.value())) return detail::quiet_nan<T>();
   const auto p = detail::position(phase.value(), N);
@@ -508,7 +521,7 @@ constexpr T lookup_nearest(const std::array<T, N>& table, turns<T> phase) noexce
 
 /// Linear interpolation between the two neighbouring entries: y0 + f (y1 - y0).
 template <class T, std::size_t N>
-constexpr T lookup_linear(const std::array<T, N>& table, turns<T> phase) noexcept {
+[[nodiscard]] constexpr T lookup_linear(const std::array<T, N>& table, turns<T> phase) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: interpolated look-up is for float and double tables");
   if (!detail::is_finite(phase.value())) return detail::quiet_nan<T>();
   const auto p = detail::position(phase.value(), N);
@@ -519,7 +532,7 @@ constexpr T lookup_linear(const std::array<T, N>& table, turns<T> phase) noexcep
 
 /// Cubic (4-point Lagrange) interpolation through entries i-1, i, i+1, i+2.
 template <class T, std::size_t N>
-constexpr T lookup_cubic(const std::array<T, N>& table, turns<T> phase) noexcept {
+[[nodiscard]] constexpr T lookup_cubic(const std::array<T, N>& table, turns<T> phase) noexcept {
   static_assert(detail::is_supported_float_v<T>, "rotkit: interpolated look-up is for float and double tables");
   if (!detail::is_finite(phase.value())) return detail::quiet_nan<T>();
   const auto p = detail::position(phase.value(), N);

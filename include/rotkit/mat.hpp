@@ -36,8 +36,8 @@ template <class T, std::size_t R, std::size_t C>
 struct mat : detail::mat_storage<T, R * C> {
   static_assert(R > 0 && C > 0, "rotkit: mat<T, R, C> needs R, C >= 1");
   using value_type = T;
-  static constexpr std::size_t rows() noexcept { return R; }
-  static constexpr std::size_t cols() noexcept { return C; }
+  [[nodiscard]] static constexpr std::size_t rows() noexcept { return R; }
+  [[nodiscard]] static constexpr std::size_t cols() noexcept { return C; }
 
   using detail::mat_storage<T, R * C>::mat_storage;
 
@@ -45,13 +45,13 @@ struct mat : detail::mat_storage<T, R * C> {
   constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept { return this->data_[r * C + c]; }
 
   /// Row r as a vector.
-  constexpr vec<T, C> row(std::size_t r) const noexcept {
+  [[nodiscard]] constexpr vec<T, C> row(std::size_t r) const noexcept {
     vec<T, C> v;
     for (std::size_t c = 0; c < C; ++c) v[c] = (*this)(r, c);
     return v;
   }
   /// Column c as a vector.
-  constexpr vec<T, R> col(std::size_t c) const noexcept {
+  [[nodiscard]] constexpr vec<T, R> col(std::size_t c) const noexcept {
     vec<T, R> v;
     for (std::size_t r = 0; r < R; ++r) v[r] = (*this)(r, c);
     return v;

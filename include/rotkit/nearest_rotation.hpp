@@ -148,20 +148,19 @@ constexpr quaternion<T> nearest_rotation_quaternion(const mat3<T>& m_in) noexcep
 /// The proper rotation nearest to m in the Frobenius norm (see the header comment). A non-finite
 /// entry: compile error in a constant expression, the poisoned (all-NaN) rotation3 at run time.
 template <class T>
-constexpr rotation3<T> nearest_rotation(const mat3<T>& m) noexcept {
+[[nodiscard]] constexpr rotation3<T> nearest_rotation(const mat3<T>& m) noexcept {
   if (!detail::all_finite(m)) {
     detail::nearest_rotation_error_matrix_has_non_finite_entries();
-    const T n = detail::quiet_nan<T>();
-    return detail::rotation_access::unchecked(mat3<T>{n, n, n, n, n, n, n, n, n});
+    return detail::access::poisoned<rotation3<T>>();
   }
-  return detail::rotation_access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
+  return detail::access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
 }
 
 /// nearest_rotation, or empty if an entry of m is not finite.
 template <class T>
-constexpr std::optional<rotation3<T>> try_nearest_rotation(const mat3<T>& m) noexcept {
+[[nodiscard]] constexpr std::optional<rotation3<T>> try_nearest_rotation(const mat3<T>& m) noexcept {
   if (!detail::all_finite(m)) return std::nullopt;
-  return detail::rotation_access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
+  return detail::access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
 }
 
 }  // namespace rotkit

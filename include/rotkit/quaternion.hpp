@@ -39,6 +39,7 @@
 #include "math/sincos.hpp"
 #include "math/sqrt.hpp"
 #include "rotation3.hpp"
+#include "rotation_base.hpp"
 #include "vec.hpp"
 
 namespace rotkit {
@@ -93,8 +94,6 @@ constexpr void report_quaternion_defect(quaternion_defect d) noexcept {
   }
 }
 
-struct quaternion_access;
-
 }  // namespace detail
 
 /// quaternion<T>: a unit quaternion w + xi + yj + zk (Hamilton), the rotation p' = q p q*.
@@ -105,7 +104,7 @@ struct quaternion_access;
 /// error names non-finite / all-zero / not-unit-norm) and give the poisoned all-NaN quaternion at
 /// run time (see the header comment). For components that are not unit, use from_unnormalized.
 template <class T>
-class quaternion {
+class quaternion : public rotation_base<quaternion<T>> {
   static_assert(detail::is_supported_float_v<T>, "rotkit: quaternion<T> needs float or double");
 
  public:
@@ -126,7 +125,7 @@ class quaternion {
   [[nodiscard]] static constexpr std::optional<quaternion> try_make(T w, T x, T y, T z,
                                                                    T tol = default_tolerance<T>) noexcept {
     if (detail::classify_quaternion(w, x, y, z, tol) != detail::quaternion_defect::none) return std::nullopt;
-    return quaternion{w, x, y, z, unchecked_tag{}};
+    return quaternion{detail::unchecked_t{}, w, x, y, z};
   }
 
   /// (w, x, y, z) / |(w, x, y, z)|: any finite, non-zero components (scaled by a power of two
@@ -136,7 +135,7 @@ class quaternion {
     const T in[4] = {w, x, y, z};
     T out[4] = {};
     switch (detail::normalize_into(in, out)) {
-      case detail::scaled_status::ok: return quaternion{out[0], out[1], out[2], out[3], unchecked_tag{}};
+      case detail::scaled_status::ok: return quaternion{detail::unchecked_t{}, out[0], out[1], out[2], out[3]};
       case detail::scaled_status::zero: detail::quaternion_error_components_are_all_zero(); break;
       case detail::scaled_status::non_finite: detail::quaternion_error_components_are_not_finite(); break;
     }
@@ -148,7 +147,7 @@ class quaternion {
     const T in[4] = {w, x, y, z};
     T out[4] = {};
     if (detail::normalize_into(in, out) != detail::scaled_status::ok) return std::nullopt;
-    return quaternion{out[0], out[1], out[2], out[3], unchecked_tag{}};
+    return quaternion{detail::unchecked_t{}, out[0], out[1], out[2], out[3]};
   }
 
   [[nodiscard]] constexpr T w() const noexcept { return w_; }
@@ -187,24 +186,24 @@ class quaternion {
             sm(xy + wz),         T(1) - sm(xx + zz), sm(yz - wx),
             sm(xz - wy),         sm(yz + wx),         T(1) - sm(xx + yy)};
   }
-  /// Row i of matrix(): axis i of the rotated frame (frame-row reading, see rotation3.hpp).
-  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return matrix().row(i); }
-  /// Column i of matrix(): the image of the i-th basis vector.
-  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+  // row(i), col(i), transpose(), ==, !=: rotation_base.
 
   /// The conjugate (w, -x, -y, -z): the inverse rotation (exact, no arithmetic).
-  [[nodiscard]] constexpr quaternion conjugate() const noexcept { return quaternion{w_, -x_, -y_, -z_, unchecked_tag{}}; }
+  [[nodiscard]] constexpr quaternion conjugate() const noexcept {
+    return quaternion{detail::unchecked_t{}, w_, -x_, -y_, -z_};
+  }
+  /// The inverse rotation: conjugate(); transpose() returns the same.
   [[nodiscard]] constexpr quaternion inverse() const noexcept { return conjugate(); }
 
   /// -q: the same rotation, the other sheet of the double cover (exact).
-  constexpr quaternion operator-() const noexcept { return quaternion{-w_, -x_, -y_, -z_, unchecked_tag{}}; }
+  constexpr quaternion operator-() const noexcept { return quaternion{detail::unchecked_t{}, -w_, -x_, -y_, -z_}; }
 
   /// q / |q|: restores |q| = 1 to rounding after long chains of products. NaN stays NaN.
   [[nodiscard]] constexpr quaternion normalized() const noexcept {
     const T in[4] = {w_, x_, y_, z_};
     T out[4] = {};
     if (detail::normalize_into(in, out) != detail::scaled_status::ok) return poisoned();
-    return quaternion{out[0], out[1], out[2], out[3], unchecked_tag{}};
+    return quaternion{detail::unchecked_t{}, out[0], out[1], out[2], out[3]};
   }
 
   /// The representative with w > 0, or, for w = 0 (half turns), whose first non-zero component
@@ -216,8 +215,8 @@ class quaternion {
     bool flip = w_ < T(0);
     if (detail::exactly_equal(w_, T(0))) flip = x_ < T(0) || (detail::exactly_equal(x_, T(0)) && (y_ < T(0) || (detail::exactly_equal(y_, T(0)) && z_ < T(0))));
     const T s = flip ? T(-1) : T(1);
-    return quaternion{ROTKIT_MUL(s, w_) + T(0), ROTKIT_MUL(s, x_) + T(0), ROTKIT_MUL(s, y_) + T(0), ROTKIT_MUL(s, z_) + T(0),
-                      unchecked_tag{}};
+    return quaternion{detail::unchecked_t{}, ROTKIT_MUL(s, w_) + T(0), ROTKIT_MUL(s, x_) + T(0),
+                      ROTKIT_MUL(s, y_) + T(0), ROTKIT_MUL(s, z_) + T(0)};
   }
 
   /// p' = q p q*, as p + 2 (w c + u x c) with u = (x, y, z) and c = u x p (18 multiplications;
@@ -245,26 +244,21 @@ class quaternion {
   constexpr quaternion operator*(const quaternion& b) const noexcept {
     const T aw = w_, ax = x_, ay = y_, az = z_, bw = b.w_, bx = b.x_, by = b.y_, bz = b.z_;
     const auto m = [](T u, T v) { return detail::product_unless_tiny(u, v); };
-    return quaternion{m(aw, bw) - m(ax, bx) - m(ay, by) - m(az, bz), m(aw, bx) + m(ax, bw) + m(ay, bz) - m(az, by),
-                      m(aw, by) + m(ay, bw) + m(az, bx) - m(ax, bz), m(aw, bz) + m(az, bw) + m(ax, by) - m(ay, bx),
-                      unchecked_tag{}};
+    return quaternion{detail::unchecked_t{},
+                      m(aw, bw) - m(ax, bx) - m(ay, by) - m(az, bz), m(aw, bx) + m(ax, bw) + m(ay, bz) - m(az, by),
+                      m(aw, by) + m(ay, bw) + m(az, bx) - m(ax, bz), m(aw, bz) + m(az, bw) + m(ax, by) - m(ay, bx)};
   }
-
-  /// Exact equality of the four components (-0 == +0; NaN is unequal to everything). q and -q
-  /// are different quaternions but the same rotation: compare rotations with same_rotation.
-  friend constexpr bool operator==(const quaternion& a, const quaternion& b) noexcept {
-    return a.wxyz() == b.wxyz();
-  }
-  friend constexpr bool operator!=(const quaternion& a, const quaternion& b) noexcept { return !(a == b); }
 
  private:
-  friend struct detail::quaternion_access;
-  struct unchecked_tag {};
-  constexpr quaternion(T w, T x, T y, T z, unchecked_tag) noexcept : w_(w), x_(x), y_(y), z_(z) {}
+  friend struct detail::access;
+  constexpr quaternion(detail::unchecked_t, T w, T x, T y, T z) noexcept : w_(w), x_(x), y_(y), z_(z) {}
   static constexpr quaternion poisoned() noexcept {
     const T n = detail::quiet_nan<T>();
-    return quaternion{n, n, n, n, unchecked_tag{}};
+    return quaternion{detail::unchecked_t{}, n, n, n, n};
   }
+  // == (rotation_base): exact equality of the four components. q and -q are different
+  // quaternions but the same rotation: compare rotations with same_rotation.
+  constexpr bool stored_equal(const quaternion& b) const noexcept { return wxyz() == b.wxyz(); }
   constexpr void poison() noexcept { w_ = x_ = y_ = z_ = detail::quiet_nan<T>(); }
 
   T w_{1};
@@ -274,18 +268,6 @@ class quaternion {
 };
 
 namespace detail {
-
-struct quaternion_access {
-  // For rotkit's own constructions whose result is unit by the mathematics.
-  template <class T>
-  static constexpr quaternion<T> unchecked(T w, T x, T y, T z) noexcept {
-    return quaternion<T>{w, x, y, z, typename quaternion<T>::unchecked_tag{}};
-  }
-  template <class T>
-  static constexpr quaternion<T> poisoned() noexcept {
-    return quaternion<T>::poisoned();
-  }
-};
 
 template <class T>
 constexpr bool is_poisoned(const quaternion<T>& q) noexcept {
@@ -326,7 +308,7 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   // w = row[0] * h: give h the sign of row[0], so that w >= 0
   const T half = from_bits<T>(static_cast<bits_t<T>>(to_bits(T(0.5)) | (to_bits(row[0]) & sign_mask<T>)));
   const T h = half / math::sqrt(t);
-  quaternion<T> q = quaternion_access::unchecked(ROTKIT_MUL(row[0], h), ROTKIT_MUL(row[1], h), ROTKIT_MUL(row[2], h), ROTKIT_MUL(row[3], h));
+  quaternion<T> q = access::unchecked(ROTKIT_MUL(row[0], h), ROTKIT_MUL(row[1], h), ROTKIT_MUL(row[2], h), ROTKIT_MUL(row[3], h));
   // Shepperd's formula passes the matrix's own defect on to |q|: a matrix accepted at the edge of
   // default_tolerance (orthonormality and det within 64 eps) can give |q|^2 - 1 = -67.5 eps
   // (double; fuzz/findings/try_construct-quaternion-not-unit-*). For a matrix within a few
@@ -345,30 +327,12 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
 
 }  // namespace detail
 
-/// Same rotation, exactly: a == b or a == -b (the double cover).
-template <class T>
-constexpr bool same_rotation(const quaternion<T>& a, const quaternion<T>& b) noexcept {
-  return a == b || a == -b;
-}
-
-/// Same rotation within tol: every component of a - b, or every component of a + b, is at most
-/// tol in magnitude. (For unit quaternions this bounds the rotation angle between them by about
-/// 4 tol.) NaN compares false.
-template <class T>
-constexpr bool same_rotation(const quaternion<T>& a, const quaternion<T>& b, T tol) noexcept {
-  const vec<T, 4> p = a.wxyz(), q = b.wxyz();
-  bool minus = true, plus = true;
-  for (std::size_t i = 0; i < 4; ++i) {
-    if (!(detail::abs(p[i] - q[i]) <= tol)) minus = false;
-    if (!(detail::abs(p[i] + q[i]) <= tol)) plus = false;
-  }
-  return minus || plus;
-}
+// same_rotation (the double cover: q and -q are the same rotation): rotation_base.hpp.
 
 /// The 4D dot product w1 w2 + x1 x2 + y1 y2 + z1 z2 = cos(half the angle between the rotations)
 /// up to the sign of the double cover.
 template <class T>
-constexpr T dot(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+[[nodiscard]] constexpr T dot(const quaternion<T>& a, const quaternion<T>& b) noexcept {
   return dot(a.wxyz(), b.wxyz());
 }
 
@@ -413,7 +377,7 @@ template <class T>
 constexpr quaternion<T> normalized_or(const T (&v)[4], const quaternion<T>& fallback) noexcept {
   T out[4] = {};
   if (normalize_into(v, out) != scaled_status::ok) return fallback;
-  return quaternion_access::unchecked(out[0], out[1], out[2], out[3]);
+  return access::unchecked(out[0], out[1], out[2], out[3]);
 }
 
 }  // namespace detail
@@ -436,8 +400,8 @@ constexpr quaternion<T> normalized_or(const T (&v)[4], const quaternion<T>& fall
 /// quaternion at run time, with no floating-point exception raised.
 /// Example: `slerp(quaternion<double>{}, q, 0.5)` is the rotation halfway from the identity to q.
 template <class T>
-constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
-  if (!detail::interpolation_inputs_ok(a, b, t)) return detail::quaternion_access::poisoned<T>();
+[[nodiscard]] constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
+  if (!detail::interpolation_inputs_ok(a, b, t)) return detail::access::poisoned<quaternion<T>>();
   const detail::interpolation_ends<T> e = detail::shorter_arc_ends(a, b);
   T d[4] = {}, s[4] = {};
   for (std::size_t i = 0; i < 4; ++i) {
@@ -463,7 +427,7 @@ constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, T 
     T r[4] = {};
     for (std::size_t i = 0; i < 4; ++i)
       r[i] = detail::product_unless_tiny(e.p[i], ca) + detail::product_unless_tiny(e.q[i], cb);
-    return detail::quaternion_access::unchecked(r[0], r[1], r[2], r[3]);
+    return detail::access::unchecked(r[0], r[1], r[2], r[3]);
   }
   // e = (b - a) - ((b - a) . a) a, normalised: the unit tangent at a towards b. The correction
   // ((b - a) . a) a ~ (w^2 / 2) a is skipped where it is below 2^-(P+3) |b - a|, i.e. for arcs
@@ -495,8 +459,8 @@ constexpr quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, T 
 /// t; far outside [0, 1] it tends to +-(b' - a) / |b' - a|, the exact extrapolation of the
 /// components given. Bad input: as slerp.
 template <class T>
-constexpr quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
-  if (!detail::interpolation_inputs_ok(a, b, t)) return detail::quaternion_access::poisoned<T>();
+[[nodiscard]] constexpr quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
+  if (!detail::interpolation_inputs_ok(a, b, t)) return detail::access::poisoned<quaternion<T>>();
   const detail::interpolation_ends<T> e = detail::shorter_arc_ends(a, b);
   bool equal = true;
   for (std::size_t i = 0; i < 4; ++i) equal = equal && detail::exactly_equal(e.p[i], e.q[i]);

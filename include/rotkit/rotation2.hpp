@@ -13,6 +13,7 @@
 #ifndef ROTKIT_ROTATION2_HPP
 #define ROTKIT_ROTATION2_HPP
 
+#include <optional>
 #include <type_traits>
 
 #include "angle.hpp"
@@ -20,19 +21,19 @@
 #include "detail/plane_product.hpp"
 #include "detail/rsqrt.hpp"
 #include "mat.hpp"
+#include "rotation_base.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
 
 namespace rotkit {
 namespace detail {
-struct rotation_access;  // rotkit's own constructions from known-good (cos, sin): rotation3.hpp
 inline void rotation2_error_angle_is_not_finite() noexcept {}
 }  // namespace detail
 
 /// rotation2<T>: a rotation of the plane. Invariant: (c, s) come from sincos of an angle, or
 /// from products of such pairs, so c^2 + s^2 = 1 to rounding.
 template <class T>
-class rotation2 {
+class rotation2 : public rotation_base<rotation2<T>> {
   static_assert(detail::is_supported_float_v<T>, "rotkit: rotation2<T> needs float or double");
 
  public:
@@ -49,6 +50,15 @@ class rotation2 {
     if (detail::is_nan(c_)) detail::rotation2_error_angle_is_not_finite();
   }
 
+  /// The run-time form of the checked constructor: empty for a non-finite angle, otherwise
+  /// rotation2(a).
+  template <class U>
+  [[nodiscard]] static constexpr std::optional<rotation2> try_make(rotkit::angle<T, U> a) noexcept {
+    const rotation2 r{sincos(a)};
+    if (detail::is_nan(r.c_)) return std::nullopt;
+    return r;
+  }
+
   /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos) (rotation2(-180_deg) gives
   /// -RN(pi), rotation2(180_deg) +RN(pi); docs/conventions.md).
   [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
@@ -62,22 +72,18 @@ class rotation2 {
     const T in[2] = {c_, s_};
     T out[2] = {};
     if (detail::normalize_into(in, out) != detail::scaled_status::ok)
-      return rotation2{detail::quiet_nan<T>(), detail::quiet_nan<T>()};
-    return rotation2{out[0], out[1]};
+      return poisoned();
+    return rotation2{detail::unchecked_t{}, out[0], out[1]};
   }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
 
   /// [[cos, -sin], [sin, cos]].
   [[nodiscard]] constexpr mat2<T> matrix() const noexcept { return {c_, -s_, s_, c_}; }
 
-  /// Row i: the i-th axis of the derivation's rotated frame (x' for 0, y' for 1).
-  [[nodiscard]] constexpr vec2<T> row(std::size_t i) const noexcept { return matrix().row(i); }
-  /// Column i: the image R e_i of the i-th basis vector.
-  [[nodiscard]] constexpr vec2<T> col(std::size_t i) const noexcept { return matrix().col(i); }
+  // row(i), col(i), transpose(), ==, !=: rotation_base (row 0 is x', row 1 is y').
 
-  /// The opposite rotation; equal to transpose().
-  [[nodiscard]] constexpr rotation2 inverse() const noexcept { return rotation2{c_, -s_}; }
-  [[nodiscard]] constexpr rotation2 transpose() const noexcept { return inverse(); }
+  /// The opposite rotation (cos, -sin), exact; transpose() returns the same.
+  [[nodiscard]] constexpr rotation2 inverse() const noexcept { return rotation2{detail::unchecked_t{}, c_, -s_}; }
 
   /// p' = R p: (c x - s y, s x + c y).
   constexpr vec2<T> operator*(const vec2<T>& p) const noexcept {
@@ -87,7 +93,7 @@ class rotation2 {
   /// Composition: (A * B) p = A (B p); the angles add. Same arithmetic as the matrix product.
   constexpr rotation2 operator*(const rotation2& b) const noexcept {
     const auto r = detail::plane_product(c_, s_, b.c_, b.s_);
-    return rotation2{r.cos, r.sin};
+    return rotation2{detail::unchecked_t{}, r.cos, r.sin};
   }
 
   /// A 3D vector cannot be rotated by a plane rotation: say so.
@@ -97,16 +103,15 @@ class rotation2 {
                   "rotkit: a 2D rotation (rotation2) cannot be applied to a 3D vector; use rot_z(angle) for a rotation in the xy-plane of 3D space");
   }
 
-  /// Exact equality of the stored (cos, sin).
-  friend constexpr bool operator==(const rotation2& a, const rotation2& b) noexcept {
-    return a.matrix() == b.matrix();
-  }
-  friend constexpr bool operator!=(const rotation2& a, const rotation2& b) noexcept { return !(a == b); }
-
  private:
-  friend struct detail::rotation_access;
+  friend struct detail::access;
   constexpr explicit rotation2(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
-  constexpr rotation2(T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
+  constexpr rotation2(detail::unchecked_t, T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
+  static constexpr rotation2 poisoned() noexcept {
+    return rotation2{detail::unchecked_t{}, detail::quiet_nan<T>(), detail::quiet_nan<T>()};
+  }
+  // == (rotation_base): exact equality of the stored (cos, sin), compared as the matrices.
+  constexpr bool stored_equal(const rotation2& b) const noexcept { return matrix() == b.matrix(); }
 
   T c_{1};
   T s_{0};

@@ -2,8 +2,9 @@
 //
 //   constexpr auto R = rotkit::rotation3<double>::from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0, 1});
 //   static_assert(R * rotkit::vec3<double>{1, 0, 0} == rotkit::vec3<double>{0, -1, 0});
-//   // rotkit::rotation3<double>::from_matrix(m) with a non-orthonormal m in a constant
-//   // expression does not compile; the error names the problem.
+//   static_assert(rotkit::rotation3<double>{R.matrix()} == R);    // checked constructor
+//   // rotkit::rotation3<double>{m} with a non-orthonormal m in a constant expression does not
+//   // compile; the error names the problem. At run time: rotation3<double>::try_make(m).
 //
 // Invariant: the stored matrix is a proper rotation (orthonormal, det +1) within
 // default_tolerance<T> when it was made, by construction from checked matrices, principal-axis
@@ -21,6 +22,7 @@
 #include "checks.hpp"
 #include "detail/float_bits.hpp"
 #include "mat.hpp"
+#include "rotation_base.hpp"
 #include "vec.hpp"
 
 namespace rotkit {
@@ -31,8 +33,6 @@ namespace detail {
 inline void rotation3_from_matrix_error_matrix_has_non_finite_entries() noexcept {}
 inline void rotation3_from_matrix_error_matrix_is_not_orthonormal() noexcept {}
 inline void rotation3_from_matrix_error_matrix_is_a_reflection_determinant_is_minus_1() noexcept {}
-
-struct rotation_access;
 
 enum class matrix_defect { none, non_finite, not_orthonormal, reflection };
 
@@ -82,7 +82,7 @@ constexpr mat3<T> rotation_matrix_product(const mat3<T>& a, const mat3<T>& b) no
 
 /// rotation3<T>: a proper rotation of 3D space, stored as its matrix.
 template <class T>
-class rotation3 {
+class rotation3 : public rotation_base<rotation3<T>> {
   static_assert(detail::is_supported_float_v<T>, "rotkit: rotation3<T> needs float or double");
 
  public:
@@ -91,13 +91,15 @@ class rotation3 {
   /// The identity.
   constexpr rotation3() noexcept : m_(identity<T, 3>()) {}
 
-  /// From a matrix that must be a rotation within tol (default: default_tolerance<T>).
-  /// In a constant expression a bad matrix is a compile error naming the defect (non-finite
-  /// entries / not orthonormal / a reflection, det = -1). At run time it yields a rotation whose
-  /// matrix is all NaN, which every check rejects: at run time use try_from_matrix.
-  static constexpr rotation3 from_matrix(const mat3<T>& m, T tol = default_tolerance<T>) noexcept {
-    switch (detail::classify_rotation_matrix(m, tol)) {
-      case detail::matrix_defect::none: return rotation3{m};
+  /// From a matrix that must be a rotation within tol (default: default_tolerance<T>); stored
+  /// unchanged. In a constant expression a bad matrix is a compile error naming the defect
+  /// (rotation3_from_matrix_error_matrix_has_non_finite_entries / _is_not_orthonormal /
+  /// _is_a_reflection_determinant_is_minus_1). At run time it yields the poisoned rotation, whose
+  /// matrix is all NaN and which every check rejects: at run time use try_make.
+  constexpr explicit rotation3(const mat3<T>& rotation_matrix, T tolerance = default_tolerance<T>) noexcept
+      : m_(rotation_matrix) {
+    switch (detail::classify_rotation_matrix(rotation_matrix, tolerance)) {
+      case detail::matrix_defect::none: return;
       case detail::matrix_defect::non_finite:
         detail::rotation3_from_matrix_error_matrix_has_non_finite_entries();
         break;
@@ -108,33 +110,51 @@ class rotation3 {
         detail::rotation3_from_matrix_error_matrix_is_a_reflection_determinant_is_minus_1();
         break;
     }
-    const T n = detail::quiet_nan<T>();
-    return rotation3{mat3<T>{n, n, n, n, n, n, n, n, n}};
+    m_ = poisoned().m_;
   }
 
-  /// The run-time form: empty unless m is a rotation within tol.
-  static constexpr std::optional<rotation3> try_from_matrix(const mat3<T>& m,
-                                                            T tol = default_tolerance<T>) noexcept {
+  /// The run-time form of the checked constructor: empty unless m is a rotation within tol,
+  /// otherwise rotation3(m, tol) (m stored unchanged).
+  [[nodiscard]] static constexpr std::optional<rotation3> try_make(const mat3<T>& m,
+                                                                  T tol = default_tolerance<T>) noexcept {
     if (detail::classify_rotation_matrix(m, tol) != detail::matrix_defect::none) return std::nullopt;
-    return rotation3{m};
+    return rotation3{detail::unchecked_t{}, m};
   }
 
   /// The derivation's construction: the rotated frame's axes x', y', z' become the rows.
-  /// Checked like from_matrix (a left-handed frame is a reflection).
-  static constexpr rotation3 from_rows(const vec3<T>& x_axis, const vec3<T>& y_axis, const vec3<T>& z_axis,
-                                       T tol = default_tolerance<T>) noexcept {
-    return from_matrix(rotkit::from_rows(x_axis, y_axis, z_axis), tol);
+  /// Checked like the constructor (a left-handed frame is a reflection): rotation3(M, tol) with
+  /// M the matrix of those rows.
+  [[nodiscard]] static constexpr rotation3 from_rows(const vec3<T>& x_axis, const vec3<T>& y_axis,
+                                                     const vec3<T>& z_axis, T tol = default_tolerance<T>) noexcept {
+    return rotation3{rotkit::from_rows(x_axis, y_axis, z_axis), tol};
+  }
+  /// The run-time form of from_rows: try_make of the matrix of those rows.
+  [[nodiscard]] static constexpr std::optional<rotation3> try_from_rows(const vec3<T>& x_axis, const vec3<T>& y_axis,
+                                                                       const vec3<T>& z_axis,
+                                                                       T tol = default_tolerance<T>) noexcept {
+    return try_make(rotkit::from_rows(x_axis, y_axis, z_axis), tol);
+  }
+
+  /// Deprecated spelling of the checked constructor rotation3(m, tol).
+  [[deprecated("use rotation3<T>{m, tol} (the checked constructor)")]] [[nodiscard]] static constexpr rotation3
+  from_matrix(const mat3<T>& m, T tol = default_tolerance<T>) noexcept {
+    return rotation3{m, tol};
+  }
+  /// Deprecated spelling of try_make(m, tol).
+  [[deprecated("use rotation3<T>::try_make(m, tol)")]] [[nodiscard]] static constexpr std::optional<rotation3>
+  try_from_matrix(const mat3<T>& m, T tol = default_tolerance<T>) noexcept {
+    return try_make(m, tol);
   }
 
   [[nodiscard]] constexpr const mat3<T>& matrix() const noexcept { return m_; }
-  /// Row i: axis i of the rotated frame (see the header comment).
-  [[nodiscard]] constexpr vec3<T> row(std::size_t i) const noexcept { return m_.row(i); }
-  /// Column i: R e_i.
-  [[nodiscard]] constexpr vec3<T> col(std::size_t i) const noexcept { return m_.col(i); }
+  // row(i), col(i), transpose(), ==, !=: rotation_base (see the header comment for rows and
+  // columns).
 
-  /// The inverse rotation: the transpose (exact, no arithmetic).
-  [[nodiscard]] constexpr rotation3 inverse() const noexcept { return rotation3{rotkit::transpose(m_)}; }
-  [[nodiscard]] constexpr rotation3 transpose() const noexcept { return inverse(); }
+  /// The inverse rotation: the transpose of the matrix (exact, no arithmetic); transpose()
+  /// returns the same.
+  [[nodiscard]] constexpr rotation3 inverse() const noexcept {
+    return rotation3{detail::unchecked_t{}, rotkit::transpose(m_)};
+  }
 
   /// p' = R p, component i = row i . p.
   constexpr vec3<T> operator*(const vec3<T>& p) const noexcept { return m_ * p; }
@@ -142,35 +162,21 @@ class rotation3 {
   /// Composition: (A * B) p = A (B p). The matrix product, with products below twice the
   /// smallest normal dropped (detail::rotation_matrix_product: no spurious FE_UNDERFLOW).
   constexpr rotation3 operator*(const rotation3& b) const noexcept {
-    return rotation3{detail::rotation_matrix_product(m_, b.m_)};
+    return rotation3{detail::unchecked_t{}, detail::rotation_matrix_product(m_, b.m_)};
   }
 
-  /// Exact equality of the matrices.
-  friend constexpr bool operator==(const rotation3& a, const rotation3& b) noexcept { return a.m_ == b.m_; }
-  friend constexpr bool operator!=(const rotation3& a, const rotation3& b) noexcept { return !(a == b); }
-
  private:
-  friend struct detail::rotation_access;
-  constexpr explicit rotation3(const mat3<T>& checked) noexcept : m_(checked) {}
+  friend struct detail::access;
+  constexpr rotation3(detail::unchecked_t, const mat3<T>& stored_matrix) noexcept : m_(stored_matrix) {}
+  static constexpr rotation3 poisoned() noexcept {
+    const T n = detail::quiet_nan<T>();
+    return rotation3{detail::unchecked_t{}, mat3<T>{n, n, n, n, n, n, n, n, n}};
+  }
+  // == (rotation_base): exact equality of the matrices.
+  constexpr bool stored_equal(const rotation3& b) const noexcept { return m_ == b.m_; }
 
   mat3<T> m_;
 };
-
-namespace detail {
-struct rotation_access {
-  // For rotkit's own constructions whose result is a rotation by the mathematics.
-  template <class T>
-  static constexpr rotation3<T> unchecked(const mat3<T>& m) noexcept {
-    return rotation3<T>{m};
-  }
-  // rotation2<T> or axis_rotation<A, T> from a (cos, sin) pair that rotkit computed itself
-  // (e.g. correctly rounded table entries): no arithmetic, no check.
-  template <class Rot, class T>
-  static constexpr Rot from_cos_sin(T c, T s) noexcept {
-    return Rot{c, s};
-  }
-};
-}  // namespace detail
 
 }  // namespace rotkit
 

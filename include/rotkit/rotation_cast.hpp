@@ -1,5 +1,5 @@
 // rotkit/rotation_cast.hpp — conversions between every pair of rotation representations, with one
-// spelling mirroring angle_cast; mixed-type composition; same_rotation for any two rotations.
+// spelling mirroring angle_cast; mixed-type composition. (same_rotation: rotation_base.hpp.)
 //
 //   using namespace rotkit::literals;
 //   constexpr auto R = rotkit::rot_z(90_deg) * rotkit::rot_x(90_deg);                 // rotation3<double>
@@ -13,7 +13,7 @@
 //   To:   rotation3<T>, quaternion<T>, axis_angle<T, Unit>, euler<A1, A2, A3, Order, T, Unit>.
 //         (axis_rotation is not a target: a general rotation is not about a principal axis.)
 //   from: any of those, an axis_rotation<Axis, T>, or a mat3<T>, which must be a rotation: checked
-//         like rotation3::from_matrix (a compile error naming the defect in a constant expression;
+//         like rotation3's constructor (a compile error naming the defect in a constant expression;
 //         at run time the poisoned result — use try_rotation_cast there).
 //   Routes: to rotation3 through from.matrix(); to quaternion by Shepperd's method on the matrix
 //   (from axis_angle directly by the half angle); to axis_angle through the quaternion (accurate
@@ -124,7 +124,7 @@ inline constexpr bool is_cast_target_v = kind_v<R> == representation_kind::rotat
 
 // Whether a rotation of any kind holds a non-finite number (on the bits: no comparison with a
 // NaN, so no FE_INVALID). The poisoned value of every type is such a rotation, and so is every
-// product, inverse or cast of one. A mat3 is a source too (checked by from_matrix instead).
+// product, inverse or cast of one. A mat3 is a source too (checked by rotation3's constructor instead).
 template <class R>
 constexpr bool has_non_finite(const R& r) noexcept {
   constexpr representation_kind k = kind_v<R>;
@@ -142,33 +142,15 @@ constexpr bool has_non_finite(const R& r) noexcept {
   }
 }
 
-// The poisoned (all-NaN) value of a cast target.
-template <class To>
-constexpr To poisoned_value() noexcept {
-  using T = typename representation_traits<To>::value_type;
-  const T n = quiet_nan<T>();
-  constexpr representation_kind k = kind_v<To>;
-  if constexpr (k == representation_kind::rotation3) {
-    return rotation_access::unchecked(mat3<T>{n, n, n, n, n, n, n, n, n});
-  } else if constexpr (k == representation_kind::quaternion) {
-    return quaternion_access::poisoned<T>();
-  } else if constexpr (k == representation_kind::axis_angle) {
-    return axis_angle_access::unchecked(vec3<T>{n, n, n}, typename To::angle_type{n});
-  } else {
-    const typename To::angle_type a{n};
-    return euler_access::unchecked<To>(a, a, a);
-  }
-}
-
 // An angle beyond a half turn reduced into [-half turn, half turn) of its own unit and value type
-// (angle::normalized(): exact in degrees, turns and gradians, x mod 2 pi rounded once in radians);
-// an angle within a half turn unchanged (normalized() would move +half turn to -half turn).
+// (angle::wrapped(): exact in degrees, turns and gradians, x mod 2 pi rounded once in radians);
+// an angle within a half turn unchanged (wrapped() would move +half turn to -half turn).
 template <class T, class U>
 constexpr angle<T, U> reduced_angle(angle<T, U> a) noexcept {
   if constexpr (unit_traits<U>::periodic) {
     if (abs(a.value()) <= T(U::period) / T(2)) return a;
   }
-  return a.normalized();  // radians: the identity on [-pi, pi)
+  return a.wrapped();  // radians: the identity on [-pi, pi)
 }
 // The same rotation with every angle reduced so: applied before a cast of an axis_angle or an
 // Euler triple to the same kind in another unit or value type, so that the cast rounds the
@@ -176,11 +158,11 @@ constexpr angle<T, U> reduced_angle(angle<T, U> a) noexcept {
 // of their residue when rounded to float or multiplied into another unit, or overflow).
 template <class T, class U>
 constexpr axis_angle<T, U> reduced(const axis_angle<T, U>& r) noexcept {
-  return axis_angle_access::unchecked(r.axis(), reduced_angle(r.angle()));
+  return access::unchecked(r.axis(), reduced_angle(r.angle()));
 }
 template <class A1, class A2, class A3, class O, class T, class U>
 constexpr euler<A1, A2, A3, O, T, U> reduced(const euler<A1, A2, A3, O, T, U>& e) noexcept {
-  return euler_access::unchecked<euler<A1, A2, A3, O, T, U>>(reduced_angle(e.first()), reduced_angle(e.second()),
+  return access::unchecked<euler<A1, A2, A3, O, T, U>>(reduced_angle(e.first()), reduced_angle(e.second()),
                                                              reduced_angle(e.third()));
 }
 template <class R>
@@ -280,14 +262,14 @@ constexpr rotation3<T2> value_cast(const rotation3<T>& r) noexcept {
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) c(i, j) = static_cast<T2>(m(i, j));
   if constexpr (sizeof(T2) > sizeof(T)) {  // widened: re-normalise through the quaternion
-    return rotation_access::unchecked(quaternion_from_rotation_matrix(c).normalized().matrix());
+    return access::unchecked(quaternion_from_rotation_matrix(c).normalized().matrix());
   } else {
-    return rotation_access::unchecked(c);
+    return access::unchecked(c);
   }
 }
 template <class T2, class T>
 constexpr quaternion<T2> value_cast(const quaternion<T>& q) noexcept {
-  const quaternion<T2> c = quaternion_access::unchecked(static_cast<T2>(q.w()), static_cast<T2>(q.x()),
+  const quaternion<T2> c = access::unchecked(static_cast<T2>(q.w()), static_cast<T2>(q.x()),
                                                         static_cast<T2>(q.y()), static_cast<T2>(q.z()));
   // canonical after the rounding: a tiny w that rounds to 0 leaves the sign choice to x, y, z
   if constexpr (sizeof(T2) > sizeof(T)) {
@@ -303,14 +285,14 @@ constexpr axis_angle<T2, U> value_cast(const axis_angle<T, U>& r) noexcept {
   if constexpr (sizeof(T2) > sizeof(T)) {
     return axis_angle<T2, U>{n, a};  // re-normalises the axis
   } else {
-    return axis_angle_access::unchecked(n, a);
+    return access::unchecked(n, a);
   }
 }
 template <class T2, class A1, class A2, class A3, class O, class T, class U>
 constexpr euler<A1, A2, A3, O, T2, U> value_cast(const euler<A1, A2, A3, O, T, U>& e) noexcept {
   using To = euler<A1, A2, A3, O, T2, U>;
   using AT = angle<T2, U>;
-  return euler_access::unchecked<To>(angle_cast<AT>(e.first()), angle_cast<AT>(e.second()), angle_cast<AT>(e.third()));
+  return access::unchecked<To>(angle_cast<AT>(e.first()), angle_cast<AT>(e.second()), angle_cast<AT>(e.third()));
 }
 template <class T2, class A, class T>
 constexpr rotation3<T2> value_cast(const axis_rotation<A, T>& r) noexcept {
@@ -326,7 +308,7 @@ constexpr To convert_same_type(const From& from) noexcept {
   if constexpr (std::is_same_v<To, From>) {
     return from;
   } else if constexpr (to == representation_kind::rotation3) {
-    return rotation_access::unchecked(from.matrix());
+    return access::unchecked(from.matrix());
   } else if constexpr (to == representation_kind::quaternion) {
     if constexpr (src == representation_kind::axis_angle) {
       return quaternion_from_axis_angle(from);
@@ -336,7 +318,7 @@ constexpr To convert_same_type(const From& from) noexcept {
   } else if constexpr (to == representation_kind::axis_angle) {
     using U = typename To::unit;
     if constexpr (src == representation_kind::axis_angle) {  // another unit
-      return axis_angle_access::unchecked(from.axis(), angle<T, U>{from.angle()});
+      return access::unchecked(from.axis(), angle<T, U>{from.angle()});
     } else {
       const axis_angle<T, radian> r = [&from] {
         if constexpr (src == representation_kind::quaternion) {
@@ -345,7 +327,7 @@ constexpr To convert_same_type(const From& from) noexcept {
           return axis_angle_from_quaternion(quaternion_from_rotation_matrix(from.matrix()));
         }
       }();
-      return axis_angle_access::unchecked(r.axis(), angle<T, U>{r.angle()});
+      return access::unchecked(r.axis(), angle<T, U>{r.angle()});
     }
   } else {  // euler
     if constexpr (src == representation_kind::euler) {
@@ -380,10 +362,7 @@ constexpr void check_cast_types() noexcept {
 
 }  // namespace detail
 
-/// Is R one of rotkit's 3D rotation types (rotation3, quaternion, axis_angle, euler, axis_rotation)?
-template <class R>
-inline constexpr bool is_rotation_type_v =
-    detail::kind_v<R> != detail::representation_kind::none && detail::kind_v<R> != detail::representation_kind::matrix;
+// is_rotation_type_v (rotation3, quaternion, axis_angle, euler, axis_rotation): rotation_base.hpp.
 
 namespace detail {
 // The conversion of a reduced source.
@@ -421,16 +400,16 @@ constexpr To convert(const From& from) noexcept {
 /// the angles carried through are reduced first (detail::convert), so no unit or value-type
 /// conversion overflows.
 template <class To, class From>
-constexpr To rotation_cast(const From& from) noexcept {
+[[nodiscard]] constexpr To rotation_cast(const From& from) noexcept {
   detail::check_cast_types<To, From>();
   if constexpr (detail::is_cast_target_v<To> && detail::kind_v<From> != detail::representation_kind::none) {
     using TF = typename detail::representation_traits<From>::value_type;
     if constexpr (detail::kind_v<From> == detail::representation_kind::matrix) {
-      return rotation_cast<To>(rotation3<TF>::from_matrix(from));
+      return rotation_cast<To>(rotation3<TF>{from});
     } else {
       if (detail::has_non_finite(from)) {
         detail::rotation_cast_error_source_is_poisoned_or_not_finite();
-        return detail::poisoned_value<To>();
+        return detail::access::poisoned<To>();
       }
       return detail::convert<To>(from);
     }
@@ -442,13 +421,13 @@ constexpr To rotation_cast(const From& from) noexcept {
 /// try_rotation_cast<To>(from): rotation_cast, or empty if `from` is not a valid rotation (see the
 /// header comment).
 template <class To, class From>
-constexpr std::optional<To> try_rotation_cast(const From& from) noexcept {
+[[nodiscard]] constexpr std::optional<To> try_rotation_cast(const From& from) noexcept {
   detail::check_cast_types<To, From>();
   if constexpr (detail::is_cast_target_v<To> && detail::kind_v<From> != detail::representation_kind::none) {
     using TF = typename detail::representation_traits<From>::value_type;
     constexpr detail::representation_kind src = detail::kind_v<From>;
     if constexpr (src == detail::representation_kind::matrix) {
-      const std::optional<rotation3<TF>> r = rotation3<TF>::try_from_matrix(from);
+      const std::optional<rotation3<TF>> r = rotation3<TF>::try_make(from);
       if (!r) return std::nullopt;
       return try_rotation_cast<To>(*r);
     } else {
@@ -493,33 +472,7 @@ inline constexpr bool is_mixed_product_v = [] {
 /// i.e. (a * b) p = a (b p) (detail::rotation_matrix_product: no spurious FE_UNDERFLOW).
 template <class A, class B, class = std::enable_if_t<detail::is_mixed_product_v<A, B>>>
 constexpr rotation3<typename detail::representation_traits<A>::value_type> operator*(const A& a, const B& b) noexcept {
-  return detail::rotation_access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
-}
-
-/// Same rotation, exactly: equal matrices (for two quaternions, quaternion.hpp's overload
-/// compares q and -q instead). (n, a) and (-n, -a) axis-angles, or Euler angles a full turn
-/// apart in degrees, give equal matrices.
-template <class A, class B,
-          class = std::enable_if_t<is_rotation_type_v<A> && is_rotation_type_v<B> &&
-                                   std::is_same_v<typename detail::representation_traits<A>::value_type,
-                                                  typename detail::representation_traits<B>::value_type>>>
-constexpr bool same_rotation(const A& a, const B& b) noexcept {
-  return a.matrix() == b.matrix();
-}
-
-/// Same rotation within tol: every entry of the two matrices differs by at most tol (about the
-/// rotation angle between them, in radians). NaN compares false.
-template <class A, class B,
-          class = std::enable_if_t<is_rotation_type_v<A> && is_rotation_type_v<B> &&
-                                   std::is_same_v<typename detail::representation_traits<A>::value_type,
-                                                  typename detail::representation_traits<B>::value_type>>>
-constexpr bool same_rotation(const A& a, const B& b, typename detail::representation_traits<A>::value_type tol) noexcept {
-  const auto ma = a.matrix();
-  const auto mb = b.matrix();
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!(detail::abs(ma(i, j) - mb(i, j)) <= tol)) return false;
-  return true;
+  return detail::access::unchecked(detail::rotation_matrix_product(a.matrix(), b.matrix()));
 }
 
 }  // namespace rotkit

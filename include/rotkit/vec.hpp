@@ -38,7 +38,7 @@ template <class T, std::size_t N>
 struct vec : detail::vec_storage<T, N> {
   static_assert(N > 0, "rotkit: vec<T, N> needs N >= 1");
   using value_type = T;
-  static constexpr std::size_t size() noexcept { return N; }
+  [[nodiscard]] static constexpr std::size_t size() noexcept { return N; }
 
   using detail::vec_storage<T, N>::vec_storage;
 

@@ -10,5 +10,5 @@ constexpr double e = 1;
 #else
 constexpr double e = std::numeric_limits<double>::infinity();
 #endif
-constexpr auto r = rotkit::rotation3<double>::from_matrix({e, 0, 0, 0, 1, 0, 0, 0, 1});
+constexpr auto r = rotkit::rotation3<double>{{e, 0, 0, 0, 1, 0, 0, 0, 1}};
 int main() { return r.matrix()(0, 0) > 0 ? 0 : 1; }

@@ -8,5 +8,5 @@ constexpr rotkit::mat3<double> m{0, -1, 0, 1, 0, 0, 0, 0, 1};
 #else
 constexpr rotkit::mat3<double> m{0, 1, 0, 1, 0, 0, 0, 0, 1};  // swaps x and y
 #endif
-constexpr auto r = rotkit::rotation3<double>::from_matrix(m);
+constexpr auto r = rotkit::rotation3<double>{m};
 int main() { return r.matrix()(2, 2) > 0 ? 0 : 1; }

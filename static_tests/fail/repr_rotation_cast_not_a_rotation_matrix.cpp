@@ -1,4 +1,4 @@
-// rotation_cast from a plain mat3 checks it like rotation3::from_matrix: in a constant expression
+// rotation_cast from a plain mat3 checks it like rotation3's constructor: in a constant expression
 // a matrix that is not a rotation is a compile error naming the defect.
 // covers: REQ-REP-7
 // expect: rotation3_from_matrix_error_matrix_is_not_orthonormal

@@ -12,6 +12,6 @@ constexpr double c_value = 0.5;
 #else
 constexpr double c_value = std::numeric_limits<double>::quiet_NaN();
 #endif
-constexpr auto source = rotkit::detail::quaternion_access::unchecked(c_value, 0.0, 0.0, 0.8660254037844386);
+constexpr auto source = rotkit::detail::access::unchecked(c_value, 0.0, 0.0, 0.8660254037844386);
 constexpr auto r = rotkit::rotation_cast<rotkit::axis_angle<double>>(source);
 int main() { return r.angle().value() > 0 ? 0 : 1; }

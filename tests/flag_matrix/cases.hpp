@@ -52,7 +52,7 @@ enum class family : unsigned {
   quarter_f,   // quarter turns from quaternions, axis-angles and Euler angles: exact 0 / +-1
   quarter_d,
   lut_f,       // lut look-ups (nearest, linear, cubic) on float and double tables
-  fixed_q,     // q15 / q31 from and to float/double, fixed_rotation2::from_angle, park
+  fixed_q,     // q15 / q31 from and to float/double, fixed_rotation2(angle), park
 #if defined(ROTKIT_FLAG_MATRIX_BOOST)
   boost_d,     // the Boost.Units bridge
 #endif
@@ -324,7 +324,7 @@ constexpr void units_case(words& out, const input& in) noexcept {
   out.put(rotkit::angle_cast<degrees<T>>(g).value());
   const T s = make<T>(in.u[5], -4, 4);
   out.put((d * s + degrees<T>{make<T>(in.u[4], -4, 8)}).value());  // rotkit's angle * and +
-  out.put(rotkit::radians<T>{make<T>(in.u[4], -4, 20)}.normalized().value());
+  out.put(rotkit::radians<T>{make<T>(in.u[4], -4, 20)}.wrapped().value());
 }
 
 template <class T>
@@ -521,7 +521,7 @@ constexpr void fixed_case(words& out, const input& in) noexcept {
   out.put_int(b.raw());
   out.put(a.to_double());
   out.put(b.to_float());
-  const auto r = rotkit::fixed_rotation2<rotkit::q15>::from_angle(rotkit::degrees<double>{periodic_input<double>(in.u[2], in.u[3], 15, 0, 12)});
+  const auto r = rotkit::fixed_rotation2<rotkit::q15>{rotkit::degrees<double>{periodic_input<double>(in.u[2], in.u[3], 15, 0, 12)}};
   out.put_int(r.cos().raw());
   out.put_int(r.sin().raw());
   const rotkit::dq<rotkit::q15> d = rotkit::park(rotkit::clarke(a, rotkit::q15::from_double(make<double>(in.u[4], -8, -1))), r);

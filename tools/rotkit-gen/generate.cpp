@@ -91,7 +91,7 @@ bool make_column(const options& o, bool cosine, column& col, std::string& error)
   const type_info ti = info(o.type);
   col.values.reserve(o.entries);
   for (std::size_t k = 0; k < o.entries; ++k) {
-    const std::optional<V> e = cosine ? rotkit::lut::cos_entry<V>(rg, o.entries, k) : rotkit::lut::sin_entry<V>(rg, o.entries, k);
+    const std::optional<V> e = cosine ? rotkit::lut::try_cos_entry<V>(rg, o.entries, k) : rotkit::lut::try_sin_entry<V>(rg, o.entries, k);
     if (!e) {
       error = "entry " + std::to_string(k) + " (" + (cosine ? "cos" : "sin") +
               ") could not be computed: rotkit could not decide its rounding";

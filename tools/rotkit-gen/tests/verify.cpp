@@ -102,9 +102,9 @@ static_assert(all_same(r_sincos_float_64, gen_sincos_float_64_cxx));
 static_assert(all_same(r_cos_double_37_range, gen_cos_double_37_range_cxx));
 static_assert(all_same(r_sincos_double_12_quarter, gen_sincos_double_12_quarter_cxx));
 // The run-time-N entry functions the generator uses, at compile time.
-static_assert(lut::sin_entry<q15>(lut::full_turn, 1000, 123)->raw() == r_sin_q15_1000[123].raw());
-static_assert(*lut::cos_entry<double>(sevenths_range, 37, 36) == r_cos_double_37_range[36]);
-static_assert(!lut::sin_entry<float>(lut::full_turn, 0, 0) && !lut::cos_entry<q31>(lut::turn_range{1, 1, 4}, 8, 0));
+static_assert(lut::try_sin_entry<q15>(lut::full_turn, 1000, 123)->raw() == r_sin_q15_1000[123].raw());
+static_assert(*lut::try_cos_entry<double>(sevenths_range, 37, 36) == r_cos_double_37_range[36]);
+static_assert(!lut::try_sin_entry<float>(lut::full_turn, 0, 0) && !lut::try_cos_entry<q31>(lut::turn_range{1, 1, 4}, 8, 0));
 
 // ---- run time: the C headers, bit for bit ----
 template <class T>
