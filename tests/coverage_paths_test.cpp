@@ -112,7 +112,7 @@ TEST_CASE("coverage: round_saturate and fixed-point saturation", "[coverage][fix
   CHECK(q15::from_double(3 * 0x1p-16).raw() == 2);  // one and a half LSB: tie to even 2
 }
 
-TEST_CASE("coverage: from_matrix at run time gives the all-NaN rotation for each defect", "[coverage][rotation3][REQ-BAD-4][REQ-ASR-3]") {
+TEST_CASE("coverage: the checked rotation3 constructor at run time gives the all-NaN rotation for each defect", "[coverage][rotation3][REQ-BAD-4][REQ-ASR-3]") {
   using R = rotkit::rotation3<double>;
   const double n = std::numeric_limits<double>::quiet_NaN();
   const rotkit::mat3<double> bad[3] = {{1, 0, 0, 0, n, 0, 0, 0, 1},   // non-finite

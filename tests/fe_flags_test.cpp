@@ -217,7 +217,7 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
   ck("construct: euler", [&](outputs<T>& o) {
     o.add(E{rotkit::radians<T>{opaque(ang)}, rotkit::radians<T>{opaque(ea.second().value())}, rotkit::radians<T>{opaque(ang)}});
   });
-  ck("construct: rotation3::from_matrix, try_from_matrix", [&](outputs<T>& o) {
+  ck("construct: rotation3(m), rotation3::try_make", [&](outputs<T>& o) {
     o.add(R3{opaque_m(ra.matrix())});
     const auto m = R3::try_make(opaque_m(ra.matrix()));
     if (m) o.add(*m);

@@ -289,7 +289,7 @@ class vec_in {
   using frame = F;
   using vector_type = V;
   using value_type = typename V::value_type;
-  static constexpr std::size_t size() noexcept { return V::size(); }
+  [[nodiscard]] static constexpr std::size_t size() noexcept { return V::size(); }
 
   /// The zero vector.
   constexpr vec_in() noexcept = default;
