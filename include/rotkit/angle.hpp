@@ -224,7 +224,7 @@ class angle {
     }
   }
   /// Deprecated spelling of wrapped() (normalized() of the rotation types renormalises instead).
-  [[deprecated("use wrapped(): angle::normalized() wraps, the rotation types' normalized() renormalise")]]
+  [[deprecated("use wrapped() (on the rotation types normalized() renormalises)")]]
   [[nodiscard]] constexpr angle normalized() const noexcept {
     return wrapped();
   }

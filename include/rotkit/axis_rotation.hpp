@@ -76,8 +76,7 @@ class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
   [[nodiscard]] constexpr axis_rotation normalized() const noexcept {
     const T in[2] = {c_, s_};
     T out[2] = {};
-    if (detail::normalize_into(in, out) != detail::scaled_status::ok)
-      return poisoned();
+    if (detail::normalize_into(in, out) != detail::scaled_status::ok) return poisoned();
     return axis_rotation{detail::unchecked_t{}, out[0], out[1]};
   }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
@@ -150,7 +149,8 @@ class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
   T s_{0};
 };
 
-/// Rotation about x by a (y toward z), about y (z toward x), about z (x toward y).
+/// Rotation about x by a (y toward z), about y (z toward x), about z (x toward y): the checked
+/// constructor axis_rotation<axis::x, T>{a} (etc.), whose run-time form is its try_make(a).
 template <class T, class U>
 [[nodiscard]] constexpr axis_rotation<axis::x, T> rot_x(angle<T, U> a) noexcept {
   return axis_rotation<axis::x, T>{a};

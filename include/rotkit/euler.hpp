@@ -330,12 +330,12 @@ constexpr E euler_from_matrix(const mat3<typename E::value_type>& m) noexcept {
   if constexpr (std::is_same_v<typename E::order, intrinsic>) {
     const angles3<T> r = intrinsic_angles_from_matrix(m, i1, i2, i3);
     return access::unchecked<E>(angle<T, U>{radians<T>{r.a}}, angle<T, U>{radians<T>{r.b}},
-                                      angle<T, U>{radians<T>{r.c}});
+                                angle<T, U>{radians<T>{r.c}});
   } else {
     // extrinsic <A1, A2, A3> (a1, a2, a3) = intrinsic <A3, A2, A1> (a3, a2, a1)
     const angles3<T> r = intrinsic_angles_from_matrix(m, i3, i2, i1);
     return access::unchecked<E>(angle<T, U>{radians<T>{r.c}}, angle<T, U>{radians<T>{r.b}},
-                                      angle<T, U>{radians<T>{r.a}});
+                                angle<T, U>{radians<T>{r.a}});
   }
 }
 

@@ -71,8 +71,7 @@ class rotation2 : public rotation_base<rotation2<T>> {
   [[nodiscard]] constexpr rotation2 normalized() const noexcept {
     const T in[2] = {c_, s_};
     T out[2] = {};
-    if (detail::normalize_into(in, out) != detail::scaled_status::ok)
-      return poisoned();
+    if (detail::normalize_into(in, out) != detail::scaled_status::ok) return poisoned();
     return rotation2{detail::unchecked_t{}, out[0], out[1]};
   }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }

@@ -163,7 +163,7 @@ constexpr axis_angle<T, U> reduced(const axis_angle<T, U>& r) noexcept {
 template <class A1, class A2, class A3, class O, class T, class U>
 constexpr euler<A1, A2, A3, O, T, U> reduced(const euler<A1, A2, A3, O, T, U>& e) noexcept {
   return access::unchecked<euler<A1, A2, A3, O, T, U>>(reduced_angle(e.first()), reduced_angle(e.second()),
-                                                             reduced_angle(e.third()));
+                                                       reduced_angle(e.third()));
 }
 template <class R>
 constexpr R reduced(const R& r) noexcept {  // other kinds: no angle to reduce (a copy, not a reference)
@@ -270,7 +270,7 @@ constexpr rotation3<T2> value_cast(const rotation3<T>& r) noexcept {
 template <class T2, class T>
 constexpr quaternion<T2> value_cast(const quaternion<T>& q) noexcept {
   const quaternion<T2> c = access::unchecked(static_cast<T2>(q.w()), static_cast<T2>(q.x()),
-                                                        static_cast<T2>(q.y()), static_cast<T2>(q.z()));
+                                             static_cast<T2>(q.y()), static_cast<T2>(q.z()));
   // canonical after the rounding: a tiny w that rounds to 0 leaves the sign choice to x, y, z
   if constexpr (sizeof(T2) > sizeof(T)) {
     return c.normalized().canonical();
