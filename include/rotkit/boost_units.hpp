@@ -259,7 +259,7 @@ inline constexpr bool is_boost_angle_v = is_boost_angle<Q>::value;
 /// from_boost(q): the rotkit angle of q's unit and value type holding q's number (arcminutes and
 /// arcseconds: degrees, x / 60 or x / 3600 correctly rounded). Constexpr.
 template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
-constexpr typename detail::boost_bridge::checked<BoostUnit, Y>::type from_boost(
+[[nodiscard]] constexpr typename detail::boost_bridge::checked<BoostUnit, Y>::type from_boost(
     const boost::units::quantity<BoostUnit, Y>& q) noexcept {
   using checked = detail::boost_bridge::checked<BoostUnit, Y>;
   using result = typename checked::type;
@@ -274,7 +274,7 @@ constexpr typename detail::boost_bridge::checked<BoostUnit, Y>::type from_boost(
 
 /// to_boost(a): the Boost.Units quantity of a's unit holding a's number. Exact and constexpr.
 template <class T, class U>
-constexpr boost::units::quantity<typename detail::boost_bridge::boost_unit_of<U>::type, T> to_boost(
+[[nodiscard]] constexpr boost::units::quantity<typename detail::boost_bridge::boost_unit_of<U>::type, T> to_boost(
     angle<T, U> a) noexcept {
   return boost::units::quantity<typename detail::boost_bridge::boost_unit_of<U>::type, T>::from_value(
       a.value());
@@ -299,31 +299,31 @@ constexpr sincos_result<typename detail::boost_bridge::checked<BoostUnit, Y>::va
 
 /// Principal-axis rotations by a Boost angle quantity.
 template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
-constexpr axis_rotation<axis::x, typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> rot_x(
+[[nodiscard]] constexpr axis_rotation<axis::x, typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> rot_x(
     const boost::units::quantity<BoostUnit, Y>& q) noexcept {
   return rot_x(from_boost(q));
 }
 template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
-constexpr axis_rotation<axis::y, typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> rot_y(
+[[nodiscard]] constexpr axis_rotation<axis::y, typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> rot_y(
     const boost::units::quantity<BoostUnit, Y>& q) noexcept {
   return rot_y(from_boost(q));
 }
 template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
-constexpr axis_rotation<axis::z, typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> rot_z(
+[[nodiscard]] constexpr axis_rotation<axis::z, typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> rot_z(
     const boost::units::quantity<BoostUnit, Y>& q) noexcept {
   return rot_z(from_boost(q));
 }
 
 /// make_rotation2(q): rotation2<T>(from_boost(q)), the plane rotation by a Boost angle quantity.
 template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
-constexpr rotation2<typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> make_rotation2(
+[[nodiscard]] constexpr rotation2<typename detail::boost_bridge::checked<BoostUnit, Y>::value_type> make_rotation2(
     const boost::units::quantity<BoostUnit, Y>& q) noexcept {
   return rotation2<typename detail::boost_bridge::checked<BoostUnit, Y>::value_type>(from_boost(q));
 }
 
 /// angle_cast<To>(q): angle_cast<To>(from_boost(q)).
 template <class To, class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
-constexpr To angle_cast(const boost::units::quantity<BoostUnit, Y>& q) noexcept {
+[[nodiscard]] constexpr To angle_cast(const boost::units::quantity<BoostUnit, Y>& q) noexcept {
   static_assert(is_angle_v<To>,
                 "rotkit: angle_cast<To> needs an angle type, e.g. angle_cast<radians<float>>(q)");
   return angle_cast<To>(from_boost(q));
