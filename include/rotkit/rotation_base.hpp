@@ -121,10 +121,9 @@ class rotation_base {
   }
   friend constexpr bool operator!=(const Derived& a, const Derived& b) noexcept { return !(a == b); }
 
- protected:
-  constexpr rotation_base() noexcept = default;
-
  private:
+  friend Derived;  // only Derived derives from rotation_base<Derived>
+  constexpr rotation_base() noexcept = default;
   [[nodiscard]] constexpr const Derived& self() const noexcept { return static_cast<const Derived&>(*this); }
 };
 
