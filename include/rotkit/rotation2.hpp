@@ -69,10 +69,8 @@ class rotation2 : public rotation_base<rotation2<T>> {
   /// first (detail::normalize_into): no overflow, no spurious underflow; (1, 0), (0, 1) and the
   /// other exact quarter turns come back unchanged. A non-finite or zero pair gives (NaN, NaN).
   [[nodiscard]] constexpr rotation2 normalized() const noexcept {
-    const T in[2] = {c_, s_};
-    T out[2] = {};
-    if (detail::normalize_into(in, out) != detail::scaled_status::ok) return poisoned();
-    return rotation2{detail::unchecked_t{}, out[0], out[1]};
+    const auto r = detail::plane_normalized(c_, s_);
+    return rotation2{detail::unchecked_t{}, r.cos, r.sin};
   }
   [[nodiscard]] constexpr T sin() const noexcept { return s_; }
 

@@ -1,5 +1,5 @@
-// rotkit/detail/plane_product.hpp — the composition of two rotations of one plane, stored as
-// (cos, sin) pairs: rotation2 * rotation2 and axis_rotation<A> * axis_rotation<A>.
+// rotkit/detail/plane_product.hpp — the composition and the renormalisation of rotations of one
+// plane stored as (cos, sin) pairs: rotation2 and axis_rotation<A> (same-axis products).
 // Internal: rotkit::detail.
 //
 //   (c1, s1) then (c2, s2) composed as R1 R2:  c = c1 c2 - s1 s2,  s = s1 c2 + c1 s2
@@ -19,6 +19,8 @@
 #define ROTKIT_DETAIL_PLANE_PRODUCT_HPP
 
 #include "fence.hpp"
+#include "float_bits.hpp"
+#include "rsqrt.hpp"
 
 namespace rotkit {
 namespace detail {
@@ -34,6 +36,16 @@ struct cos_sin_pair {
 template <class T>
 [[nodiscard]] constexpr cos_sin_pair<T> plane_product(T c1, T s1, T c2, T s2) noexcept {
   return {ROTKIT_MUL(c1, c2) - ROTKIT_MUL(s1, s2), ROTKIT_MUL(s1, c2) + ROTKIT_MUL(c1, s2)};
+}
+
+/// (c, s) / |(c, s)|, scaled first (normalize_into): no overflow, no spurious underflow; exact
+/// quarter turns come back unchanged. A non-finite or zero pair gives (NaN, NaN).
+template <class T>
+[[nodiscard]] constexpr cos_sin_pair<T> plane_normalized(T c, T s) noexcept {
+  const T in[2] = {c, s};
+  T out[2] = {};
+  if (normalize_into(in, out) != scaled_status::ok) return {quiet_nan<T>(), quiet_nan<T>()};
+  return {out[0], out[1]};
 }
 
 }  // namespace detail
