@@ -4,8 +4,9 @@
 # Compiles the given translation units (default: every tests/*.cpp, the flag-matrix cases and the
 # Cortex-M4F cases) with g++ -march=x86-64-v3 -ffp-contract=fast at -O2, -O3 and -Os and reads
 # GCC's widening_mul dump, where fused operations appear as .FMA/.FMS/.FNMA/.FNMS with the source
-# position of the addition. The one intended fusion, detail::fma_exact_product (a product proved
-# exact, so fusing it changes nothing), is left out. Exit status 1 when a site is found.
+# position of the addition. The intended fusions, on lines that call __builtin_fmaf themselves
+# (detail::fma_exact_product, a product proved exact, and the fused steps of detail/sinf_cr.hpp,
+# whose results do not depend on fusion), are left out. Exit status 1 when a site is found.
 #   tools/contraction/sites.sh [file.cpp ...]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -27,14 +28,15 @@ for src in "$@"; do
        -fdump-tree-widening_mul-lineno -c "$src" -o /dev/null) || { echo "sites: $src failed to compile" >&2; exit 2; }
   done
 done
-# The fma_exact_product line itself is left out (its __builtin_fmaf is the intended fusion).
-exact_line="$(grep -n '__builtin_fmaf' "$root/include/rotkit/detail/double_word.hpp" | cut -d: -f1 | head -n1)"
+# Lines that call __builtin_fmaf themselves are left out: those fusions are written on purpose
+# (detail::fma_exact_product, and the error-free products and fused steps of detail/sinf_cr.hpp).
+(cd "$root" && grep -rn '__builtin_fmaf' include/rotkit | cut -d: -f1,2 | sed 's/$/:/') > "$tmp/explicit"
 grep -h -o -E '\[[^]]*include/rotkit/[^]:]*:[0-9]+:[0-9]+\] [^=]*= \.(FMA|FMS|FNMA|FNMS)' "$tmp"/*/*widening_mul 2>/dev/null \
   | sed -E 's|^\[[^]]*include/rotkit/|include/rotkit/|; s|\] .*= \.| |; :a; s|/[a-z_]+/\.\./|/|; ta' \
-  | grep -v -E "^include/rotkit/detail/double_word.hpp:${exact_line}:" | sort -u > "$tmp/sites" || true
+  | grep -v -F -f "$tmp/explicit" | sort -u > "$tmp/sites" || true
 if [[ -s "$tmp/sites" ]]; then
   sort -t: -k1,1 -k2,2n -u "$tmp/sites"
   echo "sites: $(wc -l < "$tmp/sites") fused sites in include/rotkit" >&2
   exit 1
 fi
-echo "sites: no fused multiply-add in include/rotkit outside detail::fma_exact_product" >&2
+echo "sites: no fused multiply-add in include/rotkit outside the explicit __builtin_fmaf calls" >&2

@@ -12,10 +12,10 @@
 //              this program);
 //              glibc: sinf, cosf, sincosf (a control). Default current.
 //   --hard-scan  instead of the check: over the range, counts the inputs where the correctly
-//              rounded kernel's rounding tests fail (the double path's, which then takes the
-//              float-only path, and the float-only path's, which then looks the input up in
-//              sinf_cr_hard), and prints each float-only failure with the kernel's guess and MPFR's
-//              value (the entries of sinf_cr_hard)
+//              rounded kernel's rounding tests fail (the double path's and the float-only path's
+//              fast step's, which then take the accurate integer step, and the accurate step's,
+//              which then looks the input up in sinf_cr_hard), and prints each accurate-step
+//              failure with the kernel's guess and MPFR's value (the entries of sinf_cr_hard)
 //   --from, --to  the first and last bit pattern (inclusive, hexadecimal; default 0 .. ffffffff)
 //   --stride S every S-th pattern from --from (default 1)
 //
@@ -324,13 +324,13 @@ void work(const options& o, std::uint64_t lo, std::uint64_t hi, stats (&sts)[kMa
 // --hard-scan: the rounding tests of the correctly rounded kernel.
 int hard_scan(const options& o) {
   const std::uint64_t n = (o.to - o.from) / o.stride + 1;
-  std::atomic<std::uint64_t> next{0}, dbl_hard[2] = {0, 0};
+  std::atomic<std::uint64_t> next{0}, dbl_hard[2] = {0, 0}, flt_hard[2] = {0, 0};
   std::mutex mu;
   std::vector<std::uint32_t> soft_hard[2];
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < o.threads; ++t)
     pool.emplace_back([&] {
-      std::uint64_t dh[2] = {0, 0};
+      std::uint64_t dh[2] = {0, 0}, fh[2] = {0, 0};
       std::vector<std::uint32_t> sh[2];
       for (;;) {
         const std::uint64_t lo = next.fetch_add(65536);
@@ -351,18 +351,24 @@ int hard_scan(const options& o) {
           const double z = red.f * red.f;
           if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpoly<0>(red.f, z, red.n))) ++dh[0];
           if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpoly<1>(red.f, z, red.n))) ++dh[1];
+          const rotkit::detail::sinf_cr_fred fred = rotkit::detail::sinf_cr_freduce(ax);
+          std::uint32_t bits = 0;
+          if (!rotkit::detail::sinf_cr_fkernel<0>(fred, bits)) ++fh[0];
+          if (!rotkit::detail::sinf_cr_fkernel<1>(fred, bits)) ++fh[1];
         }
       }
       std::lock_guard<std::mutex> g(mu);
       for (int out = 0; out < 2; ++out) {
         dbl_hard[out] += dh[out];
+        flt_hard[out] += fh[out];
         soft_hard[out].insert(soft_hard[out].end(), sh[out].begin(), sh[out].end());
       }
     });
   for (auto& th : pool) th.join();
   for (int out = 0; out < 2; ++out) {
-    std::printf("%s: double path's test fails on %" PRIu64 " inputs; float-only path's on %zu\n", out == 0 ? "sin" : "cos",
-                dbl_hard[out].load(), soft_hard[out].size());
+    std::printf("%s: double path's test fails on %" PRIu64 " inputs; float-only path's fast step's on %" PRIu64
+                ", its accurate step's on %zu\n",
+                out == 0 ? "sin" : "cos", dbl_hard[out].load(), flt_hard[out].load(), soft_hard[out].size());
     for (std::uint32_t u : soft_hard[out]) {
       bool h = false;
       const std::uint32_t guess = out == 0 ? rotkit::detail::sinf_cr_kernel<0>(rotkit::detail::sinf_cr_reduce(u & 0x7fffffffu), h)

@@ -112,6 +112,40 @@ int main() {
     if (kk % 4 == 2 || kk % 4 == 3) mpfr_neg(a, a, MPFR_RNDN);
     std::printf("%s%d %a\n", kk % 2 != 0 ? "A" : "B", kk, mpfr_get_d(a, MPFR_RNDN));
   }
+  // The float-only fast path: sin(j pi/128), j = 0 .. 64, as hi = RN_float(v), lo = RN_float(v - hi);
+  // pi/128 = A1 + A2 + A3 with A1 = RN_float(pi/128), A2 = RN_float(pi/128 - A1), A3 = RN_float(the
+  // rest); RN_float(128/pi); pi/2 = PH + PL (float).
+  std::printf("// {hi, lo} of sin(j pi/128), j = 0 .. 64\n");
+  mpfr_t fh, fl, pq;
+  mpfr_inits2(256, fh, fl, pq, static_cast<mpfr_ptr>(nullptr));
+  mpfr_div_ui(pq, pi2, 64, MPFR_RNDN);  // pi/128
+  for (int j = 0; j <= 64; ++j) {
+    mpfr_mul_ui(a, pq, static_cast<unsigned long>(j), MPFR_RNDN);
+    mpfr_sin(s, a, MPFR_RNDN);
+    if (j == 0) mpfr_set_ui(s, 0, MPFR_RNDN);
+    if (j == 64) mpfr_set_ui(s, 1, MPFR_RNDN);
+    const float h = mpfr_get_flt(s, MPFR_RNDN);
+    mpfr_sub_d(fl, s, static_cast<double>(h), MPFR_RNDN);
+    const float l = mpfr_get_flt(fl, MPFR_RNDN);
+    std::printf("{%a, %a},%s", static_cast<double>(h), static_cast<double>(l), j % 2 == 1 ? "\n" : " ");
+  }
+  std::printf("\n");
+  {
+    const float a1 = mpfr_get_flt(pq, MPFR_RNDN);
+    mpfr_sub_d(fh, pq, static_cast<double>(a1), MPFR_RNDN);
+    const float a2 = mpfr_get_flt(fh, MPFR_RNDN);
+    mpfr_sub_d(fh, fh, static_cast<double>(a2), MPFR_RNDN);
+    const float a3 = mpfr_get_flt(fh, MPFR_RNDN);
+    mpfr_sub_d(fh, fh, static_cast<double>(a3), MPFR_RNDN);
+    std::printf("A1 %a A2 %a A3 %a (rest %a)\n", static_cast<double>(a1), static_cast<double>(a2), static_cast<double>(a3),
+                mpfr_get_d(fh, MPFR_RNDN));
+    mpfr_ui_div(fh, 1, pq, MPFR_RNDN);
+    std::printf("RN_float(128/pi) %a\n", static_cast<double>(mpfr_get_flt(fh, MPFR_RNDN)));
+    const float ph = mpfr_get_flt(pi2, MPFR_RNDN);
+    mpfr_sub_d(fh, pi2, static_cast<double>(ph), MPFR_RNDN);
+    std::printf("pi/2: PH %a PL %a\n", static_cast<double>(ph), static_cast<double>(mpfr_get_flt(fh, MPFR_RNDN)));
+  }
+  mpfr_clears(fh, fl, pq, static_cast<mpfr_ptr>(nullptr));
   mpfr_clear(q);
   mpfr_clears(pi2, a, s, c, static_cast<mpfr_ptr>(nullptr));
   return 0;

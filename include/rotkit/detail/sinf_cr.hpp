@@ -3,7 +3,8 @@
 //
 // sinf_cr<Out, Soft>(x): Out = 0 sin, 1 cos; sincosf_cr<Soft>(x) both. Soft = false is the path for
 // targets with double hardware, Soft = true the float-only path (integer and float operations
-// only: no double is declared in it, so none can be emitted). sinf_cr_auto / sincosf_cr_auto pick
+// only: no double is declared in it, so none can be emitted). Each path is a fast step with a
+// rounding test and, where the test fails, the accurate integer step below. sinf_cr_auto / sincosf_cr_auto pick
 // Soft = ROTKIT_DETAIL_SOFT_DOUBLE. Constant evaluation gives the same bits on either path, since
 // both return the correctly rounded value.
 //
@@ -13,7 +14,53 @@
 // are inexact: sin and cos of a nonzero float are transcendental); FE_UNDERFLOW only for
 // subnormal x (sin x = x there, tiny and inexact); nothing else.
 //
-// ---- Float-only path (also the double path's accurate step) ----
+// ---- Float-only path: fast step ----
+// Float operations (with the target's VFMA.F32 where it has one) and 32-bit integer operations.
+// Unit roundoff u = 2^-24. Fused multiply-adds (sinf_cr_fma) are rounded once where the target has
+// them and twice elsewhere (constant evaluation, x86-64 without FMA); the bound below is for the
+// twice-rounded form, the larger. Error-free products (sinf_cr_two_prod) are exact in both forms.
+// 1. Reduction: |x| = n pi/128 + t + tl (mod 2 pi), n = 0 .. 255.
+//    2^-12 <= |x| < 6: k = round(|x| RN(128/pi)) <= 244 (|x| 128/pi - k| <= 1/2 + 2^-15.2),
+//    pi/128 = a1 + a2 + a3 + rho (a1 = RN(pi/128), a2, a3 = RN of the rest, |rho| < 2^-82.4);
+//    r1 = |x| - k a1 is exact (a multiple of 2^-30 below 2^-6 in magnitude), k a2 = p2 + p2' exact,
+//    r1 - p2 = t + e exact (TwoSum), tl = RN(e - RN(k a3 + p2')). theta = |x| - k pi/128 differs from
+//    t + tl by at most 2^-48 |t| + 2^-68.1.
+//    |x| >= 6: the integer reduction of the accurate step (below, 1.) gives q and f; n = 64 q + i,
+//    i = round(64 f), b = f - i/64 in quarter turns, split into 24-bit pieces c1 2^-24 + c2 2^-48 +
+//    c3 2^-72 (exact floats, the bits below 2^-72 dropped), then theta = b (pi/2) with pi/2 = ph +
+//    pl + 2^-49.05 and an error-free product: t + tl within 2^-45 |t| + 2^-71.3 of theta.
+//    |theta| <= pi/256 (1 + 2^-15.2) =: T. |theta| >= 2^-29.21 when n + 64 Out is a multiple of 64
+//    (the closest a float comes to a multiple of pi/2, as in 2. (A) below), so there the reduction
+//    error is below 2^-38.9 of the result; elsewhere the result is at least sin(pi/256 - ...) > 2^-6.36
+//    and the error is below 2^-45 of it.
+// 2. Node: with m = n + 64 Out, quadrant q = m >> 6 and i = m mod 64, sin(m pi/128 + theta) =
+//    (-1)^(q>>1) (S cos theta + C sin theta), S = s_js, C = +-s_(64-js), js = i (q even) or 64 - i
+//    (q odd, C negated), s_j = sin(j pi/128) tabulated as hi + lo (sinf_cr_fnodes, 2^-48 relative).
+//    Y = |result| >= S/2.001 and >= |C theta|/1.0002 for js >= 1; for js = 0, S = 0 and C = +-1.
+//    With z = RN(t^2), za = RN(z RN(z/120 - 1/6)) and the coefficients RN(-1/6), RN(1/120), RN(1/24):
+//      v  = RN(t za + tl)                      ~ sin(t + tl) - t,
+//      cm = RN(z RN(z/24 - 1/2) - RN(t tl))    ~ cos(t + tl) - 1,
+//      Ch t = p + p' (exact), Sh + p = s + s' (FastTwoSum, |Sh| >= |p| or Sh = 0),
+//      acc = RN(Sh cm + RN(Ch v + RN(Cl t + RN(RN(s' + p') + Sl)))),  (h, l) = FastTwoSum(s, acc),
+//    so h + l = s + acc exactly. |t| < 2^-30 (only for js >= 1) takes t = 0 in z, v, cm: the terms
+//    dropped are below 2^-59 Y, and the products of the polynomials cannot underflow.
+//    Error of h + l, relative to Y (the largest terms; each at most, over all inputs):
+//      cm: z's rounding, the inner and the outer one, 2.5 u (t^2/2) S  .......... 2^-35.38
+//      acc's last rounding u |acc| (|acc| <= 2^-12.43 Y), and Sh cm's own   ... 2^-36.43 + 2^-36.70
+//      Sl cm left out (Sl <= u S), tl t^2/2 left out of v (|tl| <= 2u|t| + 2^-45.7)  2^-36.70 each
+//      za (3.3 u of t^3/6), v's and acc's other roundings  ................ 2^-37.6 + 3 x 2^-39.2
+//      the reduction (js = 0; 2^-45 elsewhere) ............................ 2^-38.94
+//      tables (2^-48), Taylor truncation (theta^6/720, theta^7/5040) ....... below 2^-46
+//    in all |h + l - result| < 2^-33.7 Y (with single roundings of the fused operations, 2^-33.9).
+//    Measured over every 101st float: 2^-35.0 (twice rounded) and 2^-35.3 (fused).
+// 3. Rounding test: h is the correctly rounded result when RN(h + l e) == h with e = 1 + 2^-8 (fused,
+//    or RN(h + RN(l e))). If it holds, |l| e (1 - u) <= d, d the distance from h to the midpoint on
+//    l's side (d >= 2^-25 |h|, also where h is a power of 2 and the spacing below is finer), so
+//    |result - h| <= |l| + 2^-33.7 Y < d (1 - 1/(e (1 - u))) + ... requires 2^-33.7 < 2^-33.006: it
+//    holds. Otherwise (about 1 - 1/e = 2^-8 of the inputs: 0.39 % of all floats, tools/exhaustive
+//    --hard-scan) the accurate step below decides.
+//
+// ---- Float-only path: accurate step (also the double path's) ----
 // 1. Reduction, integer (every |x| >= 2^-12). |x| = m 2^e, m < 2^24. With b_i the bits of 2/pi
 //    (2/pi = sum b_i 2^-i), W = the 128 bits b_(e-1) .. b_(e+126) as an integer; then
 //    |x| 2/pi = m W 2^-126 + tail (mod 4), 0 <= tail < m 2^-126 < 2^-102 (the terms i < e - 1 are
@@ -75,6 +122,7 @@
 #include <cstdint>
 
 #include "constants.hpp"
+#include "double_word.hpp"
 #include "fence.hpp"
 
 // ROTKIT_DETAIL_SOFT_DOUBLE: double arithmetic is done in software on this target (32-bit Arm
@@ -87,6 +135,13 @@
 #else
 #define ROTKIT_DETAIL_SOFT_DOUBLE 0
 #endif
+#endif
+
+// Internal: forces inlining of the float-only path's helpers, which GCC keeps out of line at -Os.
+#if defined(__GNUC__) || defined(__clang__)
+#define ROTKIT_DETAIL_SINF_CR_INLINE __attribute__((always_inline)) inline
+#else
+#define ROTKIT_DETAIL_SINF_CR_INLINE inline
 #endif
 
 namespace rotkit::detail {
@@ -156,11 +211,13 @@ constexpr sinf_cr_frac sinf_cr_reduce(std::uint32_t ax) noexcept {
   const std::uint64_t m = (ax & 0x7fffffu) | 0x800000u;
   // W starts at bit i0 = e - 1 = E - 151 of 2/pi, bit g0 = E - 88 in [27, 166] of sinf_cr_limbs.
   const std::uint32_t g0 = E - 88u, J = g0 >> 5, sh = g0 & 31u;
-  // 32 bits of the array from bit g0 + 32 k (J + k + 1 <= 10).
-  const auto w = [J, sh](std::uint32_t k) -> std::uint64_t {
-    return ((((std::uint64_t{sinf_cr_limbs.v[J + k]} << 32) | sinf_cr_limbs.v[J + k + 1]) << sh) >> 32) & 0xffffffffu;
-  };
-  const std::uint64_t p3 = m * w(0), p2 = m * w(1), p1 = m * w(2), p0 = m * w(3);
+  // 32 bits of the array from bit g0 + 32 k (J + k + 1 <= 10); the second limb's part shifted in two
+  // steps, so that sh = 0 shifts by at most 31.
+  const std::uint32_t* const v = sinf_cr_limbs.v + J;
+  const std::uint32_t v0 = v[0], v1 = v[1], v2 = v[2], v3 = v[3], v4 = v[4];
+  const std::uint64_t w0 = (v0 << sh) | ((v1 >> 1) >> (31u - sh)), w1 = (v1 << sh) | ((v2 >> 1) >> (31u - sh)),
+                      w2 = (v2 << sh) | ((v3 >> 1) >> (31u - sh)), w3 = (v3 << sh) | ((v4 >> 1) >> (31u - sh));
+  const std::uint64_t p3 = m * w0, p2 = m * w1, p1 = m * w2, p0 = m * w3;
   const std::uint64_t t1 = (p0 >> 32) + (p1 & 0xffffffffu), t2 = (p1 >> 32) + (p2 & 0xffffffffu) + (t1 >> 32);
   const std::uint32_t l3 = static_cast<std::uint32_t>((p2 >> 32) + p3 + (t2 >> 32)), l2 = static_cast<std::uint32_t>(t2),
                       l1 = static_cast<std::uint32_t>(t1), l0 = static_cast<std::uint32_t>(p0);
@@ -411,14 +468,164 @@ constexpr float sinf_cr_host(float x) noexcept {
   return sinf_cr_dhard(y) ? sinf_cr_soft_slow<Out>(ux) : static_cast<float>(y);
 }
 
+// ---- the float-only fast path (see the top) ----
+// RN(a b + c), fused where the target has a float FMA in hardware and rounded twice elsewhere
+// (constant evaluation included): the bounds of the fast path hold for both forms.
+ROTKIT_DETAIL_SINF_CR_INLINE constexpr float sinf_cr_fma(float a, float b, float c) noexcept {
+#if defined(ROTKIT_DETAIL_FAST_FMAF)
+  if (!__builtin_is_constant_evaluated()) return __builtin_fmaf(a, b, c);
+#endif
+  return ROTKIT_MUL(a, b) + c;
+}
+// a b = hi + lo exactly (no underflow in the operands used here): the fused error term, or
+// Dekker's product; the same two floats either way.
+ROTKIT_DETAIL_SINF_CR_INLINE constexpr dword<float> sinf_cr_two_prod(float a, float b) noexcept {
+#if defined(ROTKIT_DETAIL_FAST_FMAF)
+  if (!__builtin_is_constant_evaluated()) {
+    const float p = ROTKIT_MUL(a, b);
+    return {p, __builtin_fmaf(a, b, -p)};
+  }
+#endif
+  return two_prod(a, b);
+}
+// a - b c for a value that is representable (so exact): fused, or a - RN(b c) (exact, see
+// sinf_cr_freduce) minus the product's error term.
+ROTKIT_DETAIL_SINF_CR_INLINE constexpr float sinf_cr_exact_fms(float a, float b, float c) noexcept {
+#if defined(ROTKIT_DETAIL_FAST_FMAF)
+  if (!__builtin_is_constant_evaluated()) return __builtin_fmaf(-b, c, a);
+#endif
+  const dword<float> p = two_prod(b, c);
+  return (a - p.hi) - p.lo;
+}
+
+struct sinf_cr_flt {
+  // pi/128 = a1 + a2 + a3 + 2^-82.4 (a1 = RN(pi/128), a2, a3 = RN of the rest); RN(128/pi); pi/2 =
+  // ph + pl + 2^-49.05 (tools/gen_sinf_cr/run.sh, MPFR).
+  static constexpr float a1 = 0x1.921fb6p-6f, a2 = -0x1.777a5cp-31f, a3 = -0x1.ee59dap-56f, k128_pi = 0x1.45f306p+5f;
+  static constexpr float ph = 0x1.921fb6p+0f, pl = -0x1.777a5cp-25f;
+  // RN(-1/6), RN(1/120), RN(1/24).
+  static constexpr float s3 = -0x1.555556p-3f, s5 = 0x1.111112p-7f, c4 = 0x1.555556p-5f;
+  // The rounding test's factor (see the top).
+  static constexpr float e = 0x1.01p+0f;
+};
+// {RN(v), RN(v - RN(v))}, v = sin(j pi/128), j = 0 .. 64 (tools/gen_sinf_cr/run.sh, MPFR).
+struct sinf_cr_fnode {
+  float hi, lo;
+};
+inline constexpr sinf_cr_fnode sinf_cr_fnodes[65] = {
+    {0x0p+0f, 0x0p+0f}, {0x1.92156p-6f, -0x1.0b933p-31f}, {0x1.91f66p-5f, -0x1.de44fep-30f}, {0x1.2d520ap-4f, -0x1.a63cc2p-29f},
+    {0x1.917a6cp-4f, -0x1.eb25eap-31f}, {0x1.f564e6p-4f, -0x1.2ad19ep-29f}, {0x1.2c8106p-3f, 0x1.d1cc28p-28f},
+    {0x1.5e2144p-3f, 0x1.22cff2p-29f}, {0x1.8f8b84p-3f, -0x1.cb2cfap-30f}, {0x1.c0b826p-3f, 0x1.4fc9ecp-28f},
+    {0x1.f19f98p-3f, -0x1.37a83ap-29f}, {0x1.111d26p-2f, 0x1.58fb3cp-29f}, {0x1.294062p-2f, 0x1.dab3ep-27f},
+    {0x1.4135cap-2f, -0x1.7d134p-27f}, {0x1.58f9a8p-2f, -0x1.4a9c04p-27f}, {0x1.708854p-2f, -0x1.e0b74cp-27f},
+    {0x1.87de2ap-2f, 0x1.abaa58p-28f}, {0x1.9ef794p-2f, 0x1.d476c6p-29f}, {0x1.b5d1p-2f, 0x1.3c2b98p-27f},
+    {0x1.cc66eap-2f, -0x1.b38ee8p-28f}, {0x1.e2b5d4p-2f, -0x1.fe4272p-28f}, {0x1.f8ba4ep-2f, -0x1.01d952p-28f},
+    {0x1.07387ap-1f, -0x1.b74004p-27f}, {0x1.11eb36p-1f, -0x1.7c969cp-26f}, {0x1.1c73b4p-1f, -0x1.9465cep-27f},
+    {0x1.26d054p-1f, 0x1.9ba25cp-26f}, {0x1.30ff8p-1f, -0x1.8f47e6p-28f}, {0x1.3affa2p-1f, 0x1.240a18p-26f},
+    {0x1.44cf32p-1f, 0x1.424776p-27f}, {0x1.4e6cacp-1f, -0x1.070686p-27f}, {0x1.57d694p-1f, -0x1.6e626cp-26f},
+    {0x1.610b76p-1f, -0x1.5c5a64p-26f}, {0x1.6a09e6p-1f, 0x1.9fcef4p-27f}, {0x1.72d084p-1f, -0x1.02000ep-26f},
+    {0x1.7b5df2p-1f, 0x1.3557d8p-28f}, {0x1.83b0ep-1f, 0x1.7ff2eep-26f}, {0x1.8bc806p-1f, 0x1.62a2e8p-26f},
+    {0x1.93a224p-1f, 0x1.324c8p-26f}, {0x1.9b3e04p-1f, 0x1.fce1dp-27f}, {0x1.a29a7ap-1f, 0x1.189e08p-31f},
+    {0x1.a9b662p-1f, 0x1.21d434p-26f}, {0x1.b090a6p-1f, -0x1.fabf8p-27f}, {0x1.b72834p-1f, 0x1.465b9p-27f},
+    {0x1.bd7c0ap-1f, 0x1.8df2a6p-26f}, {0x1.c38b3p-1f, -0x1.cfe84ap-26f}, {0x1.c954b2p-1f, 0x1.3411f4p-29f},
+    {0x1.ced7bp-1f, -0x1.786712p-26f}, {0x1.d4134ep-1f, -0x1.d646d8p-26f}, {0x1.d906bcp-1f, 0x1.e651a8p-26f},
+    {0x1.ddb13cp-1f, -0x1.2667b8p-26f}, {0x1.e2121p-1f, 0x1.3da1bap-27f}, {0x1.e6288ep-1f, 0x1.891c22p-26f},
+    {0x1.e9f416p-1f, -0x1.273a44p-26f}, {0x1.ed740ep-1f, 0x1.da1258p-27f}, {0x1.f0a7fp-1f, -0x1.1b73cap-27f},
+    {0x1.f38f3ap-1f, 0x1.8c9cb2p-26f}, {0x1.f6297cp-1f, 0x1.feeb96p-26f}, {0x1.f8765p-1f, -0x1.63ad16p-27f},
+    {0x1.fa7558p-1f, -0x1.eeb5d2p-30f}, {0x1.fc2648p-1f, -0x1.e3cc06p-26f}, {0x1.fd88dap-1f, 0x1.e89292p-28f},
+    {0x1.fe9cdap-1f, 0x1.a03108p-26f}, {0x1.ff621ep-1f, 0x1.bcb6bep-28f}, {0x1.ffd886p-1f, 0x1.099a1ap-30f},
+    {0x1p+0f, 0x0p+0f}};
+
+// |x| = n pi/128 + t + tl (mod 2 pi), |t + tl| <= pi/256 (1 + 2^-20), n in 0 .. 255.
+struct sinf_cr_fred {
+  float t, tl;
+  unsigned n;
+};
+// 6 <= |x| < Inf: Payne-Hanek (sinf_cr_reduce), quarter turns q + f; n = 64 q + i, i = round(64 f),
+// b = f - i/64. Out of line at run time (the common range keeps its registers).
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+constexpr sinf_cr_fred sinf_cr_freduce_large(std::uint32_t ax) noexcept {
+  using k = sinf_cr_flt;
+  const sinf_cr_frac fr = sinf_cr_reduce(ax);
+  const std::uint32_t i = ((fr.f2 >> 25) + 1u) >> 1;
+  const std::int64_t b64 = static_cast<std::int64_t>(((std::uint64_t{fr.f2 - (i << 26)} << 32) | fr.f1));  // b 2^64
+  // b = c1 2^-24 + c2 2^-48 + c3 2^-72 + (below 2^-72): three 24-bit pieces, each exact in float.
+  const float c1 = static_cast<float>(static_cast<std::int32_t>(b64 >> 40)),
+              c2 = static_cast<float>(static_cast<std::uint32_t>(b64 >> 16) & 0xffffffu),
+              c3 = static_cast<float>(((static_cast<std::uint32_t>(b64) & 0xffffu) << 8) | (fr.f0 >> 24));
+  const dword<float> bh = fast_two_sum(ROTKIT_MUL(c1, 0x1p-24f), ROTKIT_MUL(c2, 0x1p-48f));  // exact
+  const float bl = bh.lo + ROTKIT_MUL(c3, 0x1p-72f);
+  const dword<float> p = sinf_cr_two_prod(bh.hi, k::ph);
+  return {p.hi, sinf_cr_fma(bl, k::ph, sinf_cr_fma(bh.hi, k::pl, p.lo)), (64u * fr.q + i) & 255u};
+}
+// 2^-12 <= |x| < 6 (ax = bits of |x|): Cody-Waite, k = round(|x| 128/pi) <= 244.
+ROTKIT_DETAIL_SINF_CR_INLINE constexpr sinf_cr_fred sinf_cr_freduce_small(std::uint32_t ax) noexcept {
+  using k = sinf_cr_flt;
+  const float a = __builtin_bit_cast(float, ax), u = sinf_cr_fma(a, k::k128_pi, 0x1.8p23f), kf = u - 0x1.8p23f;
+  const float r1 = sinf_cr_exact_fms(a, kf, k::a1);  // exact
+  const dword<float> p2 = sinf_cr_two_prod(kf, k::a2);
+  // r1 - p2.hi = d + e exactly (Knuth's TwoSum written for a difference).
+  const float d = r1 - p2.hi, bb = d - r1, e = (r1 - (d - bb)) - (p2.hi + bb);
+  return {d, e - sinf_cr_fma(kf, k::a3, p2.lo), __builtin_bit_cast(std::uint32_t, u) & 255u};
+}
+// 2^-12 <= |x| < Inf.
+constexpr sinf_cr_fred sinf_cr_freduce(std::uint32_t ax) noexcept {
+  return ax < 0x40c00000u ? sinf_cr_freduce_small(ax) : sinf_cr_freduce_large(ax);
+}
+
+// sin(n pi/128 + t + tl + Out pi/2) = (-1)^sign (h.hi + h.lo) (1 + err), |h.lo| <= ulp(h.hi)/2.
+struct sinf_cr_fapprox_t {
+  dword<float> h;
+  std::uint32_t sign;  // 0 or 0x80000000
+};
+template <int Out>
+ROTKIT_DETAIL_SINF_CR_INLINE constexpr sinf_cr_fapprox_t sinf_cr_fapprox(const sinf_cr_fred& r) noexcept {
+  using k = sinf_cr_flt;
+  const unsigned n = (r.n + 64u * static_cast<unsigned>(Out)) & 255u, i = n & 63u, odd = (n >> 6) & 1u;
+  const unsigned js = odd != 0 ? 64u - i : i;
+  const sinf_cr_fnode sn = sinf_cr_fnodes[js], cn0 = sinf_cr_fnodes[64u - js];
+  const sinf_cr_fnode cn = odd != 0 ? sinf_cr_fnode{-cn0.hi, -cn0.lo} : cn0;
+  const float t = r.t, tl = r.tl;
+  // The polynomials' argument: t, or 0 when |t| < 2^-30 (there their terms are below 2^-59 of the
+  // result, and without it their products could underflow).
+  const float tp = (__builtin_bit_cast(std::uint32_t, t) & 0x7fffffffu) < 0x30800000u ? 0.0f : t;
+  const float z = ROTKIT_MUL(tp, tp);
+  const float za = ROTKIT_MUL(z, sinf_cr_fma(z, k::s5, k::s3));  // (sin t - t) / t
+  const float v = sinf_cr_fma(tp, za, tl);                        // sin(t + tl) - t
+  const float cm = sinf_cr_fma(z, sinf_cr_fma(z, k::c4, -0.5f), ROTKIT_MUL(-tp, tl));  // cos(t + tl) - 1
+  const dword<float> p = sinf_cr_two_prod(cn.hi, t);
+  const dword<float> s = fast_two_sum(sn.hi, p.hi);
+  float acc = (s.lo + p.lo) + sn.lo;
+  acc = sinf_cr_fma(cn.lo, t, acc);
+  acc = sinf_cr_fma(cn.hi, v, acc);
+  acc = sinf_cr_fma(sn.hi, cm, acc);
+  return {fast_two_sum(s.hi, acc), (n & 128u) << 24};
+}
+// Bits of sin(n pi/128 + t + tl + Out pi/2) (sign included); false when the rounding test fails.
+template <int Out>
+ROTKIT_DETAIL_SINF_CR_INLINE constexpr bool sinf_cr_fkernel(const sinf_cr_fred& r, std::uint32_t& bits) noexcept {
+  const sinf_cr_fapprox_t a = sinf_cr_fapprox<Out>(r);
+  bits = __builtin_bit_cast(std::uint32_t, a.h.hi) ^ a.sign;
+  return sinf_cr_fma(a.h.lo, sinf_cr_flt::e, a.h.hi) == a.h.hi;
+}
+
 template <int Out>
 constexpr float sinf_cr_soft(float x) noexcept {
   const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
-  if (ax < 0x39800000u) return sinf_cr_tiny<Out>(x, ax);
-  if (ax >= 0x7f800000u) return sinf_cr_nan(ux, ax);
-  bool hard = false;
+  sinf_cr_fred r{0.0f, 0.0f, 0u};
+  if (ax - 0x39800000u < 0x40c00000u - 0x39800000u) {  // 2^-12 <= |x| < 6 in one compare
+    r = sinf_cr_freduce_small(ax);
+  } else {
+    if (ax < 0x39800000u) return sinf_cr_tiny<Out>(x, ax);
+    if (ax >= 0x7f800000u) return sinf_cr_nan(ux, ax);
+    r = sinf_cr_freduce_large(ax);
+  }
+  std::uint32_t b = 0;
+  if (!sinf_cr_fkernel<Out>(r, b)) return sinf_cr_soft_slow<Out>(ux);
   // + 2^-100 raises FE_INEXACT and changes nothing (|result| >= 2^-30).
-  return __builtin_bit_cast(float, sinf_cr_soft_bits<Out>(ux, hard)) + 0x1p-100f;
+  return __builtin_bit_cast(float, b ^ (Out == 0 ? ux & 0x80000000u : 0u)) + 0x1p-100f;
 }
 
 template <int Out, bool Soft>
@@ -459,12 +666,11 @@ constexpr sincosf_cr_result sincosf_cr(float x) noexcept {
   if constexpr (Soft) {
     if (ax < 0x39800000u) return {sinf_cr_tiny<0>(x, ax), sinf_cr_tiny<1>(x, ax)};
     if (ax >= 0x7f800000u) return {sinf_cr_nan(ux, ax), sinf_cr_nan(ux, ax)};
-    const sinf_cr_frac f = sinf_cr_reduce(ax);
-    bool hs = false, hc = false;
-    std::uint32_t s = sinf_cr_kernel<0>(f, hs), c = sinf_cr_kernel<1>(f, hc);
-    if (hs) s = sinf_cr_lookup<0>(ax, s);
-    if (hc) c = sinf_cr_lookup<1>(ax, c);
-    return {__builtin_bit_cast(float, s ^ (ux & 0x80000000u)) + 0x1p-100f, __builtin_bit_cast(float, c) + 0x1p-100f};
+    const sinf_cr_fred r = sinf_cr_freduce(ax);
+    std::uint32_t s = 0, c = 0;
+    const float fs = sinf_cr_fkernel<0>(r, s) ? __builtin_bit_cast(float, s ^ (ux & 0x80000000u)) : sinf_cr_soft_slow<0>(ux);
+    const float fc = sinf_cr_fkernel<1>(r, c) ? __builtin_bit_cast(float, c) : sinf_cr_soft_slow<1>(ux);
+    return {fs + 0x1p-100f, fc + 0x1p-100f};
   } else {
     if (ax - 0x39800000u >= 0x44800000u - 0x39800000u) return sincosf_cr_host_rare(x);
     return sincosf_cr_host_from(ux, sinf_cr_dreduce_small(x));
