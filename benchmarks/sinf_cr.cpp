@@ -1,14 +1,14 @@
 // Throughput of the correctly rounded float sin, cos and sincos (detail/sinf_cr.hpp, both
-// paths) against glibc's sinf, cosf, sincosf and rotkit's current float functions, on the same
-// inputs: 4096 inputs repeated (branch predictors trained) and 2^20 fresh ones, uniform in
-// [-pi, pi] and [-1e5, 1e5], fixed seed (as benchmarks/math.cpp).
+// paths; the double path is what math::sin, cos and sincos of a float run on this host) against
+// glibc's sinf, cosf, sincosf, on the same inputs: 4096 inputs repeated (branch predictors
+// trained) and 2^20 fresh ones, uniform in [-pi, pi] and [-1e5, 1e5], fixed seed (as
+// benchmarks/math.cpp).
 //
 //   build/bench/benchmarks/rotkit_bench_sinf_cr --benchmark_enable_random_interleaving=true
 //       --benchmark_repetitions=10 --benchmark_report_aggregates_only=true   (one line)
 //
 // Ratios are taken between the medians of one such run (the benchmarks interleaved).
 #include <rotkit/detail/sinf_cr.hpp>
-#include <rotkit/math/sincos.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -51,11 +51,9 @@ float glibc_sincos_sum(float x) {
 #define ROTKIT_BENCH_SET(set, data)                                                                                            \
   void cr_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<0, false>(x); }); }       \
   void soft_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<0, true>(x); }); }      \
-  void cur_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::math::sin(x); }); }                      \
   void glibc_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return ::sinf(x); }); }                               \
   void cr_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<1, false>(x); }); }       \
   void soft_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<1, true>(x); }); }      \
-  void cur_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::math::cos(x); }); }                      \
   void glibc_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return ::cosf(x); }); }                               \
   void cr_sincos_##set(benchmark::State& s) {                                                                                  \
     run(s, data, [](float x) {                                                                                                 \
@@ -66,11 +64,9 @@ float glibc_sincos_sum(float x) {
   void glibc_sincos_##set(benchmark::State& s) { run(s, data, glibc_sincos_sum); }                                             \
   BENCHMARK(cr_sin_##set);                                                                                                     \
   BENCHMARK(soft_sin_##set);                                                                                                   \
-  BENCHMARK(cur_sin_##set);                                                                                                    \
   BENCHMARK(glibc_sin_##set);                                                                                                  \
   BENCHMARK(cr_cos_##set);                                                                                                     \
   BENCHMARK(soft_cos_##set);                                                                                                   \
-  BENCHMARK(cur_cos_##set);                                                                                                    \
   BENCHMARK(glibc_cos_##set);                                                                                                  \
   BENCHMARK(cr_sincos_##set);                                                                                                  \
   BENCHMARK(glibc_sincos_##set);

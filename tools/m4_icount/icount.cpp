@@ -1,13 +1,14 @@
 // tools/m4_icount/icount.cpp — instructions per call of the float-only path of
-// detail/sinf_cr.hpp on the Cortex-M4F, counted under QEMU with -icount shift=0 (one
-// instruction per virtual nanosecond) by SysTick on the 25 MHz system clock (one tick per 40
-// instructions). The counter is validated first on 40,000 NOPs (expected 1,000 ticks plus the
+// detail/sinf_cr.hpp (what math::sin, cos and sincos of a float run on the Cortex-M4F) and of
+// newlib's sinf and cosf, counted under QEMU with -icount shift=0 (one instruction per virtual
+// nanosecond) by SysTick on the 25 MHz system clock (one tick per 40 instructions). The counter is validated first on 40,000 NOPs (expected 1,000 ticks plus the
 // loop's own instructions). Per function and input range: 1024 inputs, the time of the loop of
 // calls minus that of the same loop calling an empty out-of-line function, divided by 1024.
 //   tools/m4_icount/run.sh
 #include <rotkit/detail/sinf_cr.hpp>
 #include <rotkit/math/sincos.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <unistd.h>
@@ -31,8 +32,9 @@ __attribute__((noinline)) float cr_sincos(float x) {
   const auto r = rotkit::detail::sincosf_cr<true>(x);
   return r.sin + r.cos;
 }
-__attribute__((noinline)) float cur_sin(float x) { return rotkit::math::sin(x); }
-__attribute__((noinline)) float cur_cos(float x) { return rotkit::math::cos(x); }
+__attribute__((noinline)) float math_sin(float x) { return rotkit::math::sin(x); }
+__attribute__((noinline)) float newlib_sin(float x) { return ::sinf(x); }
+__attribute__((noinline)) float newlib_cos(float x) { return ::cosf(x); }
 
 __attribute__((noinline)) std::uint32_t loop(float (*f)(float), const float* xs) {
   const std::uint32_t t0 = now();
@@ -75,7 +77,7 @@ extern "C" int rotkit_fw_main() {
     const char* name;
     float (*f)(float);
   } fs[] = {{"sinf_cr<0, soft>", cr_sin}, {"sinf_cr<1, soft>", cr_cos}, {"sincosf_cr<soft> (+ sum)", cr_sincos},
-            {"current math::sin<float>", cur_sin}, {"current math::cos<float>", cur_cos}};
+            {"math::sin<float>", math_sin}, {"newlib sinf", newlib_sin}, {"newlib cosf", newlib_cos}};
   const float* sets[2] = {xs_pi, xs_1e4};
   const char* set_names[2] = {"[-pi, pi]", "[-1e4, 1e4]"};
   for (int r = 0; r < 2; ++r) {
