@@ -252,36 +252,6 @@ double small_limit() {
   return std::ldexp(1.0, std::numeric_limits<T>::min_exponent - 1 + std::numeric_limits<T>::digits + 8);
 }
 
-// The float sine/cosine kernels raise FE_UNDERFLOW with a normal result on 86 sin and 88 cos
-// inputs over all floats (issue 14, which replaces them): a cast that evaluates sincos of such an
-// angle, of its half or of its reduction into a half turn, is not counted against the policy
-// here; every other underflow is.
-template <class A>
-bool sincos_underflows(A a) {
-  std::feclearexcept(FE_ALL_EXCEPT);
-  const auto f = rotkit::sincos(a);
-  const auto h = rotkit::sincos(A{a.value() / 2});
-  const auto n = rotkit::sincos(a.wrapped());  // the angle as a same-kind cast reduces it
-  volatile double sink = static_cast<double>(f.sin + f.cos + h.sin + h.cos + n.sin + n.cos);
-  static_cast<void>(sink);
-  return std::fetestexcept(FE_UNDERFLOW) != 0;
-}
-template <class From>
-bool kernel_underflows(const From& src) {
-  using K = rotkit::detail::representation_kind;
-  constexpr K k = rotkit::detail::kind_v<From>;
-  using T = typename rotkit::detail::representation_traits<From>::value_type;
-  if constexpr (!std::is_same_v<T, float>) {
-    return false;
-  } else if constexpr (k == K::euler) {
-    return sincos_underflows(src.first()) || sincos_underflows(src.second()) || sincos_underflows(src.third());
-  } else if constexpr (k == K::axis_angle) {
-    return sincos_underflows(src.angle());
-  } else {
-    return false;
-  }
-}
-
 template <class To, class From>
 void check(const From& src, bool valid, bool matrix_source) {
   using TF = typename rotkit::detail::representation_traits<From>::value_type;
@@ -311,7 +281,6 @@ void check(const From& src, bool valid, bool matrix_source) {
   for (int i = 0; i < g_nsrc; ++i)
     for (int j = i; j < g_nsrc; ++j)
       small = small || (g_src[i] != 0 && g_src[j] != 0 && std::ilogb(g_src[i]) + std::ilogb(g_src[j]) < std::ilogb(src_limit));
-  if (!small && (raised & FE_UNDERFLOW) != 0 && kernel_underflows(src)) small = true;
   if (!small) require(raised == 0, "flags: a valid source raised a flag other than FE_INEXACT");
   else require((raised & ~FE_UNDERFLOW) == 0, "flags: a valid source raised a flag other than FE_INEXACT/FE_UNDERFLOW");
   require(!has_nonfinite(r), "valid in: rotation_cast gave a non-finite number");

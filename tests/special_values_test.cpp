@@ -180,10 +180,12 @@ void check_trig(T quarter, unsigned long period, const char* unit) {
     CHECK((fs & ~FE_UNDERFLOW) == 0);  // sin and cos never overflow and never raise invalid
     CHECK(fc == 0);
     // Periodic units: a tiny x gives a tiny, inexact product x * (radians per unit), and IEEE
-    // requires the underflow there. Radians: math::sin returns a tiny x itself (no arithmetic),
-    // so nothing at all is raised (rotkit's policy; glibc raises underflow there instead).
+    // requires the underflow there. Radians, double: math::sin returns a tiny x itself (no
+    // arithmetic), so nothing at all is raised. Radians, float: the correctly rounded kernel
+    // raises FE_UNDERFLOW exactly for a subnormal x (sin x rounds to x, tiny and inexact).
     if (period != 0 && tiny(s)) CHECK(fs == FE_UNDERFLOW);
-    if (period == 0) CHECK(fs == 0);
+    if (period == 0 && std::is_same_v<T, double>) CHECK(fs == 0);
+    if (period == 0 && std::is_same_v<T, float>) CHECK(fs == (tiny(s) ? FE_UNDERFLOW : 0));
     ++rows;
   }
   CHECK(rows == 11 + 18);
@@ -207,6 +209,22 @@ TEST_CASE("special values: sin, cos, sincos of radians, degrees, turns, gradians
     const auto sc = rotkit::math::sincos(x);
     CHECK(same_bits(sc.sin, s));
     CHECK(same_bits(sc.cos, c));
+  }
+  // Float NaN: the same NaN with its quiet bit set (a signalling NaN becomes quiet, the payload
+  // stays), nothing raised; +-Inf: the default quiet NaN.
+  for (const std::uint32_t u : {0x7fc00000u, 0xffc12345u, 0x7f800001u, 0xff812345u, 0x7f800000u, 0xff800000u}) {
+    const auto bits = [](float f) { return __builtin_bit_cast(std::uint32_t, f); };
+    const float x = __builtin_bit_cast(float, u);
+    const std::uint32_t want = (u & 0x7fffffffu) == 0x7f800000u ? 0x7fc00000u : u | 0x00400000u;
+    float s = 0, c = 0;
+    INFO("x bits " << std::to_string(u));
+    CHECK(raised([&] { keep(s = rotkit::math::sin(opaque(x))); }) == 0);
+    CHECK(raised([&] { keep(c = rotkit::math::cos(opaque(x))); }) == 0);
+    const auto sc = rotkit::math::sincos(x);
+    CHECK(bits(s) == want);
+    CHECK(bits(c) == want);
+    CHECK(bits(sc.sin) == want);
+    CHECK(bits(sc.cos) == want);
   }
 }
 

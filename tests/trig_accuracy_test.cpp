@@ -4,7 +4,7 @@
 //   math::sin, math::cos, math::sincos (both members), math::atan, math::hypot,
 //   rotkit::sin / rotkit::cos of degrees<T>, turns<T>, gradians<T>:   max error < 1 ULP
 //   math::atan2:                                                     max error < 2 ULP
-//   math::sqrt:                                                      correctly rounded (== RN)
+//   math::sqrt, and math::sin, cos, sincos of float:                 correctly rounded (== RN)
 // for T = float and double, on fixed-seed random samples in each range below (half uniform, half
 // log-uniform in magnitude; a subnormal range; for radian sin/cos also inputs next to multiples of
 // pi/2) plus special values (signed zeros, infinities, NaN, C Annex F).
@@ -157,6 +157,30 @@ void check_radian_trig() {
       CHECK(wsc.err < 1.0);
     }
     CHECK(mismatches == 0);
+  }
+}
+
+// Float sin, cos and sincos are correctly rounded (detail/sinf_cr.hpp; every float is checked by
+// tools/exhaustive): each result equals MPFR's value rounded once, on the samples above.
+void check_radian_trig_float_cr() {
+  mp s, c;
+  for (range r : trig_ranges) {
+    rng g(stream_id(1, r, true));
+    int wrong = 0;
+    std::string first;
+    for (int i = 0; i < samples_per_range; ++i) {
+      const float x = draw<float>(g, r, two_pi);
+      rotkit_test::exact_sin_cos(s, c, x);
+      const float ws = rotkit_test::round_to<float>(s), wc = rotkit_test::round_to<float>(c);
+      const rotkit::sincos_result<float> sc = rotkit::math::sincos(x);
+      const float rs = rotkit::math::sin(x), rc = rotkit::math::cos(x);
+      if (!rotkit_test::same_bits(rs, ws) || !rotkit_test::same_bits(rc, wc) || !rotkit_test::same_bits(sc.sin, ws) ||
+          !rotkit_test::same_bits(sc.cos, wc)) {
+        if (wrong++ == 0) first = describe("sin", x, rs, s) + "; " + describe("cos", x, rc, c);
+      }
+    }
+    INFO("float, " << range_name(r) << ", first: " << first);
+    CHECK(wrong == 0);
   }
 }
 
@@ -434,6 +458,10 @@ void check_sqrt_hypot_specials() {
 TEST_CASE("accuracy: math::sin cos sincos below 1 ULP", "[accuracy][mpfr][REQ-ACC-1]") {
   check_radian_trig<float>();
   check_radian_trig<double>();
+}
+
+TEST_CASE("accuracy: float math::sin cos sincos correctly rounded", "[accuracy][mpfr][REQ-ACC-1]") {
+  check_radian_trig_float_cr();
 }
 
 TEST_CASE("accuracy: sin cos of degrees turns gradians below 1 ULP", "[accuracy][mpfr][REQ-ACC-2]") {

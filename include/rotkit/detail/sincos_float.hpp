@@ -1,15 +1,13 @@
-// rotkit/detail/sincos_float.hpp — the float sin/cos kernel: polynomials on a reduced argument
-// (a double-word r, |r| <= pi/4) and the entry points for a plain float.
+// rotkit/detail/sincos_float.hpp — the float sin/cos kernel on a reduced argument (a double-word
+// r, |r| <= pi/4): the dword kernels of math/sincos.hpp (trig.hpp's periodic units, lut.hpp). A
+// plain float goes to the correctly rounded kernel, detail/sinf_cr.hpp.
 //
 // Float arithmetic and 32-bit integer operations only (a float-only FPU never runs software
-// double). Reduction (detail/reduce.hpp, reduce_beyond_pi_4): below 2^6 a Cody-Waite reduction
-// with one error-free step (pieces of pi/2 on a 2^-24 grid), above it Payne-Hanek in 64-bit
-// integer products. Then Taylor coefficients 1/n! rounded to float, to r^9 (sin) and r^10 (cos),
-// whose truncation is below the coefficients' own rounding; cos forms r^2 exactly (split by a bit
-// mask) so that 1 - r^2/2 loses nothing. The quadrant's sign is a product by +-1, and sin, cos
-// and sincos share the entry tests and polynomials. Sums after exact products are fused where
-// the target has FMA (detail::fma_exact_product), which changes no bit. Below 1 ULP for every
-// finite input (docs/accuracy.md).
+// double). Taylor coefficients 1/n! rounded to float, to r^9 (sin) and r^10 (cos), whose
+// truncation is below the coefficients' own rounding; cos forms r^2 exactly (split by a bit mask)
+// so that 1 - r^2/2 loses nothing. Sums after exact products are fused where the target has FMA
+// (detail::fma_exact_product), which changes no bit. Below 1 ULP (docs/accuracy.md, the typed
+// units).
 #ifndef ROTKIT_DETAIL_SINCOS_FLOAT_HPP
 #define ROTKIT_DETAIL_SINCOS_FLOAT_HPP
 
@@ -47,7 +45,7 @@ struct trig_poly_float {
 // sin(r.hi + r.lo), float, without the tiny-argument test of sin_kernel: for |r.hi| >= 2^-42
 // nothing here underflows, and every reduced float argument is above 2^-29.3 (detail/reduce.hpp).
 // Precondition: r finite, |r| <= pi/4 plus rounding, |r.lo| <= 2^-24 |r.hi| + 2^-38 (normalised,
-// or as reduce_beyond_pi_4 leaves it). The low word enters to first order, r.lo (1 - z/2); what
+// or as detail/reduce.hpp's reductions leave it). The low word enters to first order, r.lo (1 - z/2); what
 // that leaves out, r.lo (cos r.hi - 1 + z/2) <= r.lo r.hi^4 / 24 and r.lo^2 r.hi / 2, is below
 // 2^-29 of the result for such an r.lo (the first is at most 2^-24 * 2^-6 relative, or 2^-38
 // times r.hi^3 / 24 absolute).
@@ -89,42 +87,6 @@ constexpr float cos_poly(dword<float> r) noexcept {
   } else {
     return w + (e + t);
   }
-}
-
-// math::sin, math::cos and math::sincos of a float: the |x| <= pi/4 test first (tiny x returned
-// without arithmetic), then reduce_beyond_pi_4 and the polynomials without a second tiny test.
-// cos x = sin(x + pi/2) takes the quadrant plus one; the quadrant's sign is a product by +-1.
-// Both members of sincos_float equal what sin_cos_float<0> and <1> return, bit for bit.
-template <unsigned Phase>  // 0: sin, 1: cos
-constexpr float sin_cos_float(float x) noexcept {
-  const std::uint32_t ax = __builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu;
-  if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
-    if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return Phase == 0 ? x : 1.0f;
-    return Phase == 0 ? sin_poly<false>({x, 0.0f}) : cos_poly<false>({x, 0.0f});
-  }
-  if (ax >= 0x7f800000u) return is_nan(x) ? x : quiet_nan<float>();
-  dword<float> r{0.0f, 0.0f};
-  const unsigned q = reduce_beyond_pi_4(x, r) + Phase;
-  const float v = (q & 1u) != 0 ? cos_poly(r) : sin_poly(r);
-  // The quadrant's sign as a product by +-1: exact, so the same bits as flipping the sign bit.
-  return ROTKIT_MUL(v, __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30)));
-}
-
-constexpr sincos_result<float> sincos_float(float x) noexcept {
-  const std::uint32_t ax = __builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu;
-  if (ax >= 0x7f800000u) {
-    const float n = is_nan(x) ? x : quiet_nan<float>();
-    return {n, n};
-  }
-  if (ax <= __builtin_bit_cast(std::uint32_t, constants<float>::pi_4.hi)) {
-    if (ax < __builtin_bit_cast(std::uint32_t, trig_coefficients<float>::tiny)) return {x, 1.0f};
-    return {sin_poly<false>({x, 0.0f}), cos_poly<false>({x, 0.0f})};
-  }
-  dword<float> r{0.0f, 0.0f};
-  const unsigned q = reduce_beyond_pi_4(x, r);
-  const float s = sin_poly(r), c = cos_poly(r), so = (q & 1u) != 0 ? c : s, co = (q & 1u) != 0 ? s : c;
-  return {ROTKIT_MUL(so, __builtin_bit_cast(float, 0x3f800000u | ((q & 2u) << 30))),
-          ROTKIT_MUL(co, __builtin_bit_cast(float, 0x3f800000u | (((q + 1u) & 2u) << 30)))};
 }
 
 }  // namespace rotkit::detail

@@ -7,15 +7,22 @@
 // Method: exact-to-double-word reduction x = q*pi/2 + r (detail/reduce.hpp), then a kernel on
 // |r| <= pi/4 that also takes r's low word into account:
 //   double: a table kernel, detail/sincos_double.hpp (nodes in detail/sincos_table.hpp);
-//   float:  Taylor polynomials in float arithmetic only, detail/sincos_float.hpp.
+//   float:  the correctly rounded kernel of detail/sinf_cr.hpp (math::sin, cos, sincos): with
+//           double hardware a double evaluation, on targets without it (ROTKIT_DETAIL_SOFT_DOUBLE:
+//           the Cortex-M4F, RISC-V without D) float and integer operations only; both give the
+//           correctly rounded result, so the same bits, as constant evaluation does; the dword
+//           kernels use the Taylor polynomials of detail/sincos_float.hpp.
 // The dword kernels below (sin_kernel, cos_kernel, sincos_kernel) are the entry for arguments
 // already reduced elsewhere (trig.hpp's periodic units, lut.hpp).
 //
-// Accuracy (measured against MPFR, see docs/accuracy.md and tests/trig_accuracy_test.cpp): below
-// 1 ULP for every finite input in both types. Special values: sin(+-0) = +-0, cos(+-0) = 1,
-// sin/cos(+-Inf) = NaN (a quiet NaN made from bits: no floating-point exception is raised), NaN
-// in gives NaN out; sin of a tiny x returns x itself and cos 1, with no arithmetic (so no
-// underflow is raised).
+// Accuracy (measured against MPFR, see docs/accuracy.md and tests/trig_accuracy_test.cpp): float
+// sin, cos and sincos are correctly rounded (round to nearest) for every input, checked on all
+// 2^32 (docs/sinf-cr.md); double below 1 ULP for every finite input. Special values: sin(+-0) =
+// +-0, cos(+-0) = 1, sin/cos(+-Inf) = NaN (a quiet NaN made from bits: no floating-point
+// exception is raised). Double: NaN in gives the same NaN out; sin of a tiny x returns x itself
+// and cos 1, with no arithmetic. Float: a NaN comes back with its quiet bit set (a signalling NaN
+// becomes quiet), nothing raised; every finite nonzero x raises FE_INEXACT (the results are
+// inexact), a subnormal x also FE_UNDERFLOW (sin x = x, tiny and inexact), nothing else.
 #ifndef ROTKIT_MATH_SINCOS_HPP
 #define ROTKIT_MATH_SINCOS_HPP
 
@@ -25,6 +32,7 @@
 #include "../detail/float_bits.hpp"
 #include "../detail/sincos_double.hpp"
 #include "../detail/sincos_float.hpp"
+#include "../detail/sinf_cr.hpp"
 #include "sincos_result.hpp"
 
 namespace rotkit {
@@ -79,7 +87,7 @@ constexpr sincos_result<T> sincos_kernel(dword<T> r) noexcept {
 
 namespace math {
 
-/// sin(x), x in radians. T is float or double. Below 1 ULP for every finite x.
+/// sin(x), x in radians. T is float (correctly rounded) or double (below 1 ULP for every finite x).
 /// Example: `static_assert(rotkit::math::sin(0.0) == 0.0);`
 template <class T>
 constexpr T sin(T x) noexcept {
@@ -87,11 +95,11 @@ constexpr T sin(T x) noexcept {
   if constexpr (std::is_same_v<T, double>) {
     return detail::sincos_core<true, 0>(x, 0.0);
   } else {
-    return detail::sin_cos_float<0>(x);
+    return detail::sinf_cr_auto<0>(x);
   }
 }
 
-/// cos(x), x in radians. T is float or double. Below 1 ULP for every finite x.
+/// cos(x), x in radians. T is float (correctly rounded) or double (below 1 ULP for every finite x).
 /// Example: `static_assert(rotkit::math::cos(0.0) == 1.0);`
 template <class T>
 constexpr T cos(T x) noexcept {
@@ -99,7 +107,7 @@ constexpr T cos(T x) noexcept {
   if constexpr (std::is_same_v<T, double>) {
     return detail::sincos_core<true, 1>(x, 0.0);
   } else {
-    return detail::sin_cos_float<1>(x);
+    return detail::sinf_cr_auto<1>(x);
   }
 }
 
@@ -111,7 +119,8 @@ constexpr sincos_result<T> sincos(T x) noexcept {
   if constexpr (std::is_same_v<T, double>) {
     return detail::sincos_core<true, 2>(x, 0.0);
   } else {
-    return detail::sincos_float(x);
+    const detail::sincosf_cr_result r = detail::sincosf_cr_auto(x);
+    return {r.sin, r.cos};
   }
 }
 
