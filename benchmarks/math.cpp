@@ -63,10 +63,14 @@ const auto d_1e5_fresh = inputs<double>(-1e5, 1e5, 42, fresh);
 const auto f_pi_fresh = inputs<float>(-3.14159f, 3.14159f, 42, fresh);
 const auto f_1e5_fresh = inputs<float>(-1e5f, 1e5f, 42, fresh);
 
-#define ROTKIT_BENCH_PAIR(name, data, rotkit_call, std_call)                         \
-  void rotkit_##name(benchmark::State& s) { run(s, data, [](auto x) { return rotkit_call; }); } \
-  void glibc_##name(benchmark::State& s) { run(s, data, [](auto x) { return std_call; }); }     \
-  BENCHMARK(rotkit_##name);                                                          \
+#define ROTKIT_BENCH_PAIR(name, data, rotkit_call, std_call) \
+  void rotkit_##name(benchmark::State& s) {                  \
+    run(s, data, [](auto x) { return rotkit_call; });        \
+  }                                                          \
+  void glibc_##name(benchmark::State& s) {                   \
+    run(s, data, [](auto x) { return std_call; });           \
+  }                                                          \
+  BENCHMARK(rotkit_##name);                                  \
   BENCHMARK(glibc_##name);
 
 ROTKIT_BENCH_PAIR(sin_double_pi, d_pi, rotkit::math::sin(x), std::sin(x))
@@ -74,36 +78,47 @@ ROTKIT_BENCH_PAIR(cos_double_pi, d_pi, rotkit::math::cos(x), std::cos(x))
 ROTKIT_BENCH_PAIR(sin_double_1e5, d_1e5, rotkit::math::sin(x), std::sin(x))
 ROTKIT_BENCH_PAIR(cos_double_1e5, d_1e5, rotkit::math::cos(x), std::cos(x))
 // sincos: one rotkit call yielding both, against glibc's two calls (what portable code writes).
-ROTKIT_BENCH_PAIR(sincos_double_pi, d_pi, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
-ROTKIT_BENCH_PAIR(sincos_double_1e5, d_1e5, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(
+    sincos_double_pi, d_pi, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)), std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(
+    sincos_double_1e5, d_1e5, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+    std::sin(x) + std::cos(x))
 ROTKIT_BENCH_PAIR(sqrt_double, d_pos, rotkit::math::sqrt(x), std::sqrt(x))
 ROTKIT_BENCH_PAIR(sin_float_pi, f_pi, rotkit::math::sin(x), std::sin(x))
 ROTKIT_BENCH_PAIR(cos_float_pi, f_pi, rotkit::math::cos(x), std::cos(x))
 ROTKIT_BENCH_PAIR(sin_float_1e5, f_1e5, rotkit::math::sin(x), std::sin(x))
 ROTKIT_BENCH_PAIR(cos_float_1e5, f_1e5, rotkit::math::cos(x), std::cos(x))
-ROTKIT_BENCH_PAIR(sincos_float_pi, f_pi, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
-ROTKIT_BENCH_PAIR(sincos_float_1e5, f_1e5, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
-                  std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(
+    sincos_float_pi, f_pi, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)), std::sin(x) + std::cos(x))
+ROTKIT_BENCH_PAIR(
+    sincos_float_1e5, f_1e5, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)),
+    std::sin(x) + std::cos(x))
 ROTKIT_BENCH_PAIR(sqrt_float, f_pos, rotkit::math::sqrt(x), std::sqrt(x))
 
 // Fresh inputs (see the top of the file): sin, cos and sincos of each set.
 #define ROTKIT_BENCH_TRIG(suffix, data)                                                        \
   ROTKIT_BENCH_PAIR(sin_##suffix, data, rotkit::math::sin(x), std::sin(x))                     \
   ROTKIT_BENCH_PAIR(cos_##suffix, data, rotkit::math::cos(x), std::cos(x))                     \
-  ROTKIT_BENCH_PAIR(sincos_##suffix, data, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)), \
-                    std::sin(x) + std::cos(x))
+  ROTKIT_BENCH_PAIR(                                                                           \
+      sincos_##suffix, data, [](auto sc) { return sc.sin + sc.cos; }(rotkit::math::sincos(x)), \
+      std::sin(x) + std::cos(x))
 ROTKIT_BENCH_TRIG(double_pi_fresh, d_pi_fresh)
 ROTKIT_BENCH_TRIG(double_1e5_fresh, d_1e5_fresh)
 ROTKIT_BENCH_TRIG(float_pi_fresh, f_pi_fresh)
 ROTKIT_BENCH_TRIG(float_1e5_fresh, f_1e5_fresh)
 
-void rotkit_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return rotkit::math::atan2(y, x); }); }
-void glibc_atan2_double(benchmark::State& s) { run2(s, d_y, d_pi, [](double y, double x) { return std::atan2(y, x); }); }
-void rotkit_atan2_float(benchmark::State& s) { run2(s, f_y, f_pi, [](float y, float x) { return rotkit::math::atan2(y, x); }); }
-void glibc_atan2_float(benchmark::State& s) { run2(s, f_y, f_pi, [](float y, float x) { return std::atan2(y, x); }); }
+void rotkit_atan2_double(benchmark::State& s) {
+  run2(s, d_y, d_pi, [](double y, double x) { return rotkit::math::atan2(y, x); });
+}
+void glibc_atan2_double(benchmark::State& s) {
+  run2(s, d_y, d_pi, [](double y, double x) { return std::atan2(y, x); });
+}
+void rotkit_atan2_float(benchmark::State& s) {
+  run2(s, f_y, f_pi, [](float y, float x) { return rotkit::math::atan2(y, x); });
+}
+void glibc_atan2_float(benchmark::State& s) {
+  run2(s, f_y, f_pi, [](float y, float x) { return std::atan2(y, x); });
+}
 BENCHMARK(rotkit_atan2_double);
 BENCHMARK(glibc_atan2_double);
 BENCHMARK(rotkit_atan2_float);

@@ -24,11 +24,11 @@
 // code in this file, Eigen's and GLM's included, is compiled with the same flags (rotkit's target
 // adds none; Release: -O3, no -march). On a shared machine, interleave the
 // repetitions and repeat whole runs: the memory-bound n = 10^6 loops vary by +-15 % between runs.
-#include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -101,7 +101,8 @@ const inputs& data() {
 // rotation (yaw 30, pitch 20, roll 10 degrees) for the others.
 using namespace rotkit::literals;
 const auto rz = rotkit::rot_z(30_deg);
-const rotation3<double> R0 = rotation_cast<rotation3<double>>(rotkit::yaw_pitch_roll<double, rotkit::degree>{30_deg, 20_deg, 10_deg});
+const rotation3<double> R0 =
+    rotation_cast<rotation3<double>>(rotkit::yaw_pitch_roll<double, rotkit::degree>{30_deg, 20_deg, 10_deg});
 const quaternion<double> Q0 = rotation_cast<quaternion<double>>(R0);
 
 // The output array of every benchmark, of every library: `count` elements starting 64 elements
@@ -161,30 +162,27 @@ std::size_t items(const benchmark::State& state) { return static_cast<std::size_
 // ---------------------------------------------------------------------------------------------
 void rotkit_axis_rotation_apply(benchmark::State& state) {
   const std::size_t n = items(state);
-  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  const std::vector<vec3<double>> in(data().v.begin(),
+                                     data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
   output<vec3<double>> out(n);
   const auto r = rz;
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [r](auto& o, const auto& x) { o = r * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [r](auto& o, const auto& x) { o = r * x; }); });
 }
 void rotkit_rotation3_apply(benchmark::State& state) {
   const std::size_t n = items(state);
-  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  const std::vector<vec3<double>> in(data().v.begin(),
+                                     data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
   output<vec3<double>> out(n);
   const rotation3<double> r = R0;
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [r](auto& o, const auto& x) { o = r * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [r](auto& o, const auto& x) { o = r * x; }); });
 }
 void rotkit_quaternion_apply(benchmark::State& state) {
   const std::size_t n = items(state);
-  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  const std::vector<vec3<double>> in(data().v.begin(),
+                                     data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
   output<vec3<double>> out(n);
   const quaternion<double> q = Q0;
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; }); });
 }
 void rotkit_rotation3_compose(benchmark::State& state) {
   const std::size_t n = items(state);
@@ -194,44 +192,39 @@ void rotkit_rotation3_compose(benchmark::State& state) {
     a[i] = rotation_cast<rotation3<double>>(data().q1[i]);
     b[i] = rotation_cast<rotation3<double>>(data().q2[i]);
   }
-  run(state, out, [&] {
-    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
-  });
+  run(state, out,
+      [&] { map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; }); });
 }
 void rotkit_quaternion_compose(benchmark::State& state) {
   const std::size_t n = items(state);
   const std::vector<quaternion<double>> a(data().q1.begin(), data().q1.begin() + static_cast<std::ptrdiff_t>(n)),
       b(data().q2.begin(), data().q2.begin() + static_cast<std::ptrdiff_t>(n));
   output<quaternion<double>> out(n);
-  run(state, out, [&] {
-    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
-  });
+  run(state, out,
+      [&] { map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; }); });
 }
 void rotkit_matrix_to_quaternion(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<rotation3<double>> m(n);
   for (std::size_t i = 0; i < n; ++i) m[i] = rotation_cast<rotation3<double>>(data().q1[i]);
   output<quaternion<double>> out(n);
-  run(state, out, [&] {
-    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = rotation_cast<quaternion<double>>(x); });
-  });
+  run(state, out,
+      [&] { map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = rotation_cast<quaternion<double>>(x); }); });
 }
 void rotkit_quaternion_to_matrix(benchmark::State& state) {
   const std::size_t n = items(state);
   const std::vector<quaternion<double>> q(data().q1.begin(), data().q1.begin() + static_cast<std::ptrdiff_t>(n));
   output<rotation3<double>> out(n);
-  run(state, out, [&] {
-    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); });
-  });
+  run(state, out,
+      [&] { map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); }); });
 }
 void rotkit_axis_angle_to_matrix(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<rotkit::axis_angle<double>> a(n);
   for (std::size_t i = 0; i < n; ++i) a[i] = rotation_cast<rotkit::axis_angle<double>>(data().q1[i]);
   output<rotation3<double>> out(n);
-  run(state, out, [&] {
-    map1(out.data(), a.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); });
-  });
+  run(state, out,
+      [&] { map1(out.data(), a.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); }); });
 }
 void rotkit_quaternion_to_axis_angle(benchmark::State& state) {
   const std::size_t n = items(state);
@@ -255,9 +248,8 @@ void rotkit_euler_zyx_to_matrix(benchmark::State& state) {
   std::vector<rotkit::yaw_pitch_roll<double>> e(n);
   for (std::size_t i = 0; i < n; ++i) e[i] = rotation_cast<rotkit::yaw_pitch_roll<double>>(data().q1[i]);
   output<rotation3<double>> out(n);
-  run(state, out, [&] {
-    map1(out.data(), e.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); });
-  });
+  run(state, out,
+      [&] { map1(out.data(), e.data(), n, [](auto& o, const auto& x) { o = rotation_cast<rotation3<double>>(x); }); });
 }
 BENCHMARK(rotkit_axis_rotation_apply)->Arg(1024)->Arg(count);
 BENCHMARK(rotkit_rotation3_apply)->Arg(1024)->Arg(count);
@@ -273,12 +265,11 @@ BENCHMARK(rotkit_euler_zyx_to_matrix)->Arg(1024)->Arg(count);
 
 void rotkit_axis_angle_apply(benchmark::State& state) {  // the counterpart of eigen_angleaxisd_apply
   const std::size_t n = items(state);
-  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  const std::vector<vec3<double>> in(data().v.begin(),
+                                     data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
   output<vec3<double>> out(n);
   const auto a = rotation_cast<rotkit::axis_angle<double>>(Q0);
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [a](auto& o, const auto& x) { o = a * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [a](auto& o, const auto& x) { o = a * x; }); });
 }
 BENCHMARK(rotkit_axis_angle_apply)->Arg(1024)->Arg(count);
 
@@ -289,11 +280,10 @@ BENCHMARK(rotkit_axis_angle_apply)->Arg(1024)->Arg(count);
 // compares the apply rows with it.
 void floor_vec3_copy(benchmark::State& state) {
   const std::size_t n = items(state);
-  const std::vector<vec3<double>> in(data().v.begin(), data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
+  const std::vector<vec3<double>> in(data().v.begin(),
+                                     data().v.begin() + static_cast<std::ptrdiff_t>(n));  // a fresh copy
   output<vec3<double>> out(n);
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [](auto& o, const auto& x) { o = -x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [](auto& o, const auto& x) { o = -x; }); });
 }
 BENCHMARK(floor_vec3_copy)->Arg(1024)->Arg(count);
 
@@ -319,36 +309,28 @@ void eigen_matrix3d_apply_rot_z(benchmark::State& state) {  // the same matrix a
   const auto in = eigen_vectors(n);
   output<Eigen::Vector3d> out(n);
   const Eigen::Matrix3d m = to_eigen(rz.matrix());
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; }); });
 }
 void eigen_matrix3d_apply(benchmark::State& state) {
   const std::size_t n = items(state);
   const auto in = eigen_vectors(n);
   output<Eigen::Vector3d> out(n);
   const Eigen::Matrix3d m = to_eigen(R0.matrix());
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; }); });
 }
 void eigen_quaterniond_apply(benchmark::State& state) {
   const std::size_t n = items(state);
   const auto in = eigen_vectors(n);
   output<Eigen::Vector3d> out(n);
   const Eigen::Quaterniond q = to_eigen(Q0);
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; }); });
 }
 void eigen_angleaxisd_apply(benchmark::State& state) {  // for information: converts to a matrix per call
   const std::size_t n = items(state);
   const auto in = eigen_vectors(n);
   output<Eigen::Vector3d> out(n);
   const Eigen::AngleAxisd a(to_eigen(Q0));
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [a](auto& o, const auto& x) { o = a * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [a](auto& o, const auto& x) { o = a * x; }); });
 }
 void eigen_matrix3d_compose(benchmark::State& state) {
   const std::size_t n = items(state);
@@ -370,54 +352,43 @@ void eigen_quaterniond_compose(benchmark::State& state) {
     a[i] = to_eigen(data().q1[i]);
     b[i] = to_eigen(data().q2[i]);
   }
-  run(state, out, [&] {
-    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
-  });
+  run(state, out,
+      [&] { map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; }); });
 }
 void eigen_matrix_to_quaternion(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<Eigen::Matrix3d> m(n);
   for (std::size_t i = 0; i < n; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
   output<Eigen::Quaterniond> out(n);
-  run(state, out, [&] {
-    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = Eigen::Quaterniond(x); });
-  });
+  run(state, out, [&] { map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = Eigen::Quaterniond(x); }); });
 }
 void eigen_quaternion_to_matrix(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<Eigen::Quaterniond> q(n);
   for (std::size_t i = 0; i < n; ++i) q[i] = to_eigen(data().q1[i]);
   output<Eigen::Matrix3d> out(n);
-  run(state, out, [&] {
-    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = x.toRotationMatrix(); });
-  });
+  run(state, out, [&] { map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = x.toRotationMatrix(); }); });
 }
 void eigen_angleaxis_to_matrix(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<Eigen::AngleAxisd> a(n);
   for (std::size_t i = 0; i < n; ++i) a[i] = Eigen::AngleAxisd(to_eigen(data().q1[i]));
   output<Eigen::Matrix3d> out(n);
-  run(state, out, [&] {
-    map1(out.data(), a.data(), n, [](auto& o, const auto& x) { o = x.toRotationMatrix(); });
-  });
+  run(state, out, [&] { map1(out.data(), a.data(), n, [](auto& o, const auto& x) { o = x.toRotationMatrix(); }); });
 }
 void eigen_quaternion_to_angleaxis(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<Eigen::Quaterniond> q(n);
   for (std::size_t i = 0; i < n; ++i) q[i] = to_eigen(data().q1[i]);
   output<Eigen::AngleAxisd> out(n);
-  run(state, out, [&] {
-    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = Eigen::AngleAxisd(x); });
-  });
+  run(state, out, [&] { map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = Eigen::AngleAxisd(x); }); });
 }
 void eigen_matrix_to_euler_zyx(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<Eigen::Matrix3d> m(n);
   for (std::size_t i = 0; i < n; ++i) m[i] = to_eigen(data().q1[i]).toRotationMatrix();
   output<Eigen::Vector3d> out(n);
-  run(state, out, [&] {
-    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = x.eulerAngles(2, 1, 0); });
-  });
+  run(state, out, [&] { map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = x.eulerAngles(2, 1, 0); }); });
 }
 void eigen_euler_zyx_to_matrix(benchmark::State& state) {  // AngleAxis products, Eigen's documented way
   const std::size_t n = items(state);
@@ -471,18 +442,14 @@ void glm_dmat3_apply(benchmark::State& state) {
   const auto in = glm_vectors(n);
   output<glm::dvec3> out(n);
   const glm::dmat3 m = to_glm(R0.matrix());
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [m](auto& o, const auto& x) { o = m * x; }); });
 }
 void glm_dquat_apply(benchmark::State& state) {
   const std::size_t n = items(state);
   const auto in = glm_vectors(n);
   output<glm::dvec3> out(n);
   const glm::dquat q = to_glm(Q0);
-  run(state, out, [&] {
-    map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; });
-  });
+  run(state, out, [&] { map1(out.data(), in.data(), n, [q](auto& o, const auto& x) { o = q * x; }); });
 }
 void glm_dmat3_compose(benchmark::State& state) {
   const std::size_t n = items(state);
@@ -492,9 +459,8 @@ void glm_dmat3_compose(benchmark::State& state) {
     a[i] = glm::mat3_cast(to_glm(data().q1[i]));
     b[i] = glm::mat3_cast(to_glm(data().q2[i]));
   }
-  run(state, out, [&] {
-    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
-  });
+  run(state, out,
+      [&] { map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; }); });
 }
 void glm_dquat_compose(benchmark::State& state) {
   const std::size_t n = items(state);
@@ -504,27 +470,22 @@ void glm_dquat_compose(benchmark::State& state) {
     a[i] = to_glm(data().q1[i]);
     b[i] = to_glm(data().q2[i]);
   }
-  run(state, out, [&] {
-    map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; });
-  });
+  run(state, out,
+      [&] { map2(out.data(), a.data(), b.data(), n, [](auto& o, const auto& x, const auto& y) { o = x * y; }); });
 }
 void glm_matrix_to_quaternion(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<glm::dmat3> m(n);
   for (std::size_t i = 0; i < n; ++i) m[i] = glm::mat3_cast(to_glm(data().q1[i]));
   output<glm::dquat> out(n);
-  run(state, out, [&] {
-    map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = glm::quat_cast(x); });
-  });
+  run(state, out, [&] { map1(out.data(), m.data(), n, [](auto& o, const auto& x) { o = glm::quat_cast(x); }); });
 }
 void glm_quaternion_to_matrix(benchmark::State& state) {
   const std::size_t n = items(state);
   std::vector<glm::dquat> q(n);
   for (std::size_t i = 0; i < n; ++i) q[i] = to_glm(data().q1[i]);
   output<glm::dmat3> out(n);
-  run(state, out, [&] {
-    map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = glm::mat3_cast(x); });
-  });
+  run(state, out, [&] { map1(out.data(), q.data(), n, [](auto& o, const auto& x) { o = glm::mat3_cast(x); }); });
 }
 BENCHMARK(glm_dmat3_apply)->Arg(1024)->Arg(count);
 BENCHMARK(glm_dquat_apply)->Arg(1024)->Arg(count);

@@ -48,31 +48,47 @@ float glibc_sincos_sum(float x) {
   return s + c;
 }
 
-#define ROTKIT_BENCH_SET(set, data)                                                                                            \
-  void cr_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<0, false>(x); }); }       \
-  void soft_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<0, true>(x); }); }      \
-  void cur_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::math::sin(x); }); }                      \
-  void glibc_sin_##set(benchmark::State& s) { run(s, data, [](float x) { return ::sinf(x); }); }                               \
-  void cr_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<1, false>(x); }); }       \
-  void soft_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::detail::sinf_cr<1, true>(x); }); }      \
-  void cur_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return rotkit::math::cos(x); }); }                      \
-  void glibc_cos_##set(benchmark::State& s) { run(s, data, [](float x) { return ::cosf(x); }); }                               \
-  void cr_sincos_##set(benchmark::State& s) {                                                                                  \
-    run(s, data, [](float x) {                                                                                                 \
-      const auto r = rotkit::detail::sincosf_cr<false>(x);                                                                     \
-      return r.sin + r.cos;                                                                                                    \
-    });                                                                                                                        \
-  }                                                                                                                            \
-  void glibc_sincos_##set(benchmark::State& s) { run(s, data, glibc_sincos_sum); }                                             \
-  BENCHMARK(cr_sin_##set);                                                                                                     \
-  BENCHMARK(soft_sin_##set);                                                                                                   \
-  BENCHMARK(cur_sin_##set);                                                                                                    \
-  BENCHMARK(glibc_sin_##set);                                                                                                  \
-  BENCHMARK(cr_cos_##set);                                                                                                     \
-  BENCHMARK(soft_cos_##set);                                                                                                   \
-  BENCHMARK(cur_cos_##set);                                                                                                    \
-  BENCHMARK(glibc_cos_##set);                                                                                                  \
-  BENCHMARK(cr_sincos_##set);                                                                                                  \
+#define ROTKIT_BENCH_SET(set, data)                                                \
+  void cr_sin_##set(benchmark::State& s) {                                         \
+    run(s, data, [](float x) { return rotkit::detail::sinf_cr<0, false>(x); });    \
+  }                                                                                \
+  void soft_sin_##set(benchmark::State& s) {                                       \
+    run(s, data, [](float x) { return rotkit::detail::sinf_cr<0, true>(x); });     \
+  }                                                                                \
+  void cur_sin_##set(benchmark::State& s) {                                        \
+    run(s, data, [](float x) { return rotkit::math::sin(x); });                    \
+  }                                                                                \
+  void glibc_sin_##set(benchmark::State& s) {                                      \
+    run(s, data, [](float x) { return ::sinf(x); });                               \
+  }                                                                                \
+  void cr_cos_##set(benchmark::State& s) {                                         \
+    run(s, data, [](float x) { return rotkit::detail::sinf_cr<1, false>(x); });    \
+  }                                                                                \
+  void soft_cos_##set(benchmark::State& s) {                                       \
+    run(s, data, [](float x) { return rotkit::detail::sinf_cr<1, true>(x); });     \
+  }                                                                                \
+  void cur_cos_##set(benchmark::State& s) {                                        \
+    run(s, data, [](float x) { return rotkit::math::cos(x); });                    \
+  }                                                                                \
+  void glibc_cos_##set(benchmark::State& s) {                                      \
+    run(s, data, [](float x) { return ::cosf(x); });                               \
+  }                                                                                \
+  void cr_sincos_##set(benchmark::State& s) {                                      \
+    run(s, data, [](float x) {                                                     \
+      const auto r = rotkit::detail::sincosf_cr<false>(x);                         \
+      return r.sin + r.cos;                                                        \
+    });                                                                            \
+  }                                                                                \
+  void glibc_sincos_##set(benchmark::State& s) { run(s, data, glibc_sincos_sum); } \
+  BENCHMARK(cr_sin_##set);                                                         \
+  BENCHMARK(soft_sin_##set);                                                       \
+  BENCHMARK(cur_sin_##set);                                                        \
+  BENCHMARK(glibc_sin_##set);                                                      \
+  BENCHMARK(cr_cos_##set);                                                         \
+  BENCHMARK(soft_cos_##set);                                                       \
+  BENCHMARK(cur_cos_##set);                                                        \
+  BENCHMARK(glibc_cos_##set);                                                      \
+  BENCHMARK(cr_sincos_##set);                                                      \
   BENCHMARK(glibc_sincos_##set);
 
 ROTKIT_BENCH_SET(pi_rep, pi_rep)

@@ -33,8 +33,8 @@ static_assert(std::is_same_v<decltype(R_WS), const rotkit::framed<world, sensor,
 // A reading at rest plus 0.5 m/s^2 of forward acceleration: the accelerometer measures the
 // reaction to gravity along "up" (the sensor's y axis) and the acceleration along its x axis.
 constexpr auto a_S = rotkit::in<sensor>(vec3<double>{0.5, 9.8125, 0});
-constexpr auto a_B = R_BS * a_S;  // vec_in<body, ...>
-constexpr auto a_W = R_WB * a_B;  // vec_in<world, ...>
+constexpr auto a_B = R_BS * a_S;                                        // vec_in<body, ...>
+constexpr auto a_W = R_WB * a_B;                                        // vec_in<world, ...>
 static_assert(a_B == rotkit::in<body>(vec3<double>{0.5, 0, 9.8125}));   // forward, up
 static_assert(a_W == rotkit::in<world>(vec3<double>{0, 0.5, 9.8125}));  // north, up
 static_assert(R_WS * a_S == a_W);
@@ -63,7 +63,8 @@ void print(const char* name, const char* frame, const rotkit::vec_in<F, vec3<dou
 
 void print_matrix(const char* title, const rotkit::mat3<double>& m) {
   std::printf("%s\n", title);
-  for (std::size_t r = 0; r < 3; ++r) std::printf("    [%5.1f %5.1f %5.1f ]\n", m(r, 0) + 0.0, m(r, 1) + 0.0, m(r, 2) + 0.0);
+  for (std::size_t r = 0; r < 3; ++r)
+    std::printf("    [%5.1f %5.1f %5.1f ]\n", m(r, 0) + 0.0, m(r, 1) + 0.0, m(r, 2) + 0.0);
 }
 
 // Run-time values the compiler cannot fold.

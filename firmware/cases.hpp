@@ -212,7 +212,8 @@ constexpr void rot3_case(words& out, const input& in) noexcept {
   const T a = periodic_input<T>(in, special_count, T(15), 10);
   const T b = periodic_input<T>(input{{in.u[1], in.u[2], in.u[3], in.u[0]}}, special_count, T(15), 10);
   const T c = periodic_input<T>(input{{in.u[2], in.u[3], in.u[0], in.u[1]}}, special_count, T(15), 10);
-  const rotkit::rotation3<T> r = rotkit::rot_z(degrees<T>{a}) * rotkit::rot_y(degrees<T>{b}) * rotkit::rot_x(degrees<T>{c});
+  const rotkit::rotation3<T> r =
+      rotkit::rot_z(degrees<T>{a}) * rotkit::rot_y(degrees<T>{b}) * rotkit::rot_x(degrees<T>{c});
   T x{}, y{}, z{};
   if constexpr (sizeof(T) == 4) {
     x = make_float(in.u[3], -10, 10);
@@ -372,13 +373,13 @@ constexpr auto compute() noexcept {
 // Look-up tables compared word for word. Each is generated here by rotkit's constexpr generators
 // (host and cross compiler) and, on the target, also at run time with an opaque range.
 enum class table : unsigned {
-  t_sin_f256,        // sin_table<float, 256>(), full turn
-  t_sincos_q15_512,  // sincos_table<q15, 512>()
-  t_cos_q31_1024,    // cos_table<q31, 1024>()
-  t_sin_d64_quarter, // sin_table<double, 64>(quarter_wave)
-  t_rot2_f64,        // rotation_table<rotation2<float>, 64>()
-  t_rot_q15_256,     // rotation_table<fixed_rotation2<q15>, 256>()
-  t_rot_q31_256,     // rotation_table<fixed_rotation2<q31>, 256>()
+  t_sin_f256,         // sin_table<float, 256>(), full turn
+  t_sincos_q15_512,   // sincos_table<q15, 512>()
+  t_cos_q31_1024,     // cos_table<q31, 1024>()
+  t_sin_d64_quarter,  // sin_table<double, 64>(quarter_wave)
+  t_rot2_f64,         // rotation_table<rotation2<float>, 64>()
+  t_rot_q15_256,      // rotation_table<fixed_rotation2<q15>, 256>()
+  t_rot_q31_256,      // rotation_table<fixed_rotation2<q31>, 256>()
   count_
 };
 inline constexpr std::size_t table_count = static_cast<std::size_t>(table::count_);
@@ -402,7 +403,8 @@ constexpr void put_entry(words& w, const E& e) noexcept {
   if constexpr (std::is_same_v<E, rotkit::sincos_result<rotkit::q15>>) {
     w.put(e.sin);
     w.put(e.cos);
-  } else if constexpr (std::is_same_v<E, rotkit::rotation2<float>> || std::is_same_v<E, rotkit::fixed_rotation2<rotkit::q15>> ||
+  } else if constexpr (std::is_same_v<E, rotkit::rotation2<float>> ||
+                       std::is_same_v<E, rotkit::fixed_rotation2<rotkit::q15>> ||
                        std::is_same_v<E, rotkit::fixed_rotation2<rotkit::q31>>) {
     w.put(e.cos());
     w.put(e.sin());

@@ -54,7 +54,8 @@ void rotkit_fw_rot3_apply_f(const rotkit::rotation3<float>* r, const float* p, f
 }
 // rot_z(a) * rot_x(b) composed at run time, applied.
 void rotkit_fw_rot3_compose_apply_f(float a_deg, float b_deg, const float* p, float* out) {
-  const rotkit::rotation3<float> r = rotkit::rot_z(rotkit::degrees<float>{a_deg}) * rotkit::rot_x(rotkit::degrees<float>{b_deg});
+  const rotkit::rotation3<float> r =
+      rotkit::rot_z(rotkit::degrees<float>{a_deg}) * rotkit::rot_x(rotkit::degrees<float>{b_deg});
   const rotkit::vec3<float> v = r * rotkit::vec3<float>{p[0], p[1], p[2]};
   out[0] = v[0];
   out[1] = v[1];

@@ -45,8 +45,9 @@ std::size_t run_time_mismatches(const std::array<std::uint32_t, N>& constant) {
     for (std::size_t k = 0; k < fi.words; ++k) {
       if (w.w[k] != constant[i * fi.words + k]) {
         if (bad < 5) {
-          std::fprintf(stderr, "host run time != host compile time: %s case %zu word %zu: 0x%08lx != 0x%08lx\n", fi.name, i, k,
-                       static_cast<unsigned long>(w.w[k]), static_cast<unsigned long>(constant[i * fi.words + k]));
+          std::fprintf(stderr, "host run time != host compile time: %s case %zu word %zu: 0x%08lx != 0x%08lx\n",
+                       fi.name, i, k, static_cast<unsigned long>(w.w[k]),
+                       static_cast<unsigned long>(constant[i * fi.words + k]));
         }
         ++bad;
       }
@@ -89,7 +90,8 @@ std::size_t write_tables(std::FILE* out, std::index_sequence<I...>) {
         const auto run = rotkit_fw::table_words(rotkit_fw::generate<T>(full, quarter));
         for (std::size_t k = 0; k < run.size(); ++k) {
           if (run[k] != constant[k]) {
-            if (bad < 5) std::fprintf(stderr, "host run time != host compile time: %s word %zu\n", rotkit_fw::table_name(T), k);
+            if (bad < 5)
+              std::fprintf(stderr, "host run time != host compile time: %s word %zu\n", rotkit_fw::table_name(T), k);
             ++bad;
           }
         }

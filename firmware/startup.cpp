@@ -58,9 +58,8 @@ extern "C" {
 extern const vector_table rotkit_fw_vectors;
 __attribute__((section(".vectors"), used)) const vector_table rotkit_fw_vectors = {
     rotkit_fw_stack_top,
-    {rotkit_fw_reset, rotkit_fw_fault, rotkit_fw_fault, rotkit_fw_fault, rotkit_fw_fault,
-     rotkit_fw_fault, nullptr, nullptr, nullptr, nullptr, rotkit_fw_fault, rotkit_fw_fault,
-     nullptr, rotkit_fw_fault, rotkit_fw_fault}};
+    {rotkit_fw_reset, rotkit_fw_fault, rotkit_fw_fault, rotkit_fw_fault, rotkit_fw_fault, rotkit_fw_fault, nullptr,
+     nullptr, nullptr, nullptr, rotkit_fw_fault, rotkit_fw_fault, nullptr, rotkit_fw_fault, rotkit_fw_fault}};
 
 // Naked: no prologue, so no instruction runs before the FPU is on. movw/movt instead of a
 // literal pool (a naked function has no place for one).
@@ -68,14 +67,14 @@ __attribute__((naked)) void rotkit_fw_reset() {
   __asm__ volatile(
       "movw r0, #:lower16:rotkit_fw_stack_top\n\t"
       "movt r0, #:upper16:rotkit_fw_stack_top\n\t"
-      "mov sp, r0\n\t"                // also set by the core from vector 0; made explicit
-      "movw r0, #0xED88\n\t"          // CPACR, 0xE000ED88 (ARMv7-M ARM, B3.2.20)
+      "mov sp, r0\n\t"        // also set by the core from vector 0; made explicit
+      "movw r0, #0xED88\n\t"  // CPACR, 0xE000ED88 (ARMv7-M ARM, B3.2.20)
       "movt r0, #0xE000\n\t"
       "ldr r1, [r0]\n\t"
-      "orr r1, r1, #0x00F00000\n\t"   // CP10, CP11: full access
+      "orr r1, r1, #0x00F00000\n\t"  // CP10, CP11: full access
       "str r1, [r0]\n\t"
-      "dsb\n\t"                       // the write completes ...
-      "isb\n\t"                       // ... and later instructions see the FPU enabled
+      "dsb\n\t"  // the write completes ...
+      "isb\n\t"  // ... and later instructions see the FPU enabled
       "b rotkit_fw_start\n\t");
 }
 

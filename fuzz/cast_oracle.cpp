@@ -64,8 +64,8 @@ double g_src[9], g_res[9];
 int g_nsrc = 0, g_nres = 0;
 
 [[noreturn]] void violation(const char* rule, double err = 0, double bound = 0) {
-  std::fprintf(stderr, "\nrotkit_fuzz_cast_oracle: VIOLATION (%s): %s (error %a, bound %a)\n  source:", g_what, rule, err,
-               bound);
+  std::fprintf(stderr, "\nrotkit_fuzz_cast_oracle: VIOLATION (%s): %s (error %a, bound %a)\n  source:", g_what, rule,
+               err, bound);
   for (int i = 0; i < g_nsrc; ++i) std::fprintf(stderr, " %a", g_src[i]);
   std::fprintf(stderr, "\n  result:");
   for (int i = 0; i < g_nres; ++i) std::fprintf(stderr, " %a", g_res[i]);
@@ -143,7 +143,8 @@ dmat oracle(const R& r) {
               {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
               {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
   } else if constexpr (k == K::axis_angle) {
-    double n[3] = {static_cast<double>(r.axis()[0]), static_cast<double>(r.axis()[1]), static_cast<double>(r.axis()[2])};
+    double n[3] = {static_cast<double>(r.axis()[0]), static_cast<double>(r.axis()[1]),
+                   static_cast<double>(r.axis()[2])};
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (double& c : n) c /= len;
     const double a = to_radians<typename R::unit>(static_cast<double>(r.angle().value()));
@@ -310,7 +311,8 @@ void check(const From& src, bool valid, bool matrix_source) {
   // Euler angles), which the result may keep (a quaternion target) or have normalised away.
   for (int i = 0; i < g_nsrc; ++i)
     for (int j = i; j < g_nsrc; ++j)
-      small = small || (g_src[i] != 0 && g_src[j] != 0 && std::ilogb(g_src[i]) + std::ilogb(g_src[j]) < std::ilogb(src_limit));
+      small = small ||
+              (g_src[i] != 0 && g_src[j] != 0 && std::ilogb(g_src[i]) + std::ilogb(g_src[j]) < std::ilogb(src_limit));
   if (!small && (raised & FE_UNDERFLOW) != 0 && kernel_underflows(src)) small = true;
   if (!small) require(raised == 0, "flags: a valid source raised a flag other than FE_INEXACT");
   else require((raised & ~FE_UNDERFLOW) == 0, "flags: a valid source raised a flag other than FE_INEXACT/FE_UNDERFLOW");
@@ -318,8 +320,8 @@ void check(const From& src, bool valid, bool matrix_source) {
   require(t.has_value(), "valid in: try_rotation_cast empty");
   require(same_bits(*t, r), "try_rotation_cast and rotation_cast differ");
   const bool narrowing = sizeof(TT) < sizeof(TF);
-  const double bound = 16 * eps<TT>() + 16 * eps<TF>() + (narrowing ? 4 * eps<float>() : 0) +
-                       (matrix_source ? 128 * eps<TF>() : 0);
+  const double bound =
+      16 * eps<TT>() + 16 * eps<TF>() + (narrowing ? 4 * eps<float>() : 0) + (matrix_source ? 128 * eps<TF>() : 0);
   const dmat ref = oracle(src);
   const double err = distance(oracle(r), ref);
   if (!(err <= bound)) violation("valid in: the result is another rotation", err, bound);
@@ -333,17 +335,27 @@ void check(const From& src, bool valid, bool matrix_source) {
 template <class From>
 void check_targets(const From& src, bool valid, bool matrix_source, unsigned target, bool to_double) {
   using TF = typename rotkit::detail::representation_traits<From>::value_type;
-  using zxz = rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, double, rotkit::degree>;
-  using zxzf = rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, float, rotkit::degree>;
+  using zxz =
+      rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, double, rotkit::degree>;
+  using zxzf =
+      rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, float, rotkit::degree>;
   static_cast<void>(sizeof(TF));
   switch (target % 6) {
-    case 0: return to_double ? check<rotkit::rotation3<double>>(src, valid, matrix_source) : check<rotkit::rotation3<float>>(src, valid, matrix_source);
-    case 1: return to_double ? check<rotkit::quaternion<double>>(src, valid, matrix_source) : check<rotkit::quaternion<float>>(src, valid, matrix_source);
-    case 2: return to_double ? check<rotkit::axis_angle<double>>(src, valid, matrix_source) : check<rotkit::axis_angle<float>>(src, valid, matrix_source);
+    case 0:
+      return to_double ? check<rotkit::rotation3<double>>(src, valid, matrix_source)
+                       : check<rotkit::rotation3<float>>(src, valid, matrix_source);
+    case 1:
+      return to_double ? check<rotkit::quaternion<double>>(src, valid, matrix_source)
+                       : check<rotkit::quaternion<float>>(src, valid, matrix_source);
+    case 2:
+      return to_double ? check<rotkit::axis_angle<double>>(src, valid, matrix_source)
+                       : check<rotkit::axis_angle<float>>(src, valid, matrix_source);
     case 3:
       return to_double ? check<rotkit::axis_angle<double, rotkit::turn>>(src, valid, matrix_source)
                        : check<rotkit::axis_angle<float, rotkit::turn>>(src, valid, matrix_source);
-    case 4: return to_double ? check<rotkit::yaw_pitch_roll<double>>(src, valid, matrix_source) : check<rotkit::yaw_pitch_roll<float>>(src, valid, matrix_source);
+    case 4:
+      return to_double ? check<rotkit::yaw_pitch_roll<double>>(src, valid, matrix_source)
+                       : check<rotkit::yaw_pitch_roll<float>>(src, valid, matrix_source);
     default: return to_double ? check<zxz>(src, valid, matrix_source) : check<zxzf>(src, valid, matrix_source);
   }
 }
@@ -381,7 +393,8 @@ void run(reader& in, unsigned kind, decode_mode mode, unsigned target, bool to_d
     return check_targets(rotkit::rotation3<T>{m}, valid, true, target, to_double);
   }
   if (kind <= 3) {  // quaternions: the checked constructor, or from_unnormalized
-    for (int i = 0; i < 4; ++i) v[i] = decode<T>(in, mode == decode_mode::near_multiple ? decode_mode::moderate : mode, T(1));
+    for (int i = 0; i < 4; ++i)
+      v[i] = decode<T>(in, mode == decode_mode::near_multiple ? decode_mode::moderate : mode, T(1));
     if (kind == 2) {
       g_what = "quaternion{w, x, y, z}";
       const bool valid = rotkit::quaternion<T>::try_make(v[0], v[1], v[2], v[3]).has_value();
@@ -389,7 +402,8 @@ void run(reader& in, unsigned kind, decode_mode mode, unsigned target, bool to_d
     }
     g_what = "quaternion::from_unnormalized";
     const bool valid = rotkit::quaternion<T>::try_from_unnormalized(v[0], v[1], v[2], v[3]).has_value();
-    return check_targets(rotkit::quaternion<T>::from_unnormalized(v[0], v[1], v[2], v[3]), valid, false, target, to_double);
+    return check_targets(rotkit::quaternion<T>::from_unnormalized(v[0], v[1], v[2], v[3]), valid, false, target,
+                         to_double);
   }
   if (kind <= 5) {  // axis_angle in radians or degrees
     for (int i = 0; i < 3; ++i) v[i] = decode<T>(in, near ? decode_mode::moderate : mode, T(1));
@@ -397,7 +411,8 @@ void run(reader& in, unsigned kind, decode_mode mode, unsigned target, bool to_d
       v[3] = decode<T>(in, mode, quarter_rad);
       g_what = "axis_angle<T, radian>";
       const bool valid = rotkit::axis_angle<T>::try_make({v[0], v[1], v[2]}, rotkit::radians<T>{v[3]}).has_value();
-      return check_targets(rotkit::axis_angle<T>{{v[0], v[1], v[2]}, rotkit::radians<T>{v[3]}}, valid, false, target, to_double);
+      return check_targets(rotkit::axis_angle<T>{{v[0], v[1], v[2]}, rotkit::radians<T>{v[3]}}, valid, false, target,
+                           to_double);
     }
     v[3] = decode<T>(in, mode, T(90));
     g_what = "axis_angle<T, degree>";

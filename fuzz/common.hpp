@@ -98,7 +98,8 @@ T decode(reader& r, decode_mode mode, T step) noexcept {
     case decode_mode::moderate: {
       constexpr int frac = std::is_same_v<T, float> ? 23 : 52;
       constexpr int bias = std::is_same_v<T, float> ? 127 : 1023;
-      constexpr B exp_mask = static_cast<B>(static_cast<B>(static_cast<B>(B{1} << (8 * sizeof(B) - 1 - frac)) - 1u) << frac);
+      constexpr B exp_mask =
+          static_cast<B>(static_cast<B>(static_cast<B>(B{1} << (8 * sizeof(B) - 1 - frac)) - 1u) << frac);
       const B sign_frac = static_cast<B>(raw & static_cast<B>(~exp_mask));
       const B e = static_cast<B>(bias - 40 + static_cast<int>((raw >> frac) % 81u));
       return from_bits<T>(sign_frac | (e << frac));

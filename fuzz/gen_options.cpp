@@ -87,7 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!rotkit::lut::is_valid_range(rotkit::lut::turn_range{o.range.first, o.range.last, o.range.den}, o.entries))
     violation("accepted a range that is not valid for the entries", args);
   const std::string name = o.name.empty() ? rotkit_gen::default_name(o) : o.name;
-  if (!c_identifier(name)) violation("accepted a name (or made a default name) that is not a usable C identifier", args);
+  if (!c_identifier(name))
+    violation("accepted a name (or made a default name) that is not a usable C identifier", args);
   if (argc > 1 && o.args.size() != static_cast<std::size_t>(argc - 1)) violation("args is not argv[1..]", args);
   return 0;
 }

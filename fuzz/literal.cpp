@@ -30,8 +30,10 @@ namespace lp = rotkit::detail::literal_parse_impl;
 
 [[noreturn]] void violation(const char* type, const char* s, std::size_t n, const char* what, unsigned long long got,
                             unsigned long long want) {
-  std::fprintf(stderr, "\nrotkit_fuzz_literal: VIOLATION (%s): %s\n  literal (%zu chars): \"%.*s\"\n  got 0x%llx, expected 0x%llx\n",
-               type, what, n, static_cast<int>(n > 400 ? 400 : n), s, got, want);
+  std::fprintf(
+      stderr,
+      "\nrotkit_fuzz_literal: VIOLATION (%s): %s\n  literal (%zu chars): \"%.*s\"\n  got 0x%llx, expected 0x%llx\n",
+      type, what, n, static_cast<int>(n > 400 ? 400 : n), s, got, want);
   __builtin_trap();
 }
 
@@ -119,7 +121,8 @@ void check(const char* s, std::size_t n) {
   const lp::format f = lp::format_of<T>();
   const lp::result r = lp::convert(f, s, static_cast<int>(n));
   const auto st = static_cast<unsigned>(r.st);
-  if (st > static_cast<unsigned>(lp::status::capacity)) violation(rotkit_fuzz::type_name<T>(), s, n, "status out of range", st, 0);
+  if (st > static_cast<unsigned>(lp::status::capacity))
+    violation(rotkit_fuzz::type_name<T>(), s, n, "status out of range", st, 0);
   const kind k = valid_literal(s, n);
   if (k == kind::invalid) return;  // the compiler never passes such a string; only safety is checked
 

@@ -29,8 +29,8 @@
 #include <rotkit/math/asin.hpp>
 #include <rotkit/math/atan.hpp>
 #include <rotkit/math/sincos.hpp>
-#include <rotkit/math/tan.hpp>
 #include <rotkit/math/sqrt.hpp>
+#include <rotkit/math/tan.hpp>
 #include <rotkit/trig.hpp>
 
 #include <cmath>
@@ -81,7 +81,8 @@ template <class T>
 void note_error(const char* fn, double err, double& worst) {
   if (err > worst) {
     worst = err;
-    if (rotkit_fuzz::verbose()) std::fprintf(stderr, "rotkit_fuzz_math: max %s<%s> %.4f ULP\n", fn, type_name<T>(), err);
+    if (rotkit_fuzz::verbose())
+      std::fprintf(stderr, "rotkit_fuzz_math: max %s<%s> %.4f ULP\n", fn, type_name<T>(), err);
   }
 }
 
@@ -185,7 +186,7 @@ void check_periodic(T x, const char* fn, double& worst_err) {
   rotkit_test::set_exact(xm, x);
   mpfr_set_ui(step, period, MPFR_RNDN);
   mpfr_div_ui(step, step, 8, MPFR_RNDN);  // exact for 1, 360, 400
-  mpfr_fmod(rem, xm, step, MPFR_RNDN);     // exact
+  mpfr_fmod(rem, xm, step, MPFR_RNDN);    // exact
   bool special = mpfr_zero_p(rem) != 0;
   if (period % 12 == 0) {
     mpfr_set_ui(step, period / 12, MPFR_RNDN);
@@ -269,7 +270,6 @@ void check_hypot(T x, T y) {
   require_ulp(c, "hypot error >= 1 ULP", r, e, 1.0, worst<T>().hypot);
 }
 
-
 // ---- tan, asin, acos -----------------------------------------------------------------------
 
 template <class T>
@@ -316,7 +316,8 @@ void check_tan_periodic(T x, const char* fn) {
     mpfr_fmod(rem, xm, step, MPFR_RNDN);
     special = special || mpfr_zero_p(rem) != 0;
   }
-  if (special) require_correctly_rounded(c, "tan at a multiple of 45 or 30 degrees: not RN(mpfr_tanu), sign included", r, e);
+  if (special)
+    require_correctly_rounded(c, "tan at a multiple of 45 or 30 degrees: not RN(mpfr_tanu), sign included", r, e);
 }
 
 template <class T>
@@ -342,7 +343,18 @@ void check_asin_acos(T x) {
 // ---- dispatch ------------------------------------------------------------------------------
 
 enum class fn : unsigned {
-  radians, degrees, turns, gradians, atan, atan2, sqrt, hypot, tan, tan_periodic, asin_acos, count
+  radians,
+  degrees,
+  turns,
+  gradians,
+  atan,
+  atan2,
+  sqrt,
+  hypot,
+  tan,
+  tan_periodic,
+  asin_acos,
+  count
 };
 
 template <class T>
@@ -351,8 +363,12 @@ void run(rotkit_fuzz::reader& in, fn f, rotkit_fuzz::decode_mode mode) {
   const T half_pi = static_cast<T>(1.57079632679489661923);  // the step of near_multiple in radians
   switch (f) {
     case fn::radians: check_radians(decode<T>(in, mode, half_pi)); break;
-    case fn::degrees: check_periodic<T, rotkit::degree>(decode<T>(in, mode, T(90)), "sin/cos(degrees)", worst<T>().deg); break;
-    case fn::turns: check_periodic<T, rotkit::turn>(decode<T>(in, mode, T(0.25)), "sin/cos(turns)", worst<T>().turn); break;
+    case fn::degrees:
+      check_periodic<T, rotkit::degree>(decode<T>(in, mode, T(90)), "sin/cos(degrees)", worst<T>().deg);
+      break;
+    case fn::turns:
+      check_periodic<T, rotkit::turn>(decode<T>(in, mode, T(0.25)), "sin/cos(turns)", worst<T>().turn);
+      break;
     case fn::gradians:
       check_periodic<T, rotkit::gradian>(decode<T>(in, mode, T(100)), "sin/cos(gradians)", worst<T>().grad);
       break;

@@ -237,8 +237,8 @@ enum class mode : unsigned { raw, moderate, near_rotation };
 
 template <class T>
 T value(rotkit_fuzz::reader& in, mode md) {
-  return rotkit_fuzz::decode<T>(in, md == mode::raw ? rotkit_fuzz::decode_mode::raw : rotkit_fuzz::decode_mode::moderate,
-                                T(1));
+  return rotkit_fuzz::decode<T>(
+      in, md == mode::raw ? rotkit_fuzz::decode_mode::raw : rotkit_fuzz::decode_mode::moderate, T(1));
 }
 
 // A perturbation of a few to a few thousand epsilon: signed byte * eps * 2^(0..11).
@@ -338,8 +338,8 @@ void fuzz_from_matrix(rotkit_fuzz::reader& in, mode md, bool custom_tol) {
   for (std::size_t k = 0; k < 9; ++k) rec[k] = m(k / 3, k % 3);
   rec[9] = tol;
   record("rotation3::try_from_matrix(m, tol) [m row-major, tol]", rec, 10);
-  const std::optional<rotkit::rotation3<T>> r = custom_tol ? rotkit::rotation3<T>::try_make(m, tol)
-                                                           : rotkit::rotation3<T>::try_make(m);
+  const std::optional<rotkit::rotation3<T>> r =
+      custom_tol ? rotkit::rotation3<T>::try_make(m, tol) : rotkit::rotation3<T>::try_make(m);
   if (!matrix_finite(m)) {
     require<T>(!r, "accepted a matrix with a non-finite entry");
     return;
@@ -347,7 +347,8 @@ void fuzz_from_matrix(rotkit_fuzz::reader& in, mode md, bool custom_tol) {
   const rotation_verdict<T> v = exact_rotation_verdict(m, tol);
   if (r) {
     for (std::size_t k = 0; k < 9; ++k)
-      require<T>(bits_of(r->matrix()(k / 3, k % 3)) == bits_of(m(k / 3, k % 3)), "stored matrix differs from the input");
+      require<T>(bits_of(r->matrix()(k / 3, k % 3)) == bits_of(m(k / 3, k % 3)),
+                 "stored matrix differs from the input");
     require<T>(!v.clearly_outside, "accepted a matrix that is clearly not a rotation within tol (exact check)");
     require<T>(rotkit::is_rotation(r->matrix(), tol), "result fails is_rotation(matrix, tol)");
   } else {
@@ -372,13 +373,14 @@ void fuzz_quaternion_try_make(rotkit_fuzz::reader& in, mode md, bool custom_tol)
   // (exact near 1 by Sterbenz, else one more rounding) and abs; underflow: 4 subnormals.
   const double u = std::ldexp(1.0, -digits<T>());
   const double err = exact_norm2_error(c, 4);
-  const double margin = 3.01 * u * exact_norm2(c, 4) + u * err + 8.0 * static_cast<double>(std::numeric_limits<T>::denorm_min());
+  const double margin =
+      3.01 * u * exact_norm2(c, 4) + u * err + 8.0 * static_cast<double>(std::numeric_limits<T>::denorm_min());
   const auto tol_d = static_cast<double>(tol);
   const bool zero = c[0] == T(0) && c[1] == T(0) && c[2] == T(0) && c[3] == T(0);
   if (q) {
     require<T>(!zero, "accepted the zero quaternion");
-    require<T>(bits_of(q->w()) == bits_of(c[0]) && bits_of(q->x()) == bits_of(c[1]) && bits_of(q->y()) == bits_of(c[2]) &&
-                   bits_of(q->z()) == bits_of(c[3]),
+    require<T>(bits_of(q->w()) == bits_of(c[0]) && bits_of(q->x()) == bits_of(c[1]) &&
+                   bits_of(q->y()) == bits_of(c[2]) && bits_of(q->z()) == bits_of(c[3]),
                "try_make changed the components");
     require<T>(!(err - margin > tol_d), "accepted a quaternion clearly not unit within tol (exact check)");
   } else {
@@ -414,7 +416,8 @@ void fuzz_axis_angle(rotkit_fuzz::reader& in, mode md) {
   check_axis_angle(*r, "axis_angle axis is not unit within default_tolerance");
   int nonzero = 0;
   for (int i = 0; i < 3; ++i) {
-    require<T>(std::signbit(r->axis()[static_cast<std::size_t>(i)]) == std::signbit(v[i]), "axis component changed sign");
+    require<T>(std::signbit(r->axis()[static_cast<std::size_t>(i)]) == std::signbit(v[i]),
+               "axis component changed sign");
     nonzero += v[i] != T(0) ? 1 : 0;
   }
   // "A unit vector with one non-zero component is kept exactly" (axis_angle.hpp); scaling by a
@@ -424,7 +427,8 @@ void fuzz_axis_angle(rotkit_fuzz::reader& in, mode md) {
     for (int i = 0; i < 3; ++i) {
       int ex = 0;
       if (v[i] != T(0) && std::frexp(v[i], &ex) == (v[i] < T(0) ? T(-0.5) : T(0.5)))
-        require<T>(std::abs(r->axis()[static_cast<std::size_t>(i)]) == T(1), "a principal axis 2^k e_i is not kept exactly");
+        require<T>(std::abs(r->axis()[static_cast<std::size_t>(i)]) == T(1),
+                   "a principal axis 2^k e_i is not kept exactly");
     }
 }
 
@@ -479,7 +483,8 @@ void check_cast_result(const rotkit::axis_angle<T>& r, bool canonical) {
   check_axis_angle(r, "try_rotation_cast<axis_angle>: axis not unit within default_tolerance");
   if (!canonical) return;
   const T pi = static_cast<T>(3.14159265358979323846);  // RN(pi) in T (RN in double, then T)
-  require<T>(r.angle().value() >= T(0) && r.angle().value() <= pi, "try_rotation_cast<axis_angle>: angle not in [0, pi]");
+  require<T>(r.angle().value() >= T(0) && r.angle().value() <= pi,
+             "try_rotation_cast<axis_angle>: angle not in [0, pi]");
 }
 template <class T>
 void check_cast_result(const rotkit::yaw_pitch_roll<T>& e, bool canonical) {
@@ -581,7 +586,8 @@ void run(rotkit_fuzz::reader& in, unsigned what, mode md, unsigned variant) {
       break;
     case 5:
       if ((variant & 1u) != 0) {
-        fuzz_euler<rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, T, rotkit::degree>>(
+        fuzz_euler<
+            rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, T, rotkit::degree>>(
             in, md, "euler<z, x, z, extrinsic, T, degree>::try_make");
       } else {
         fuzz_euler<rotkit::yaw_pitch_roll<T>>(in, md, "yaw_pitch_roll<T>::try_make");

@@ -127,8 +127,8 @@ static_assert((359.5_deg).wrapped() == -0.5_deg);
 static_assert(degrees<double>{1e17}.wrapped() == degrees<double>{-80});  // 10^17 = 280 (mod 360)
 static_assert(degrees<double>{1e17 + 80}.wrapped().value() == 0);
 static_assert(degrees<double>{1e17 + 90}.wrapped().value() == 16);  // 1e17 + 90 rounds to 1e17 + 96
-static_assert(degrees<double>{0x1p1000}.wrapped().value() == 16);  // 2^1000 mod 360 = 16
-static_assert(degrees<float>{1e30f}.wrapped().value() == 120.0f);  // 1e30f = 1000000015047466219876688855040
+static_assert(degrees<double>{0x1p1000}.wrapped().value() == 16);   // 2^1000 mod 360 = 16
+static_assert(degrees<float>{1e30f}.wrapped().value() == 120.0f);   // 1e30f = 1000000015047466219876688855040
 static_assert((1.75_turn).wrapped() == -0.25_turn);
 static_assert((0.5_turn).wrapped() == -0.5_turn);
 static_assert((450_grad).wrapped() == 50_grad);

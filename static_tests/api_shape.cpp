@@ -28,11 +28,12 @@ using framed3 = rotkit::framed<world, body, rotation3<double>>;
 template <class R, class = void>
 struct has_members : std::false_type {};
 template <class R>
-struct has_members<R, std::void_t<decltype(std::declval<const R&>().matrix()), decltype(std::declval<const R&>().inverse()),
-                                  decltype(std::declval<const R&>().transpose()), decltype(std::declval<const R&>().row(0)),
-                                  decltype(std::declval<const R&>().col(0)),
-                                  decltype(std::declval<const R&>() == std::declval<const R&>()),
-                                  decltype(std::declval<const R&>() != std::declval<const R&>())>>
+struct has_members<
+    R, std::void_t<decltype(std::declval<const R&>().matrix()), decltype(std::declval<const R&>().inverse()),
+                   decltype(std::declval<const R&>().transpose()), decltype(std::declval<const R&>().row(0)),
+                   decltype(std::declval<const R&>().col(0)),
+                   decltype(std::declval<const R&>() == std::declval<const R&>()),
+                   decltype(std::declval<const R&>() != std::declval<const R&>())>>
     : std::bool_constant<std::is_base_of_v<rotkit::rotation_base<R>, R> &&
                          std::is_same_v<decltype(std::declval<const R&>().transpose()),
                                         decltype(std::declval<const R&>().inverse())>> {};
@@ -41,7 +42,8 @@ template <class... R>
 constexpr bool all_have_members(rotkit::type_list<R...>) {
   return (has_members<R>::value && ...);
 }
-static_assert(all_have_members(rotkit::rotation_types<double>{}) && all_have_members(rotkit::rotation_types<float, rotkit::turn>{}));
+static_assert(all_have_members(rotkit::rotation_types<double>{}) &&
+              all_have_members(rotkit::rotation_types<float, rotkit::turn>{}));
 static_assert(has_members<rotation2<double>>::value && has_members<rotation2<float>>::value);
 // framed is a wrapper, not a rotation type (it forwards to the rotation it holds)
 static_assert(!std::is_base_of_v<rotkit::rotation_base<framed3>, framed3>);
@@ -58,7 +60,8 @@ constexpr bool rows_cols_transpose(const R& r) {
   return ok;
 }
 constexpr auto R3 = rotkit::rot_z(30_deg) * rotkit::rot_x(45_deg);
-static_assert(rows_cols_transpose(R3) && rows_cols_transpose(rotkit::rot_y(30_deg)) && rows_cols_transpose(rotation2<float>{10_degf}));
+static_assert(rows_cols_transpose(R3) && rows_cols_transpose(rotkit::rot_y(30_deg)) &&
+              rows_cols_transpose(rotation2<float>{10_degf}));
 static_assert(rows_cols_transpose(rotkit::rotation_cast<quaternion<double>>(R3)));
 static_assert(rows_cols_transpose(rotkit::rotation_cast<axis_angle<double, rotkit::degree>>(R3)));
 static_assert(rows_cols_transpose(ypr{10_deg, 20_deg, 30_deg}) && rows_cols_transpose(zxz{1_radf, 2_radf, 3_radf}));
@@ -72,7 +75,8 @@ static_assert(quaternion<double>{0.5, 0.5, 0.5, 0.5}.transpose().matrix() ==
 constexpr quaternion<double> q{0.5, 0.5, 0.5, 0.5};
 static_assert(q != -q && rotkit::same_rotation(q, -q) && rotkit::same_rotation(q, -q, 0.0));
 static_assert(rotkit::same_rotation(rotkit::rot_z(90_deg), rotkit::rotation_cast<ypr>(rotkit::rot_z(90_deg))));
-static_assert(rotkit::same_rotation(axis_angle<double>{vec3<double>{0, 0, 1}, 1_rad}, axis_angle<double>{vec3<double>{0, 0, -1}, -1_rad}));
+static_assert(rotkit::same_rotation(axis_angle<double>{vec3<double>{0, 0, 1}, 1_rad},
+                                    axis_angle<double>{vec3<double>{0, 0, -1}, -1_rad}));
 
 // ---------------------------------------------------------------------------------------------
 // Rule 1: each checked constructor has a try_make with the same arguments
@@ -91,13 +95,15 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 static_assert(!rotation2<double>::try_make(rotkit::radians<double>{inf}));
 static_assert(!axis_rotation<axis::x, double>::try_make(rotkit::degrees<double>{-inf}));
 static_assert(!rotation3<double>::try_make(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, -1}));
-static_assert(!rotation3<double>::try_make(R3.matrix() * 1.001) && rotation3<double>::try_make(R3.matrix() * 1.001, 0.01));
+static_assert(!rotation3<double>::try_make(R3.matrix() * 1.001) &&
+              rotation3<double>::try_make(R3.matrix() * 1.001, 0.01));
 static_assert(!quaternion<double>::try_make(1, 1, 0, 0) && !ypr::try_make(rotkit::degrees<double>{inf}, 0_deg, 0_deg));
 // named factories from another kind of input: from_X with try_from_X
 static_assert(rotation3<double>::try_from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0, 1}) ==
               std::optional<rotation3<double>>{rotation3<double>::from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0, 1})});
 static_assert(!rotation3<double>::try_from_rows({0, 1, 0}, {1, 0, 0}, {0, 0, 1}));  // left-handed
-static_assert(quaternion<double>::try_from_unnormalized(2, 0, 0, 0) == quaternion<double>::from_unnormalized(2, 0, 0, 0));
+static_assert(quaternion<double>::try_from_unnormalized(2, 0, 0, 0) ==
+              quaternion<double>::from_unnormalized(2, 0, 0, 0));
 // the plane rotations are made the same way: the angle in the constructor
 static_assert(std::is_constructible_v<rotkit::fixed_rotation2<rotkit::q15>, rotkit::turns<double>> &&
               !std::is_convertible_v<rotkit::turns<double>, rotkit::fixed_rotation2<rotkit::q15>>);
@@ -109,21 +115,25 @@ static_assert(rotkit::fixed_rotation2<rotkit::q15>{0.25_turn}.sin() == rotkit::q
 // Rule 4: one name, one meaning; every public trait is_X_v has its class template is_X
 // ---------------------------------------------------------------------------------------------
 static_assert((370_deg).wrapped() == 10_deg);  // angle: wrap
-static_assert(rotkit::rot_z(90_deg).normalized() == rotkit::rot_z(90_deg) && q.normalized() == q);  // rotations: renormalise
+static_assert(rotkit::rot_z(90_deg).normalized() == rotkit::rot_z(90_deg) &&
+              q.normalized() == q);  // rotations: renormalise
 static_assert(rotkit::lut::try_sin_entry<rotkit::q15>(rotkit::lut::full_turn, 1024, 256)->raw() == 32767);
 static_assert(!rotkit::lut::try_cos_entry<float>(rotkit::lut::full_turn, 0, 0));
 template <template <class> class Trait, class Yes, class No>
 constexpr bool trait_pair(bool v_yes, bool v_no) {
   return Trait<Yes>::value && !Trait<No>::value && v_yes && !v_no;
 }
-static_assert(trait_pair<rotkit::is_angle, rotkit::degrees<float>, double>(rotkit::is_angle_v<rotkit::degrees<float>>, rotkit::is_angle_v<double>));
+static_assert(trait_pair<rotkit::is_angle, rotkit::degrees<float>, double>(rotkit::is_angle_v<rotkit::degrees<float>>,
+                                                                           rotkit::is_angle_v<double>));
 static_assert(trait_pair<rotkit::is_axis, axis::y, int>(rotkit::is_axis_v<axis::y>, rotkit::is_axis_v<int>));
-static_assert(trait_pair<rotkit::is_euler_order, rotkit::extrinsic, axis::x>(rotkit::is_euler_order_v<rotkit::extrinsic>,
-                                                                             rotkit::is_euler_order_v<axis::x>));
-static_assert(trait_pair<rotkit::is_euler, ypr, rotation3<double>>(rotkit::is_euler_v<ypr>, rotkit::is_euler_v<rotation3<double>>));
-static_assert(trait_pair<rotkit::is_fixed, rotkit::q31, float>(rotkit::is_fixed_v<rotkit::q31>, rotkit::is_fixed_v<float>));
+static_assert(trait_pair<rotkit::is_euler_order, rotkit::extrinsic, axis::x>(
+    rotkit::is_euler_order_v<rotkit::extrinsic>, rotkit::is_euler_order_v<axis::x>));
+static_assert(trait_pair<rotkit::is_euler, ypr, rotation3<double>>(rotkit::is_euler_v<ypr>,
+                                                                   rotkit::is_euler_v<rotation3<double>>));
+static_assert(trait_pair<rotkit::is_fixed, rotkit::q31, float>(rotkit::is_fixed_v<rotkit::q31>,
+                                                               rotkit::is_fixed_v<float>));
 static_assert(rotkit::is_rotation_type<quaternion<float>>::value && rotkit::is_rotation_type_v<zxz> &&
               !rotkit::is_rotation_type_v<rotation2<double>> && !rotkit::is_rotation_type_v<mat3<double>>);
 static_assert(trait_pair<rotkit::is_framed, framed3, rotation3<double>>(rotkit::is_framed_v<framed3>,
-                                                                       rotkit::is_framed_v<rotation3<double>>));
+                                                                        rotkit::is_framed_v<rotation3<double>>));
 }  // namespace

@@ -181,8 +181,7 @@ static_assert(rotkit::rot_x(30.0 * bu::degree::degrees) == rotkit::rot_x(30_deg)
 static_assert(rotkit::rot_y(50.0 * bu::gradian::gradians) == rotkit::rot_y(50_grad));
 static_assert(rotkit::rot_z(0.25 * bu::revolution::revolutions) == rotkit::rot_z(0.25_turn));
 static_assert(rotkit::rot_z(0.7 * bu::si::radians) == rotkit::rot_z(0.7_rad));
-static_assert(rotkit::rot_z(90.0 * bu::degree::degrees).matrix() ==
-              rotkit::mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1});
+static_assert(rotkit::rot_z(90.0 * bu::degree::degrees).matrix() == rotkit::mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1});
 static_assert(rotkit::rot_x(5400.0 * u_arcmin{}) == rotkit::rot_x(90_deg));
 static_assert(rotkit::rot_x(90.0f * bu::degree::degrees) == rotkit::rot_x(90_degf));
 

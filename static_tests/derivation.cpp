@@ -60,10 +60,10 @@ static_assert((rotkit::rotation2(1_deg) * vec2<double>{1, 0})[1] > 0);
 constexpr vec2<double> p2{3, -2};
 static_assert(rotkit::rotation2(t1).row(0) == vec2<double>{c1, -s1});
 static_assert(rotkit::rotation2(t1).row(1) == vec2<double>{s1, c1});
-static_assert(rotkit::rotation2(t1) * p2 ==
-              vec2<double>{rotkit::dot(p2, rotkit::rotation2(t1).row(0)), rotkit::dot(p2, rotkit::rotation2(t1).row(1))});
-static_assert(rotkit::rotation2(t2) * p2 ==
-              vec2<double>{rotkit::dot(p2, rotkit::rotation2(t2).row(0)), rotkit::dot(p2, rotkit::rotation2(t2).row(1))});
+static_assert(rotkit::rotation2(t1) * p2 == vec2<double>{rotkit::dot(p2, rotkit::rotation2(t1).row(0)),
+                                                         rotkit::dot(p2, rotkit::rotation2(t1).row(1))});
+static_assert(rotkit::rotation2(t2) * p2 == vec2<double>{rotkit::dot(p2, rotkit::rotation2(t2).row(0)),
+                                                         rotkit::dot(p2, rotkit::rotation2(t2).row(1))});
 // rotating p by t = expressing p in the frame rotated by -t
 static_assert(near(rotkit::rotation2(t1) * p2,
                    vec2<double>{rotkit::dot(p2, rotkit::rotation2(-t1) * vec2<double>{1, 0}),
@@ -118,9 +118,9 @@ constexpr vec3<double> p3{0.5, -2, 3};
 constexpr auto G = rotkit::rot_z(t1) * rotkit::rot_x(t2) * rotkit::rot_y(t3);  // general rotation3
 static_assert(std::is_same_v<std::remove_const_t<decltype(G)>, rotkit::rotation3<double>>);
 static_assert(G * p3 == vec3<double>{rotkit::dot(p3, G.row(0)), rotkit::dot(p3, G.row(1)), rotkit::dot(p3, G.row(2))});
-static_assert(rotkit::rot_y(t1) * p3 ==
-              vec3<double>{rotkit::dot(p3, rotkit::rot_y(t1).row(0)), rotkit::dot(p3, rotkit::rot_y(t1).row(1)),
-                           rotkit::dot(p3, rotkit::rot_y(t1).row(2))});
+static_assert(rotkit::rot_y(t1) * p3 == vec3<double>{rotkit::dot(p3, rotkit::rot_y(t1).row(0)),
+                                                     rotkit::dot(p3, rotkit::rot_y(t1).row(1)),
+                                                     rotkit::dot(p3, rotkit::rot_y(t1).row(2))});
 // the axis rotation's 4-multiplication apply equals the full matrix product
 static_assert(rotkit::rot_x(t2) * p3 == rotkit::rot_x(t2).matrix() * p3);
 static_assert(rotkit::rot_y(t2) * p3 == rotkit::rot_y(t2).matrix() * p3);
@@ -145,7 +145,7 @@ static_assert(rotkit::rotation3<double>::from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0,
 static_assert(G.row(0) == G.inverse() * vec3<double>{1, 0, 0} || near(G.row(0), G.inverse() * vec3<double>{1, 0, 0}));
 static_assert(near(G.row(2), G.inverse() * vec3<double>{0, 0, 1}));
 // and the columns are the images of the axes: col i = R e_i
-static_assert(near(G.col(1), G * vec3<double>{0, 1, 0}));
+static_assert(near(G.col(1), (G * vec3<double>{0, 1, 0})));
 static_assert(rotkit::is_rotation(rotkit::rotation2(t2).matrix()));
 static_assert(rotkit::is_rotation(rotkit::rot_y(t3).matrix()));
 

@@ -47,7 +47,8 @@ using ypr = rotkit::yaw_pitch_roll<double, deg>;
 using rpy = rotkit::roll_pitch_yaw<double, deg>;
 static_assert(std::is_same_v<ypr, euler<ax::z, ax::y, ax::x, intrinsic, double, deg>>);
 static_assert(std::is_same_v<rpy, euler<ax::x, ax::y, ax::z, extrinsic, double, deg>>);
-static_assert(std::is_same_v<rotkit::yaw_pitch_roll<float>, euler<ax::z, ax::y, ax::x, intrinsic, float, rotkit::radian>>);
+static_assert(
+    std::is_same_v<rotkit::yaw_pitch_roll<float>, euler<ax::z, ax::y, ax::x, intrinsic, float, rotkit::radian>>);
 static_assert(ypr::is_tait_bryan && !euler<ax::z, ax::x, ax::z, intrinsic, double>::is_tait_bryan);
 static_assert(std::is_same_v<decltype(ypr{}.inverse()), euler<ax::x, ax::y, ax::z, intrinsic, double, deg>>);
 static_assert(std::is_same_v<decltype(rpy{}.inverse()), euler<ax::z, ax::y, ax::x, extrinsic, double, deg>>);
@@ -57,12 +58,12 @@ static_assert(ypr{}.matrix() == rotkit::identity<double, 3>());
 static_assert(!std::is_constructible_v<ypr, double, double, double>);  // angles, not numbers
 // Another convention or value type never converts implicitly, and detection idioms see it (the
 // converting constructor is deleted, not a static_assert in a body): convert with rotation_cast.
-static_assert(!std::is_convertible_v<ypr, euler<ax::x, ax::y, ax::z, intrinsic, double, deg>>);   // sequence
-static_assert(!std::is_convertible_v<ypr, euler<ax::z, ax::y, ax::x, extrinsic, double, deg>>);   // order
+static_assert(!std::is_convertible_v<ypr, euler<ax::x, ax::y, ax::z, intrinsic, double, deg>>);  // sequence
+static_assert(!std::is_convertible_v<ypr, euler<ax::z, ax::y, ax::x, extrinsic, double, deg>>);  // order
 static_assert(!std::is_convertible_v<euler<ax::z, ax::y, ax::x, intrinsic, double>,
                                      euler<ax::x, ax::y, ax::z, extrinsic, double>>);  // same rotation, other type
 static_assert(!std::is_convertible_v<ypr, rotkit::yaw_pitch_roll<float, deg>>);        // value type
-static_assert(!std::is_constructible_v<rotkit::yaw_pitch_roll<float, deg>, ypr>);     // not even explicitly
+static_assert(!std::is_constructible_v<rotkit::yaw_pitch_roll<float, deg>, ypr>);      // not even explicitly
 static_assert(!std::is_constructible_v<euler<ax::z, ax::x, ax::z, intrinsic, double, deg>, ypr>);
 static_assert(std::is_convertible_v<ypr, rotkit::yaw_pitch_roll<double, rotkit::turn>>);  // same convention
 // the same convention in another unit converts implicitly (rounded once), like angle
@@ -94,8 +95,9 @@ constexpr bool meaning_holds(D a1, D a2, D a3) {
          // and intrinsic A1 A2 A3 (a1, a2, a3) is extrinsic A3 A2 A1 (a3, a2, a1), exactly
          ei{a1, a2, a3}.matrix() == euler<A3, A2, A1, extrinsic, double, deg>{a3, a2, a1}.matrix();
 }
-#define ROTKIT_MEANING(a, b, c) \
-  static_assert(meaning_holds<ax::a, ax::b, ax::c>(D{37}, D{-61}, D{118}), #a #b #c ": intrinsic = moving axes, extrinsic = fixed axes");
+#define ROTKIT_MEANING(a, b, c)                                            \
+  static_assert(meaning_holds<ax::a, ax::b, ax::c>(D{37}, D{-61}, D{118}), \
+                #a #b #c ": intrinsic = moving axes, extrinsic = fixed axes");
 ROTKIT_MEANING(x, y, z)
 ROTKIT_MEANING(x, z, y)
 ROTKIT_MEANING(y, x, z)
@@ -121,7 +123,8 @@ static_assert(near((ypr{30_deg, 20_deg, 10_deg} * p)[0], (ypr{30_deg, 20_deg, 10
 static_assert(near((rpy{30_deg, 20_deg, 10_deg} * p)[2], (rpy{30_deg, 20_deg, 10_deg}.matrix() * p)[2], 8 * eps));
 // inverse: the reversed sequence, angles negated and reversed, exactly the transpose here
 static_assert(ypr{90_deg, 90_deg, 0_deg}.inverse().matrix() == rotkit::transpose(ypr{90_deg, 90_deg, 0_deg}.matrix()));
-static_assert(near(ypr{30_deg, 20_deg, 10_deg}.inverse().matrix(), rotkit::transpose(ypr{30_deg, 20_deg, 10_deg}.matrix()), 2 * eps));
+static_assert(near(ypr{30_deg, 20_deg, 10_deg}.inverse().matrix(),
+                   rotkit::transpose(ypr{30_deg, 20_deg, 10_deg}.matrix()), 2 * eps));
 static_assert(ypr{30_deg, 20_deg, 10_deg}.inverse().first().value() == -10);
 
 // ---------------------------------------------------------------------------------------------
@@ -136,7 +139,8 @@ constexpr bool general_round_trip() {
   const double a2 = E::is_tait_bryan ? -61.0 : 61.0;
   const E e{D{37}, D{a2}, D{118}};
   const E back = rotation_cast<E>(e.matrix());
-  if (!(near(back.first().value(), 37, tol) && near(back.second().value(), a2, tol) && near(back.third().value(), 118, tol)))
+  if (!(near(back.first().value(), 37, tol) && near(back.second().value(), a2, tol) &&
+        near(back.third().value(), 118, tol)))
     return false;
   // outside: TB middle angle beyond 90, proper Euler middle angle negative
   const E out{D{-150}, D{E::is_tait_bryan ? 100.0 : -40.0}, D{170}};
@@ -146,9 +150,11 @@ constexpr bool general_round_trip() {
   if (!(in.second().value() >= lo && in.second().value() <= hi)) return false;
   for (double a : {in.first().value(), in.third().value()})
     if (!(a >= -180 && a <= 180)) return false;
-  if (E::is_tait_bryan && !(near(in.second().value(), 80, tol) && near(in.first().value(), 30, tol) && near(in.third().value(), -10, tol)))
+  if (E::is_tait_bryan &&
+      !(near(in.second().value(), 80, tol) && near(in.first().value(), 30, tol) && near(in.third().value(), -10, tol)))
     return false;  // (a1 + 180, 180 - a2, a3 + 180), wrapped
-  if (!E::is_tait_bryan && !(near(in.second().value(), 40, tol) && near(in.first().value(), 30, tol) && near(in.third().value(), -10, tol)))
+  if (!E::is_tait_bryan &&
+      !(near(in.second().value(), 40, tol) && near(in.first().value(), 30, tol) && near(in.third().value(), -10, tol)))
     return false;  // (a1 + 180, -a2, a3 + 180), wrapped
   // gimbal lock: TB middle angle +-90, proper Euler 0 and 180
   const double locks[2] = {E::is_tait_bryan ? 90.0 : 0.0, E::is_tait_bryan ? -90.0 : 180.0};
@@ -161,16 +167,15 @@ constexpr bool general_round_trip() {
     if (!rotkit::same_rotation(r, locked, 4 * eps)) return false;
   }
   // euler -> quaternion -> euler, axis-angle -> euler
-  if (rotation_cast<E>(rotation_cast<rotkit::quaternion<double>>(e)) != rotation_cast<E>(rotation_cast<rotkit::quaternion<double>>(e).matrix()))
+  if (rotation_cast<E>(rotation_cast<rotkit::quaternion<double>>(e)) !=
+      rotation_cast<E>(rotation_cast<rotkit::quaternion<double>>(e).matrix()))
     return false;
   if (!rotkit::same_rotation(rotation_cast<E>(rotation_cast<axis_angle<double, deg>>(e)), e, 8 * eps)) return false;
   return true;
 }
-#define ROTKIT_GENERAL(a, b, c)                                                             \
-  static_assert(general_round_trip<euler<ax::a, ax::b, ax::c, intrinsic, double, deg>>(), \
-                "intrinsic " #a #b #c);                                                    \
-  static_assert(general_round_trip<euler<ax::a, ax::b, ax::c, extrinsic, double, deg>>(), \
-                "extrinsic " #a #b #c);
+#define ROTKIT_GENERAL(a, b, c)                                                                                   \
+  static_assert(general_round_trip<euler<ax::a, ax::b, ax::c, intrinsic, double, deg>>(), "intrinsic " #a #b #c); \
+  static_assert(general_round_trip<euler<ax::a, ax::b, ax::c, extrinsic, double, deg>>(), "extrinsic " #a #b #c);
 ROTKIT_GENERAL(x, y, z)
 ROTKIT_GENERAL(x, z, y)
 ROTKIT_GENERAL(y, x, z)

@@ -31,9 +31,9 @@ struct declared_only;
 // ---------------------------------------------------------------------------------------------
 // The header's example: sensor -> body -> world, quarter turns, exact
 // ---------------------------------------------------------------------------------------------
-constexpr auto R_WB = rotkit::frames<world, body>(rotkit::rot_z(90_deg));    // body x -> world y
-constexpr auto R_BS = rotkit::frames<body, sensor>(rotkit::rot_x(90_deg));   // sensor y -> body z
-constexpr auto R_SC = rotkit::frames<sensor, camera>(rotkit::rot_y(90_deg)); // camera z -> sensor x
+constexpr auto R_WB = rotkit::frames<world, body>(rotkit::rot_z(90_deg));     // body x -> world y
+constexpr auto R_BS = rotkit::frames<body, sensor>(rotkit::rot_x(90_deg));    // sensor y -> body z
+constexpr auto R_SC = rotkit::frames<sensor, camera>(rotkit::rot_y(90_deg));  // camera z -> sensor x
 constexpr auto R_WS = R_WB * R_BS;
 constexpr auto v_W = R_WS * rotkit::in<sensor>(vec3<double>{0, 0, 1});
 static_assert(v_W.coords() == vec3<double>{1, 0, 0});
@@ -74,7 +74,8 @@ static_assert(rotkit::is_framed_v<framed<world, body, zrot>> && !rotkit::is_fram
 static_assert(rotkit::is_vec_in_v<vec_in<world, vec3<double>>> && !rotkit::is_vec_in_v<vec3<double>>);
 static_assert(rotkit::detail::frames_match<world, world>::value && !rotkit::detail::frames_match<world, body>::value);
 // a frame need not be complete
-static_assert(std::is_same_v<decltype(rotkit::frames<declared_only, world>(rotation3<double>{}).inverse())::to_frame, world>);
+static_assert(
+    std::is_same_v<decltype(rotkit::frames<declared_only, world>(rotation3<double>{}).inverse())::to_frame, world>);
 
 // ---------------------------------------------------------------------------------------------
 // Framed composition and application are the plain ones, bit for bit
@@ -162,8 +163,9 @@ static_assert(rotkit::norm(rotkit::in<world>(vec3<double>{3, 4, 12})) == 13);
 static_assert(a_W[0] == 1 && a_W[2] == 3 && a_W.size() == 3 && a_W != b_W);
 static_assert(dot(a_W, a_W) == 14);  // found by argument-dependent lookup too
 // rotations preserve dot products and map cross products to cross products (quarter turns: exactly)
-static_assert(rotkit::dot(R_WC * c_C, R_WC * rotkit::in<camera>(p)) == rotkit::dot(c_C, rotkit::in<camera>(p)));
-static_assert(R_WC * rotkit::cross(c_C, rotkit::in<camera>(p)) == rotkit::cross(R_WC * c_C, R_WC * rotkit::in<camera>(p)));
+static_assert(rotkit::dot(R_WC * c_C, (R_WC * rotkit::in<camera>(p))) == rotkit::dot(c_C, rotkit::in<camera>(p)));
+static_assert(R_WC * rotkit::cross(c_C, rotkit::in<camera>(p)) ==
+              rotkit::cross(R_WC * c_C, (R_WC * rotkit::in<camera>(p))));
 // compound assignment and element access in constant expressions
 constexpr auto mutated = [] {
   auto v = rotkit::in<body>(vec3<double>{1, 2, 3});
@@ -196,7 +198,8 @@ static_assert(std::is_trivially_copyable_v<framed<world, body, zrot>>);
 static_assert(std::is_trivially_copyable_v<vec_in<world, vec3<double>>>);
 static_assert(std::is_trivially_destructible_v<framed<world, body, rotation3<double>>>);
 // everything is noexcept
-static_assert(noexcept(R_WB * R_BS) && noexcept(R_WB.inverse()) && noexcept(R_WC * R_WC.inverse()) && noexcept(R_WB.matrix()));
+static_assert(noexcept(R_WB * R_BS) && noexcept(R_WB.inverse()) && noexcept(R_WC * R_WC.inverse()) &&
+              noexcept(R_WB.matrix()));
 static_assert(noexcept(R_WB * std::declval<const vec_in<body, vec3<double>>&>()) && noexcept(a_W + b_W));
 static_assert(noexcept(rotkit::frames<world, body>(z30)) && noexcept(rotkit::in<world>(p)));
 
@@ -211,12 +214,15 @@ static_assert(R_WB3.matrix() == R_WB.matrix());
 // different frame pairs: neither implicit nor explicit
 static_assert(!std::is_convertible_v<framed<world, body, rotation3<double>>, framed<body, world, rotation3<double>>>);
 static_assert(!std::is_constructible_v<framed<body, world, rotation3<double>>, framed<world, body, rotation3<double>>>);
-static_assert(!std::is_constructible_v<framed<world, sensor, rotation3<double>>, framed<world, body, rotation3<double>>>);
+static_assert(
+    !std::is_constructible_v<framed<world, sensor, rotation3<double>>, framed<world, body, rotation3<double>>>);
 static_assert(!std::is_constructible_v<framed<world, body, rotation3<double>>, framed<world, sensor, zrot>>);
 static_assert(!std::is_constructible_v<vec_in<body, vec3<double>>, vec_in<world, vec3<double>>>);
 // plain -> framed only explicitly; framed -> plain never (use unframed() / coords())
-static_assert(std::is_constructible_v<framed<world, body, zrot>, zrot> && !std::is_convertible_v<zrot, framed<world, body, zrot>>);
-static_assert(!std::is_convertible_v<framed<world, body, zrot>, zrot> && !std::is_constructible_v<zrot, framed<world, body, zrot>>);
+static_assert(std::is_constructible_v<framed<world, body, zrot>, zrot> &&
+              !std::is_convertible_v<zrot, framed<world, body, zrot>>);
+static_assert(!std::is_convertible_v<framed<world, body, zrot>, zrot> &&
+              !std::is_constructible_v<zrot, framed<world, body, zrot>>);
 static_assert(!std::is_convertible_v<framed<world, body, zrot>, rotation3<double>>);
 static_assert(std::is_constructible_v<vec_in<world, vec3<double>>, vec3<double>> &&
               !std::is_convertible_v<vec3<double>, vec_in<world, vec3<double>>>);
@@ -282,7 +288,8 @@ static_assert(!has_cross<V_W, vec3<double>>::value);
 static_assert(!has_cross<V2_W, V2_W>::value && has_dot<V2_W, V2_W>::value);
 // equality only within one frame (and one frame pair)
 static_assert(!has_eq<V_W, V_B>::value && !has_eq<V_W, vec3<double>>::value);
-static_assert(!has_eq<R3_WB, framed<body, world, rotation3<double>>>::value && !has_eq<R3_WB, rotation3<double>>::value);
+static_assert(!has_eq<R3_WB, framed<body, world, rotation3<double>>>::value &&
+              !has_eq<R3_WB, rotation3<double>>::value);
 // a product that the plain types do not have does not exist framed either
 static_assert(!has_mul<framed<world, body, rotkit::rotation2<double>>, R3_BS>::value);
 static_assert(!has_mul<framed<world, body, rotation3<double>>, framed<body, sensor, rotation3<float>>>::value);

@@ -68,6 +68,7 @@ static_assert(A * a == vec2<double>{14, 32});
 static_assert(M + M == M * 2.0 && M - M == mat3<double>{});
 // -0 equals +0; NaN equals nothing
 static_assert(vec2<double>{-0.0, 0.0} == vec2<double>{0.0, -0.0});
-static_assert(vec2<double>{std::numeric_limits<double>::quiet_NaN(), 0} != vec2<double>{std::numeric_limits<double>::quiet_NaN(), 0});
+static_assert(vec2<double>{std::numeric_limits<double>::quiet_NaN(), 0} !=
+              vec2<double>{std::numeric_limits<double>::quiet_NaN(), 0});
 
 }  // namespace

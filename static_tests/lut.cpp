@@ -25,12 +25,14 @@ inline constexpr auto s12d = lut::sin_table<double, 12>();
 static_assert(s12d[3] == 1.0 && s12d[6] == 0.0 && s12d[9] == -1.0 && s12d[1] == 0.5 && s12d[11] == -0.5);
 static_assert(s12d[2] == 0x1.bb67ae8584caap-1);  // RN(sqrt(3)/2)
 inline constexpr auto c8f = lut::cos_table<float, 8>();
-static_assert(c8f[0] == 1.0f && c8f[2] == 0.0f && c8f[4] == -1.0f && c8f[1] == 0x1.6a09e6p-1f && c8f[3] == -0x1.6a09e6p-1f);
+static_assert(c8f[0] == 1.0f && c8f[2] == 0.0f && c8f[4] == -1.0f && c8f[1] == 0x1.6a09e6p-1f &&
+              c8f[3] == -0x1.6a09e6p-1f);
 inline constexpr auto c4w = lut::cos_table<q31, 4>();
 static_assert(c4w[0] == q31::max() && c4w[1].raw() == 0 && c4w[2] == q31::min() && c4w[3].raw() == 0);
 static_assert(lut::sin_table<q31, 8>()[1].raw() == 1518500250);  // RN(2^31 / sqrt 2)
 static_assert(lut::sin_table<double, 1>()[0] == 0.0 && lut::cos_table<float, 1>()[0] == 1.0f);
-static_assert(lut::sin_table<double, 3>()[1] == 0x1.bb67ae8584caap-1 && lut::sin_table<double, 3>()[2] == -0x1.bb67ae8584caap-1);
+static_assert(lut::sin_table<double, 3>()[1] == 0x1.bb67ae8584caap-1 &&
+              lut::sin_table<double, 3>()[2] == -0x1.bb67ae8584caap-1);
 
 // ---------------------------------------------------------------------------------------------
 // Symmetry and monotonicity of a quarter wave; ranges
@@ -54,7 +56,8 @@ static_assert(qw[64] == lut::sin_table<q15, 1024>()[64]);  // same angle, same e
 // a general range [1/8, 3/8) of 4 entries: 1/8, 3/16, 1/4, 5/16 turn
 inline constexpr auto r4 = lut::sin_table<double, 4>(lut::turn_range{1, 3, 8});
 static_assert(r4[0] == 0x1.6a09e667f3bcdp-1 && r4[2] == 1.0 && r4[1] == r4[3]);
-static_assert(lut::sincos_table<float, 256>()[37].sin == s256[37] && lut::sincos_table<float, 256>()[37].cos == c256[37]);
+static_assert(lut::sincos_table<float, 256>()[37].sin == s256[37] &&
+              lut::sincos_table<float, 256>()[37].cos == c256[37]);
 static_assert(lut::sin_table<float, 360>()[30] == 0.5f && lut::sin_table<float, 360>()[210] == -0.5f);  // N % 4 == 0
 static_assert(lut::sin_table<float, 6>()[1] == 0x1.bb67aep-1f);  // N % 4 != 0: direct path
 
@@ -98,9 +101,9 @@ static_assert(big[512].sin.raw() == 23170 && big[512].cos.raw() == 23170);  // R
 // The range limit, den N < 2^48, exactly as documented (den (N + 1) <= 2^48 was enforced before)
 // ---------------------------------------------------------------------------------------------
 constexpr std::int64_t two47 = std::int64_t{1} << 47;
-static_assert(lut::is_valid_range({0, 1, two47 - 1}, 2));                           // den N = 2^48 - 2
-static_assert(lut::is_valid_range({5, 7, 3}, ((two47 << 1) - 1) / 3));              // den N = 2^48 - 1
-static_assert(!lut::is_valid_range({5, 7, 3}, ((two47 << 1) - 1) / 3 + 1));         // 2^48 + 2
+static_assert(lut::is_valid_range({0, 1, two47 - 1}, 2));                                  // den N = 2^48 - 2
+static_assert(lut::is_valid_range({5, 7, 3}, ((two47 << 1) - 1) / 3));                     // den N = 2^48 - 1
+static_assert(!lut::is_valid_range({5, 7, 3}, ((two47 << 1) - 1) / 3 + 1));                // 2^48 + 2
 static_assert(!lut::is_valid_range({0, 1, std::int64_t{1} << 24}, std::size_t{1} << 24));  // den N = 2^48
 static_assert(lut::is_valid_range({0, 1, std::int64_t{1} << 24}, (std::size_t{1} << 24) - 1));
 // a table at the limit compiles (it was lut_error_invalid_range): 1/(2^48 - 2) turn

@@ -108,13 +108,15 @@ struct makes_constant<Maker, std::void_t<std::integral_constant<bool, (Maker::ma
 template <class To, class Maker, class = void>
 struct casts_constant : std::false_type {};
 template <class To, class Maker>
-struct casts_constant<To, Maker, std::void_t<std::integral_constant<bool, (static_cast<void>(rotation_cast<To>(Maker::make())), true)>>>
+struct casts_constant<
+    To, Maker, std::void_t<std::integral_constant<bool, (static_cast<void>(rotation_cast<To>(Maker::make())), true)>>>
     : std::true_type {};
 
 template <class To, class Maker, class = void>
 struct try_casts_empty : std::false_type {};
 template <class To, class Maker>
-struct try_casts_empty<To, Maker, std::void_t<std::integral_constant<bool, !try_rotation_cast<To>(Maker::make()).has_value()>>>
+struct try_casts_empty<To, Maker,
+                       std::void_t<std::integral_constant<bool, !try_rotation_cast<To>(Maker::make()).has_value()>>>
     : std::integral_constant<bool, !try_rotation_cast<To>(Maker::make()).has_value()> {};
 
 // (1) constructors
@@ -174,7 +176,9 @@ struct nearest_of_bad {
   static constexpr rotation3<double> make() noexcept { return nearest_rotation(bad_matrix::m); }
 };
 struct nearest_of_good {
-  static constexpr rotation3<double> make() noexcept { return nearest_rotation(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}); }
+  static constexpr rotation3<double> make() noexcept {
+    return nearest_rotation(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, 1});
+  }
 };
 struct cast_of_bad_matrix {
   static constexpr axis_angle<double> make() noexcept { return rotation_cast<axis_angle<double>>(bad_matrix::m); }
@@ -189,7 +193,8 @@ static_assert(!try_rotation_cast<axis_angle<double>>(bad_matrix::m).has_value())
 constexpr axis_angle<double, turn> huge_turns{vec3<double>{0, 0, 1}, turns<double>{1e308}};
 static_assert(rotation_cast<axis_angle<double>>(huge_turns).angle().value() == 0.0);
 static_assert(rotation_cast<axis_angle<float, degree>>(huge_turns).angle().value() == 0.0f);
-static_assert(rotation_cast<axis_angle<float, turn>>(axis_angle<double, degree>{vec3<double>{0, 0, 1}, degrees<double>{1e300 + 0.0}})
+static_assert(rotation_cast<axis_angle<float, turn>>(axis_angle<double, degree>{vec3<double>{0, 0, 1},
+                                                                                degrees<double>{1e300 + 0.0}})
                   .angle()
                   .value() == static_cast<float>(detail::wrap_period(1e300, 360) / 360));
 

@@ -36,7 +36,7 @@ static_assert(Q{} == Q{1, 0, 0, 0});  // default: the identity
 static_assert(sizeof(Q) == 4 * sizeof(double) && sizeof(quaternion<float>) == 4 * sizeof(float));
 static_assert(std::is_trivially_copyable_v<Q>);
 static_assert(!std::is_constructible_v<Q, double, double, double>);
-static_assert(!std::is_constructible_v<Q, mat3<double>>);   // conversions: rotation_cast only
+static_assert(!std::is_constructible_v<Q, mat3<double>>);     // conversions: rotation_cast only
 static_assert(!std::is_convertible_v<quaternion<float>, Q>);  // value type: rotation_cast only
 
 // ---------------------------------------------------------------------------------------------
@@ -53,8 +53,8 @@ static_assert(j.matrix() == rotkit::rot_y(180_deg).matrix() && k.matrix() == rot
 // ---------------------------------------------------------------------------------------------
 // Active rotation, right-hand rule: {cos(a/2), sin(a/2) n} turns by +a about n
 // ---------------------------------------------------------------------------------------------
-constexpr Q z90{h, 0, 0, h};  // 90 degrees about z
-static_assert(z90.matrix() == rotkit::rot_z(90_deg).matrix());  // exact (2/|q|^2 scaling)
+constexpr Q z90{h, 0, 0, h};                                                       // 90 degrees about z
+static_assert(z90.matrix() == rotkit::rot_z(90_deg).matrix());                     // exact (2/|q|^2 scaling)
 static_assert(near(z90 * vec3<double>{1, 0, 0}, vec3<double>{0, 1, 0}, 2 * eps));  // x toward y
 constexpr Q x90{h, h, 0, 0}, y90{h, 0, h, 0};
 static_assert(x90.matrix() == rotkit::rot_x(90_deg).matrix() && y90.matrix() == rotkit::rot_y(90_deg).matrix());
@@ -75,7 +75,7 @@ static_assert((cyc * i).matrix() == cyc.matrix() * i.matrix());
 static_assert((q0 * cyc).matrix() == q0.matrix() * cyc.matrix());
 constexpr vec3<double> p{1, -2, 0.5};
 static_assert((cyc * q0) * p == cyc * (q0 * p));
-static_assert(near((z90 * x90) * p, z90 * (x90 * p), 8 * eps));
+static_assert(near((z90 * x90) * p, (z90 * (x90 * p)), 8 * eps));
 // the rows of the matrix are the rotated frame's axes, as for rotation3
 static_assert(cyc.row(0) == vec3<double>{0, 0, 1} && cyc.col(0) == vec3<double>{0, 1, 0});
 
@@ -94,7 +94,7 @@ static_assert(-q0 != q0 && rotkit::same_rotation(q0, -q0) && (-q0).matrix() == q
 static_assert(!rotkit::same_rotation(q0, cyc));
 static_assert(rotkit::same_rotation(z90 * z90, k, 4 * eps) && !rotkit::same_rotation(z90 * z90, k));  // 2 RN(h^2) != 1
 static_assert(rotkit::same_rotation(-(z90 * z90), k, 4 * eps));
-static_assert((-q0).canonical() == q0 && q0.canonical() == q0);                 // w > 0
+static_assert((-q0).canonical() == q0 && q0.canonical() == q0);                                          // w > 0
 static_assert(Q{0, -1, 0, 0}.canonical() == i && Q{0, 0, -0.6, 0.8}.canonical() == Q{0, 0, 0.6, -0.8});  // w = 0
 static_assert(rotkit::dot(q0, -q0) == -1 && rotkit::dot(q0, q0) == 1);
 
@@ -102,22 +102,23 @@ static_assert(rotkit::dot(q0, -q0) == -1 && rotkit::dot(q0, q0) == 1);
 // Checked construction and the try_ / normalising factories
 // ---------------------------------------------------------------------------------------------
 static_assert(Q::try_make(0.5, 0.5, 0.5, 0.5).has_value());
-static_assert(!Q::try_make(1, 1, 0, 0).has_value());          // |q|^2 = 2
-static_assert(!Q::try_make(0, 0, 0, 0).has_value());          // zero
+static_assert(!Q::try_make(1, 1, 0, 0).has_value());  // |q|^2 = 2
+static_assert(!Q::try_make(0, 0, 0, 0).has_value());  // zero
 static_assert(!Q::try_make(nan, 0, 0, 0).has_value() && !Q::try_make(inf, 0, 0, 0).has_value());
 static_assert(Q::try_make(1.001, 0, 0, 0, 0.01).has_value());  // an explicit tolerance
 static_assert(Q::try_make(1 + 32 * eps, 0, 0, 0).has_value() && !Q::try_make(1 + 64 * eps, 0, 0, 0).has_value());
 static_assert(Q::from_unnormalized(2, 0, 0, 0) == one);
 static_assert(Q::from_unnormalized(1, 1, 1, 1) == cyc);
-static_assert(Q::from_unnormalized(-3, 0, 0, 0) == -one);     // the sign is kept
+static_assert(Q::from_unnormalized(-3, 0, 0, 0) == -one);  // the sign is kept
 static_assert(rotkit::same_rotation(Q::from_unnormalized(0, 0, 3, 4), Q{0, 0, 0.6, 0.8}, eps));
-static_assert(Q::from_unnormalized(1e300, 1e300, 0, 0) == x90);                   // no overflow
-static_assert(Q::from_unnormalized(1e-310, 0, 0, 1e-310) == z90);                 // subnormals
-static_assert(Q::from_unnormalized(0x1p-1074, 0, 0, 0) == one);                   // the smallest one
+static_assert(Q::from_unnormalized(1e300, 1e300, 0, 0) == x90);    // no overflow
+static_assert(Q::from_unnormalized(1e-310, 0, 0, 1e-310) == z90);  // subnormals
+static_assert(Q::from_unnormalized(0x1p-1074, 0, 0, 0) == one);    // the smallest one
 static_assert(!Q::try_from_unnormalized(0, 0, 0, 0).has_value() && !Q::try_from_unnormalized(0, nan, 0, 0).has_value());
 static_assert(*Q::try_from_unnormalized(0, 5, 0, 0) == i);
-static_assert((z90 * x90 * z90 * y90).normalized() == (z90 * x90 * z90 * y90).normalized().normalized());  // idempotent here
-static_assert(rotkit::same_rotation((z90 * x90 * z90 * y90).normalized(), z90 * x90 * z90 * y90, 4 * eps));
+static_assert((z90 * x90 * z90 * y90).normalized() ==
+              (z90 * x90 * z90 * y90).normalized().normalized());  // idempotent here
+static_assert(rotkit::same_rotation((z90 * x90 * z90 * y90).normalized(), (z90 * x90 * z90 * y90), 4 * eps));
 constexpr Q drifted = Q::try_make(1 + 16 * eps, 0, 0, 0).value();
 static_assert(drifted.normalized() == one);
 
@@ -125,14 +126,15 @@ static_assert(drifted.normalized() == one);
 // slerp and nlerp
 // ---------------------------------------------------------------------------------------------
 constexpr Q z45 = rotkit::rotation_cast<Q>(rotkit::rot_z(45_deg));
-static_assert(rotkit::slerp(one, z90, 0.0) == one);                            // t = 0: exactly a
+static_assert(rotkit::slerp(one, z90, 0.0) == one);                                // t = 0: exactly a
 static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, 1.0), z90, 2 * eps));  // t = 1: b (or -b)
 static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, 0.5), z45, 2 * eps));  // halfway
-static_assert(rotkit::same_rotation(rotkit::slerp(one, -z90, 0.5), z45, 2 * eps));  // the shorter arc, whatever the sign
-static_assert(rotkit::same_rotation(rotkit::slerp(one, k, 0.5), z90, 2 * eps));    // a half turn: 90 degrees halfway
+static_assert(rotkit::same_rotation(rotkit::slerp(one, -z90, 0.5), z45,
+                                    2 * eps));                                   // the shorter arc, whatever the sign
+static_assert(rotkit::same_rotation(rotkit::slerp(one, k, 0.5), z90, 2 * eps));  // a half turn: 90 degrees halfway
 constexpr Q z30 = rotkit::rotation_cast<Q>(rotkit::rot_z(30_deg));
 static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, 1.0 / 3), z30, 4 * eps));  // linear in the angle
-static_assert(rotkit::same_rotation(rotkit::slerp(z90, z90, 0.7), z90));                // a == b
+static_assert(rotkit::same_rotation(rotkit::slerp(z90, z90, 0.7), z90));               // a == b
 // tiny arcs: no cancellation (angle from atan2(|a - b|, |a + b|), not acos)
 constexpr Q tiny = rotkit::rotation_cast<Q>(rotkit::rot_x(rotkit::radians<double>{2e-9}));
 constexpr Q tiny_half = rotkit::rotation_cast<Q>(rotkit::rot_x(rotkit::radians<double>{1e-9}));
@@ -143,17 +145,25 @@ static_assert(rotkit::nlerp(one, z90, 0.0) == one);
 static_assert(!rotkit::same_rotation(rotkit::nlerp(one, z90, 1.0 / 3), z30, 1e-4));  // not linear in the angle
 // every finite t (REQ-REP-13): unit within 8 eps (tests/interpolation_test.cpp derives the bound),
 // the same great circle, nlerp(q, q, t) == q
-constexpr bool unit8(const Q& q) { return near((q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z()), 1, 8 * eps); }
+constexpr bool unit8(const Q& q) {
+  return near((q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z()), 1, 8 * eps);
+}
 static_assert(unit8(rotkit::slerp(one, z90, 1000.0)));  // was -280 eps off unit
-static_assert(near(rotkit::slerp(one, z90, 1000.0).w(), 1, 8 * eps) || near(rotkit::slerp(one, z90, 1000.0).w(), -1, 8 * eps));  // 250 turns
-static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, 3.0), rotkit::rotation_cast<Q>(rotkit::rot_z(270_deg)), 8 * eps));
-static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, -1.0), rotkit::rotation_cast<Q>(rotkit::rot_z(-90_deg)), 8 * eps));
-static_assert(unit8(rotkit::slerp(one, z90, 1e300)) && unit8(rotkit::slerp(one, z90, -std::numeric_limits<double>::max())));
+static_assert(near(rotkit::slerp(one, z90, 1000.0).w(), 1, 8 * eps) ||
+              near(rotkit::slerp(one, z90, 1000.0).w(), -1, 8 * eps));  // 250 turns
+static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, 3.0), rotkit::rotation_cast<Q>(rotkit::rot_z(270_deg)),
+                                    8 * eps));
+static_assert(rotkit::same_rotation(rotkit::slerp(one, z90, -1.0), rotkit::rotation_cast<Q>(rotkit::rot_z(-90_deg)),
+                                    8 * eps));
+static_assert(unit8(rotkit::slerp(one, z90, 1e300)) &&
+              unit8(rotkit::slerp(one, z90, -std::numeric_limits<double>::max())));
 static_assert(rotkit::slerp(one, z90, 1e300).x() == 0 && rotkit::slerp(one, z90, 1e300).y() == 0);  // the z-axis circle
 static_assert(rotkit::nlerp(z90, z90, 1e17) == z90);  // was quaternion_error_components_are_all_zero
 static_assert(rotkit::nlerp(z90, -z90, 1e300) == z90);
-static_assert(unit8(rotkit::nlerp(one, z90, 1e300)) && rotkit::same_rotation(rotkit::nlerp(one, z90, 1e300), rotkit::nlerp(one, z90, 1e16), 2 * eps));
-static_assert(rotkit::same_rotation(rotkit::nlerp(one, z90, 2.0), Q::from_unnormalized(2 * h - 1, 0, 0, 2 * h), 2 * eps));  // a + 2 (b - a)
+static_assert(unit8(rotkit::nlerp(one, z90, 1e300)) &&
+              rotkit::same_rotation(rotkit::nlerp(one, z90, 1e300), rotkit::nlerp(one, z90, 1e16), 2 * eps));
+static_assert(rotkit::same_rotation(rotkit::nlerp(one, z90, 2.0), Q::from_unnormalized(2 * h - 1, 0, 0, 2 * h),
+                                    2 * eps));  // a + 2 (b - a)
 
 // ---------------------------------------------------------------------------------------------
 // float
@@ -161,6 +171,7 @@ static_assert(rotkit::same_rotation(rotkit::nlerp(one, z90, 2.0), Q::from_unnorm
 constexpr quaternion<float> cf{0.5f, 0.5f, 0.5f, 0.5f};
 static_assert(cf * vec3<float>{1, 0, 0} == vec3<float>{0, 1, 0});
 static_assert(quaternion<float>{0x1.6a09e6p-1f, 0, 0, 0x1.6a09e6p-1f}.matrix() == rotkit::rot_z(90_degf).matrix());
-static_assert(quaternion<float>::from_unnormalized(1e30f, 0, 1e30f, 0) == quaternion<float>{0x1.6a09e6p-1f, 0, 0x1.6a09e6p-1f, 0});
+static_assert(quaternion<float>::from_unnormalized(1e30f, 0, 1e30f, 0) ==
+              quaternion<float>{0x1.6a09e6p-1f, 0, 0x1.6a09e6p-1f, 0});
 
 }  // namespace

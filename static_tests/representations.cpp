@@ -3,12 +3,12 @@
 // rotations, gimbal lock and near-half-turn cases, value-type casts, mixed composition,
 // try_rotation_cast and nearest_rotation. Every check is a namespace-scope static_assert.
 // covers: REQ-REP-4, REQ-REP-6, REQ-REP-8, REQ-REP-9, REQ-REP-11
-#include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>
 #include <rotkit/nearest_rotation.hpp>
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 #include <limits>
 #include <type_traits>
@@ -82,15 +82,16 @@ constexpr bool quaternion_round_trips() {
   for (const auto& m : cube.m) {
     const rotation3<double> R = rotation3<double>{m};
     const quaternion<double> q = rotation_cast<quaternion<double>>(R);
-    if (rotation_cast<rotation3<double>>(q) != R) return false;      // exact
-    if (!(q.w() >= 0)) return false;                                   // canonical
+    if (rotation_cast<rotation3<double>>(q) != R) return false;  // exact
+    if (!(q.w() >= 0)) return false;                             // canonical
     for (double c : {q.w(), q.x(), q.y(), q.z()})
       if (!(c == 0 || c == 0.5 || c == -0.5 || c == hs || c == -hs || c == 1)) return false;
     if (rotation_cast<quaternion<double>>(rotation_cast<rotation3<double>>(q)) != q) return false;
     // the quaternion with the correctly rounded sqrt(1/2) gives the same exact matrix
     const auto cr = [](double c) { return c == hs ? h : c == -hs ? -h : c; };
-    if (rotation_cast<rotation3<double>>(quaternion<double>{cr(q.w()), cr(q.x()), cr(q.y()), cr(q.z())}) != R) return false;
-    if (rotation_cast<quaternion<double>>(m) != q) return false;      // from a plain mat3 (checked)
+    if (rotation_cast<rotation3<double>>(quaternion<double>{cr(q.w()), cr(q.x()), cr(q.y()), cr(q.z())}) != R)
+      return false;
+    if (rotation_cast<quaternion<double>>(m) != q) return false;  // from a plain mat3 (checked)
   }
   return true;
 }
@@ -102,8 +103,8 @@ static_assert(quaternion_round_trips());
 template <class E>
 constexpr bool euler_round_trips() {
   using mirror = euler<typename E::third_axis, typename E::second_axis, typename E::first_axis,
-                       std::conditional_t<std::is_same_v<typename E::order, intrinsic>, extrinsic, intrinsic>,
-                       double, rotkit::degree>;
+                       std::conditional_t<std::is_same_v<typename E::order, intrinsic>, extrinsic, intrinsic>, double,
+                       rotkit::degree>;
   for (const auto& m : cube.m) {
     const rotation3<double> R = rotation3<double>{m};
     const E e = rotation_cast<E>(R);
@@ -126,7 +127,7 @@ constexpr bool euler_round_trips() {
 }
 // One static_assert per convention: each evaluation stays below Clang's constexpr step limit.
 using deg = rotkit::degree;
-#define ROTKIT_EULER_ROUND_TRIPS(a, b, c)                                                   \
+#define ROTKIT_EULER_ROUND_TRIPS(a, b, c)                                                \
   static_assert(euler_round_trips<euler<ax::a, ax::b, ax::c, intrinsic, double, deg>>(), \
                 "intrinsic " #a #b #c ": 24 quarter-turn rotations, exact");             \
   static_assert(euler_round_trips<euler<ax::a, ax::b, ax::c, extrinsic, double, deg>>(), \
@@ -184,7 +185,8 @@ static_assert(axis_angle<double>{}.axis() == vec3<double>{1, 0, 0} && axis_angle
 static_assert(axis_angle{vec3<double>{0, 0, 1}, 30_deg}.matrix() == rotkit::rot_z(30_deg).matrix());
 static_assert(axis_angle{vec3<double>{1, 0, 0}, 1.25_rad}.matrix() == rotkit::rot_x(1.25_rad).matrix());
 static_assert(axis_angle{vec3<double>{0, -3, 0}, 0.3_turn}.matrix() == rotkit::rot_y(-0.3_turn).matrix());
-static_assert(rotation_cast<quaternion<double>>(axis_angle{vec3<double>{0, 0, 1}, 90_deg}) == quaternion<double>{h, 0, 0, h});
+static_assert(rotation_cast<quaternion<double>>(axis_angle{vec3<double>{0, 0, 1}, 90_deg}) ==
+              quaternion<double>{h, 0, 0, h});
 static_assert(rotation_cast<quaternion<double>>(rotkit::rot_z(90_deg)) == quaternion<double>{hs, 0, 0, hs});
 static_assert(rotkit::same_rotation(rotation_cast<quaternion<double>>(rotkit::rot_z(90_deg)),
                                     rotation_cast<quaternion<double>>(axis_angle{vec3<double>{0, 0, 1}, 90_deg}), eps));
@@ -194,9 +196,11 @@ static_assert(rotkit::same_rotation(rotation_cast<quaternion<double>>(axis_angle
 constexpr axis_angle r1{vec3<double>{1, 2, 2}, 40_deg};
 constexpr axis_angle r2{vec3<double>{-1, -2, -2}, -40_deg};
 static_assert(r1 != r2 && rotkit::same_rotation(r1, r2));
-static_assert(rotation_cast<axis_angle<double, rotkit::degree>>(rotation_cast<quaternion<double>>(r2)).angle().value() >= 0);  // canonical: angle >= 0
+static_assert(
+    rotation_cast<axis_angle<double, rotkit::degree>>(rotation_cast<quaternion<double>>(r2)).angle().value() >=
+    0);                                                                      // canonical: angle >= 0
 static_assert(rotation_cast<axis_angle<double, rotkit::degree>>(r2) == r2);  // same type: unchanged, like angle_cast
-static_assert(r1.axis() == vec3<double>{1.0 / 3, 2.0 / 3, 2.0 / 3});  // normalised, correctly rounded here
+static_assert(r1.axis() == vec3<double>{1.0 / 3, 2.0 / 3, 2.0 / 3});         // normalised, correctly rounded here
 
 // ---------------------------------------------------------------------------------------------
 // Near the identity and near a half turn (accuracy of the extraction; Shepperd + atan2)
@@ -212,9 +216,11 @@ static_assert(near(almost_back.axis()[1], 0.6, 4 * eps) && near(almost_back.axis
 constexpr axis_angle half{vec3<double>{0, 0.6, 0.8}, 180_deg};
 constexpr auto half_back = rotation_cast<axis_angle<double, rotkit::degree>>(half);
 static_assert(near(half_back.angle().value(), 180, 180 * 2 * eps));
-static_assert(near(half_back.axis()[1], 0.6, 4 * eps) && near(half_back.axis()[2], 0.8, 4 * eps) && half_back.axis()[1] > 0);
+static_assert(near(half_back.axis()[1], 0.6, 4 * eps) && near(half_back.axis()[2], 0.8, 4 * eps) &&
+              half_back.axis()[1] > 0);
 // past a half turn: the equivalent rotation by less than a half turn about the opposite axis
-constexpr auto past_half = rotation_cast<axis_angle<double, rotkit::degree>>(rotation_cast<rotation3<double>>(axis_angle{vec3<double>{0, 0, 1}, 270_deg}));
+constexpr auto past_half = rotation_cast<axis_angle<double, rotkit::degree>>(
+    rotation_cast<rotation3<double>>(axis_angle{vec3<double>{0, 0, 1}, 270_deg}));
 static_assert(past_half.axis() == vec3<double>{0, 0, -1} && past_half.angle().value() == 90);
 
 // ---------------------------------------------------------------------------------------------
@@ -233,20 +239,24 @@ static_assert(near(lock_down.first().value(), 50, 1e-12));  // pitch -90: yaw + 
 static_assert(rotkit::same_rotation(lock_up, ypr{30_deg, 90_deg, 20_deg}, 4 * eps));
 // the extrinsic mirror locks the same way: roll (its first angle) = 0, yaw (third) carries it
 constexpr auto lock_rpy = rotation_cast<rpy>(ypr{30_deg, 90_deg, 20_deg});
-static_assert(lock_rpy.first().value() == 0 && lock_rpy.second().value() == 90 && near(lock_rpy.third().value(), 10, 1e-12));
+static_assert(lock_rpy.first().value() == 0 && lock_rpy.second().value() == 90 &&
+              near(lock_rpy.third().value(), 10, 1e-12));
 // proper Euler z-x-z at 0 and 180 degrees
 using zxz = euler<ax::z, ax::x, ax::z, intrinsic, double, rotkit::degree>;
 constexpr auto zxz0 = rotation_cast<zxz>(rotation_cast<rotation3<double>>(zxz{30_deg, 0_deg, 20_deg}));
 static_assert(zxz0.third().value() == 0 && zxz0.second().value() == 0 && near(zxz0.first().value(), 50, 1e-12));
 constexpr auto zxz180 = rotation_cast<zxz>(rotation_cast<quaternion<double>>(zxz{30_deg, 180_deg, 20_deg}));
-static_assert(zxz180.third().value() == 0 && near(zxz180.second().value(), 180, 1e-12) && near(zxz180.first().value(), 10, 1e-12));
+static_assert(zxz180.third().value() == 0 && near(zxz180.second().value(), 180, 1e-12) &&
+              near(zxz180.first().value(), 10, 1e-12));
 // in radians, cos(pi/2 rounded) = 6e-17 is below the lock tolerance (2 eps): still locked, exact 0
 constexpr auto lock_rad = rotation_cast<rotkit::yaw_pitch_roll<double>>(
     rotation_cast<rotation3<double>>(rotkit::yaw_pitch_roll<double>{0.5_rad, 1.5707963267948966_rad, 0.25_rad}));
 static_assert(lock_rad.third().value() == 0 && near(lock_rad.first().value(), 0.25, 4 * eps));
 // just off the lock the angles are ill-conditioned, but the rotation still comes back accurately
-constexpr rotkit::yaw_pitch_roll<double> near_lock{0.5_rad, rotkit::radians<double>{1.5707963267948966 - 1e-10}, 0.25_rad};
-static_assert(rotkit::same_rotation(rotation_cast<rotkit::yaw_pitch_roll<double>>(near_lock.matrix()), near_lock, 8 * eps));
+constexpr rotkit::yaw_pitch_roll<double> near_lock{0.5_rad, rotkit::radians<double>{1.5707963267948966 - 1e-10},
+                                                   0.25_rad};
+static_assert(rotkit::same_rotation(rotation_cast<rotkit::yaw_pitch_roll<double>>(near_lock.matrix()), near_lock,
+                                    8 * eps));
 
 // ---------------------------------------------------------------------------------------------
 // Named conventions: yaw_pitch_roll (intrinsic z-y-x) == roll_pitch_yaw (extrinsic x-y-z) reversed
@@ -272,7 +282,7 @@ constexpr vec3<double> p{1, -2, 0.5};
 constexpr bool near(const vec3<double>& a, const vec3<double>& b, double tol) {
   return near(a[0], b[0], tol) && near(a[1], b[1], tol) && near(a[2], b[2], tol);
 }
-static_assert(near(q1 * p, R1 * p, 8 * eps) && near(a1 * p, R1 * p, 8 * eps) && near(e1 * p, R1 * p, 8 * eps));
+static_assert(near(q1 * p, (R1 * p), 8 * eps) && near(a1 * p, (R1 * p), 8 * eps) && near(e1 * p, (R1 * p), 8 * eps));
 static_assert(near(q1.matrix(), R1.matrix(), 4 * eps) && near(a1.matrix(), R1.matrix(), 4 * eps));
 static_assert(near(q1.inverse().matrix(), rotkit::transpose(R1.matrix()), 4 * eps));
 static_assert(near(a1.inverse().matrix(), rotkit::transpose(R1.matrix()), 4 * eps));
@@ -301,7 +311,7 @@ static_assert((e1 * a1).matrix() == e1.matrix() * a1.matrix());
 // q1 * q2 <-> R1 * R2 (Hamilton product = matrix product, active rotations)
 constexpr quaternion<double> q2 = rotation_cast<quaternion<double>>(rotkit::rot_x(50_deg) * rotkit::rot_y(-25_deg));
 static_assert(near((q1 * q2).matrix(), q1.matrix() * q2.matrix(), 8 * eps));
-static_assert(near((q1 * q2) * p, q1 * (q2 * p), 16 * eps));
+static_assert(near((q1 * q2) * p, (q1 * (q2 * p)), 16 * eps));
 static_assert(near((q1 * q1.conjugate()).matrix(), rotkit::identity<double, 3>(), 4 * eps));
 
 // ---------------------------------------------------------------------------------------------
@@ -316,13 +326,15 @@ static_assert(rotkit::is_rotation(Rf.matrix()));
 constexpr auto Rd = rotation_cast<rotation3<double>>(Rf);
 static_assert(rotkit::is_rotation(Rd.matrix(), 8 * eps));  // double-accurate rotation again
 static_assert(near(Rd.matrix(), R1.matrix(), 1e-6));
-static_assert(rotation_cast<ypr>(rotation_cast<rotkit::yaw_pitch_roll<float, rotkit::degree>>(ypr{90_deg, 0_deg, 90_deg})) ==
-              ypr{90_deg, 0_deg, 90_deg});
-static_assert(std::is_same_v<decltype(rotation_cast<axis_angle<float, rotkit::turn>>(R1)), axis_angle<float, rotkit::turn>>);
+static_assert(rotation_cast<ypr>(rotation_cast<rotkit::yaw_pitch_roll<float, rotkit::degree>>(ypr{
+                  90_deg, 0_deg, 90_deg})) == ypr{90_deg, 0_deg, 90_deg});
+static_assert(
+    std::is_same_v<decltype(rotation_cast<axis_angle<float, rotkit::turn>>(R1)), axis_angle<float, rotkit::turn>>);
 // the same convention in another unit: the angles converted (one rounding each)
 static_assert(rotation_cast<rotkit::yaw_pitch_roll<double, rotkit::turn>>(ypr{90_deg, -90_deg, 180_deg}) ==
               rotkit::yaw_pitch_roll<double, rotkit::turn>{0.25_turn, -0.25_turn, 0.5_turn});
-static_assert(rotation_cast<axis_angle<double, rotkit::turn>>(axis_angle{vec3<double>{0, 1, 0}, 90_deg}).angle() == 0.25_turn);
+static_assert(rotation_cast<axis_angle<double, rotkit::turn>>(axis_angle{vec3<double>{0, 1, 0}, 90_deg}).angle() ==
+              0.25_turn);
 
 // ---------------------------------------------------------------------------------------------
 // try_rotation_cast: empty for sources that are not rotations
@@ -344,7 +356,7 @@ constexpr bool nearest_keeps_cube() {
 static_assert(nearest_keeps_cube());
 static_assert(rotkit::nearest_rotation(rotkit::identity<double, 3>()) == rotation3<double>{});
 static_assert(rotkit::nearest_rotation(R1.matrix() * 4.0) == rotkit::nearest_rotation(R1.matrix()));  // exact scaling
-static_assert(near(rotkit::nearest_rotation(R1.matrix() * 3.0).matrix(), R1.matrix(), 8 * eps));  // scale-invariant
+static_assert(near(rotkit::nearest_rotation(R1.matrix() * 3.0).matrix(), R1.matrix(), 8 * eps));      // scale-invariant
 static_assert(near(rotkit::nearest_rotation(R1.matrix()).matrix(), R1.matrix(), 8 * eps));
 constexpr mat3<double> drifted = R1.matrix() + mat3<double>{1e-7, -2e-7, 0, 3e-7, 1e-7, -1e-7, 0, 2e-7, -1e-7};
 static_assert(rotkit::is_rotation(rotkit::nearest_rotation(drifted).matrix(), 4 * eps));
@@ -354,9 +366,12 @@ static_assert(near(rotkit::nearest_rotation(drifted).matrix(), R1.matrix(), 1e-6
 static_assert(rotkit::nearest_rotation(mat3<double>{2, 0, 0, 0, 1, 0, 0, 0, -0.5}) == rotation3<double>{});
 static_assert(rotkit::nearest_rotation(mat3<double>{0, 3, 0, 0.5, 0, 0, 0, 0, 1}).matrix() ==
               mat3<double>{0, 1, 0, -1, 0, 0, 0, 0, 1});  // x <-> y swap scaled: the nearest is rot_z(-90)
-static_assert(rotkit::is_rotation(rotkit::nearest_rotation(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, -1}).matrix(), 4 * eps));
+static_assert(rotkit::is_rotation(rotkit::nearest_rotation(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, -1}).matrix(),
+                                  4 * eps));
 static_assert(rotkit::nearest_rotation(mat3<double>{}) == rotation3<double>{});  // not unique: the identity
-static_assert(!rotkit::try_nearest_rotation(mat3<double>{std::numeric_limits<double>::infinity(), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+static_assert(!rotkit::try_nearest_rotation(mat3<double>{std::numeric_limits<double>::infinity(), 0, 0, 0, 1, 0, 0, 0,
+                                                         1})
+                   .has_value());
 
 // ---------------------------------------------------------------------------------------------
 // float works the same way

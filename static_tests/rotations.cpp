@@ -23,7 +23,8 @@ static_assert(rotkit::rot_z(90_deg).matrix() == mat3<double>{0, -1, 0, 1, 0, 0, 
 // ---------------------------------------------------------------------------------------------
 static_assert(std::is_same_v<decltype(rotkit::rot_x(30_deg)), rotkit::axis_rotation<rotkit::axis::x, double>>);
 static_assert(std::is_same_v<decltype(rotkit::rot_y(30_degf)), rotkit::axis_rotation<rotkit::axis::y, float>>);
-static_assert(std::is_same_v<decltype(rotkit::rot_z(1_rad) * rotkit::rot_z(2_rad)), rotkit::axis_rotation<rotkit::axis::z, double>>);
+static_assert(std::is_same_v<decltype(rotkit::rot_z(1_rad) * rotkit::rot_z(2_rad)),
+                             rotkit::axis_rotation<rotkit::axis::z, double>>);
 static_assert(std::is_same_v<decltype(rotkit::rot_z(1_rad) * rotkit::rot_x(2_rad)), rotation3<double>>);
 static_assert(std::is_same_v<decltype(R * rotkit::rot_y(1_rad)), rotation3<double>>);
 static_assert(std::is_same_v<decltype(rotkit::rot_y(1_rad) * R), rotation3<double>>);
@@ -33,12 +34,14 @@ static_assert(std::is_same_v<decltype(rotkit::rotation2(30_degf)), rotkit::rotat
 static_assert(sizeof(rotkit::axis_rotation<rotkit::axis::x, double>) == 2 * sizeof(double));
 static_assert(sizeof(rotkit::rotation2<float>) == 2 * sizeof(float));
 static_assert(sizeof(rotation3<double>) == 9 * sizeof(double));
-static_assert(std::is_trivially_copyable_v<rotation3<double>> && std::is_trivially_copyable_v<rotkit::rotation2<float>>);
+static_assert(std::is_trivially_copyable_v<rotation3<double>> &&
+              std::is_trivially_copyable_v<rotkit::rotation2<float>>);
 // no construction from plain numbers
 static_assert(!std::is_constructible_v<rotkit::rotation2<double>, double>);
 static_assert(!std::is_constructible_v<rotkit::axis_rotation<rotkit::axis::z, double>, double>);
 // a mat3 only through the checked constructor, which is explicit
-static_assert(std::is_constructible_v<rotation3<double>, mat3<double>> && !std::is_convertible_v<mat3<double>, rotation3<double>>);
+static_assert(std::is_constructible_v<rotation3<double>, mat3<double>> &&
+              !std::is_convertible_v<mat3<double>, rotation3<double>>);
 
 // ---------------------------------------------------------------------------------------------
 // Composition = matrix product; same-axis angles add
@@ -58,9 +61,11 @@ static_assert(rotkit::rotation2(90_deg) * rotkit::rotation2(90_deg) == rotkit::r
 static_assert(near((rotkit::rot_z(30_deg) * rotkit::rot_z(30_deg)).sin(), rotkit::sin(60_deg)));
 // applying a composition = applying the factors in turn (right to left)
 constexpr vec3<double> p{1, -2, 0.5};
-static_assert((rotkit::rot_x(90_deg) * rotkit::rot_y(90_deg)) * p == rotkit::rot_x(90_deg) * (rotkit::rot_y(90_deg) * p));
+static_assert((rotkit::rot_x(90_deg) * rotkit::rot_y(90_deg)) * p ==
+              rotkit::rot_x(90_deg) * (rotkit::rot_y(90_deg) * p));
 // order matters: x then z differs from z then x
-static_assert((rotkit::rot_x(90_deg) * rotkit::rot_z(90_deg)).matrix() != (rotkit::rot_z(90_deg) * rotkit::rot_x(90_deg)).matrix());
+static_assert((rotkit::rot_x(90_deg) * rotkit::rot_z(90_deg)).matrix() !=
+              (rotkit::rot_z(90_deg) * rotkit::rot_x(90_deg)).matrix());
 // the rotation angle comes back
 static_assert(rotkit::rotation2(0.5_rad).angle().value() == 0.5);
 static_assert(rotkit::rot_y(-1_rad).angle().value() == -1);
@@ -79,8 +84,10 @@ static_assert(!rotkit::is_rotation(mat3<double>{std::numeric_limits<double>::qui
 static_assert(!rotkit::is_rotation(mat3<double>{std::numeric_limits<double>::infinity(), 0, 0, 0, 1, 0, 0, 0, 1}));
 static_assert(rotkit::default_tolerance<double> == 64 * std::numeric_limits<double>::epsilon());
 static_assert(rotkit::default_tolerance<float> == 64 * std::numeric_limits<float>::epsilon());
-static_assert(rotkit::is_rotation(rotkit::rotation2(33_degf).matrix()) && rotkit::is_rotation(rotkit::rot_y(2.5_radf).matrix()));
-static_assert(rotkit::is_rotation((rotkit::rot_x(0.1_radf) * rotkit::rot_y(0.2_radf) * rotkit::rot_z(0.3_radf)).matrix()));
+static_assert(rotkit::is_rotation(rotkit::rotation2(33_degf).matrix()) &&
+              rotkit::is_rotation(rotkit::rot_y(2.5_radf).matrix()));
+static_assert(
+    rotkit::is_rotation((rotkit::rot_x(0.1_radf) * rotkit::rot_y(0.2_radf) * rotkit::rot_z(0.3_radf)).matrix()));
 
 // ---------------------------------------------------------------------------------------------
 // rotation3(m) / try_make / from_rows / try_from_rows
@@ -90,22 +97,33 @@ static_assert(rotation3<double>::try_make(R.matrix()).has_value());
 static_assert(!rotation3<double>::try_make(reflection).has_value());
 static_assert(!rotation3<double>::try_make(skewed).has_value());
 static_assert(rotation3<double>::try_make(skewed, 0.01).has_value());
-static_assert(!rotation3<double>::try_make(mat3<double>{std::numeric_limits<double>::infinity(), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
-static_assert(rotation3<double>::from_rows({1, 0, 0}, {0, 0, 1}, {0, -1, 0}).matrix() == rotkit::rot_x(-90_deg).matrix());
-static_assert(!rotation3<double>::try_make(rotkit::from_rows(vec3<double>{1, 0, 0}, vec3<double>{0, 1, 0}, vec3<double>{0, 0, -1})).has_value());
+static_assert(!rotation3<double>::try_make(mat3<double>{std::numeric_limits<double>::infinity(), 0, 0, 0, 1, 0, 0, 0,
+                                                        1})
+                   .has_value());
+static_assert(rotation3<double>::from_rows({1, 0, 0}, {0, 0, 1}, {0, -1, 0}).matrix() ==
+              rotkit::rot_x(-90_deg).matrix());
+static_assert(!rotation3<double>::try_make(rotkit::from_rows(vec3<double>{1, 0, 0}, vec3<double>{0, 1, 0},
+                                                             vec3<double>{0, 0, -1}))
+                   .has_value());
 static_assert(rotation3<double>{} == rotation3<double>{rotkit::identity<double, 3>()});
 // inverse of a composition is the reversed composition of inverses
-static_assert((rotkit::rot_x(90_deg) * rotkit::rot_z(90_deg)).inverse() == rotkit::rot_z(90_deg).inverse() * rotkit::rot_x(90_deg).inverse());
+static_assert((rotkit::rot_x(90_deg) * rotkit::rot_z(90_deg)).inverse() ==
+              rotkit::rot_z(90_deg).inverse() * rotkit::rot_x(90_deg).inverse());
 
 // re-normalisation of same-axis rotations (REQ-API-20): quarter turns unchanged, a drifted pair
 // back on the unit circle with its angle
 static_assert(rotkit::rot_z(90_deg).normalized() == rotkit::rot_z(90_deg));
 static_assert(rotkit::rot_x(-180_deg).normalized() == rotkit::rot_x(-180_deg));
 static_assert(rotkit::rotation2(270_deg).normalized() == rotkit::rotation2(270_deg));
-constexpr auto drifted2 = rotkit::detail::access::from_cos_sin<rotkit::rotation2<double>>(0.6 * (1 + 0x1p-20), 0.8 * (1 + 0x1p-20));
+constexpr auto drifted2 =
+    rotkit::detail::access::from_cos_sin<rotkit::rotation2<double>>(0.6 * (1 + 0x1p-20), 0.8 * (1 + 0x1p-20));
 constexpr double eps2 = 0x1p-52;
-static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() + drifted2.normalized().sin() * drifted2.normalized().sin() - 1 <= 4 * eps2);
-static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() + drifted2.normalized().sin() * drifted2.normalized().sin() - 1 >= -4 * eps2);
+static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() +
+                  drifted2.normalized().sin() * drifted2.normalized().sin() - 1 <=
+              4 * eps2);
+static_assert(drifted2.normalized().cos() * drifted2.normalized().cos() +
+                  drifted2.normalized().sin() * drifted2.normalized().sin() - 1 >=
+              -4 * eps2);
 static_assert(drifted2.normalized().cos() - 0.6 <= 2 * eps2 && 0.6 - drifted2.normalized().cos() <= 2 * eps2);
 
 }  // namespace

@@ -28,8 +28,7 @@ using detail::is_nan;
 using detail::sign_bit;
 using L = std::numeric_limits<double>;
 using Lf = std::numeric_limits<float>;
-constexpr double inf = L::infinity(), nan = L::quiet_NaN(), tiny = L::denorm_min(), mn = L::min(),
-                 big = L::max();
+constexpr double inf = L::infinity(), nan = L::quiet_NaN(), tiny = L::denorm_min(), mn = L::min(), big = L::max();
 constexpr float inff = Lf::infinity(), nanf = Lf::quiet_NaN(), tinyf = Lf::denorm_min(), bigf = Lf::max();
 
 template <class T>
@@ -84,27 +83,33 @@ static_assert(sin(degrees<float>{tinyf}) == 0 && is_nan(cos(turns<float>{inff}))
 static_assert(same(math::tan(0.0), 0.0) && same(math::tan(-0.0), -0.0));
 static_assert(same(math::tan(tiny), tiny) && same(math::tan(-mn), -mn));  // tan x rounds to x
 static_assert(is_nan(math::tan(inf)) && is_nan(math::tan(-inf)) && is_nan(math::tan(nan)));
-static_assert(math::tan(big) > -1 && math::tan(big) < 1 && math::tan(big) == -math::tan(-big));  // odd
+static_assert(math::tan(big) > -1 && math::tan(big) < 1 && math::tan(big) == -math::tan(-big));    // odd
 static_assert(math::tan(0x1.921fb54442d18p+0) > 1e16 && math::tan(0x1.921fb54442d19p+0) < -1e15);  // RN(pi/2) +- ulp
 static_assert(same(tan(degrees<double>{-0.0}), -0.0) && same(tan(degrees<double>{180}), -0.0));
 static_assert(tan(degrees<double>{90}) == inf && tan(degrees<double>{-90}) == -inf && tan(turns<double>{0.75}) == -inf);
 static_assert(tan(degrees<double>{0x1.6800000000001p+6}) < -1e15 && tan(degrees<double>{0x1.67fffffffffffp+6}) > 1e15);
 static_assert(tan(turns<double>{0x1.0000000000001p-2}) < -1e15 && tan(gradians<double>{0x1.8ffffffffffffp+7}) < 0);
-static_assert(same(tan(degrees<double>{tiny}), 0.0) && sign_bit(tan(degrees<double>{-tiny})) && tan(turns<double>{tiny}) == 6 * tiny);
-static_assert(is_nan(tan(degrees<double>{inf})) && is_nan(tan(gradians<double>{nan})) && is_nan(tan(turns<double>{-inf})));
-static_assert(tan(degrees<double>{big}) >= -inf && tan(degrees<double>{45}) == 1 && tan(degrees<double>{-big}) == -tan(degrees<double>{big}));
+static_assert(same(tan(degrees<double>{tiny}), 0.0) && sign_bit(tan(degrees<double>{-tiny})) &&
+              tan(turns<double>{tiny}) == 6 * tiny);
+static_assert(is_nan(tan(degrees<double>{inf})) && is_nan(tan(gradians<double>{nan})) &&
+              is_nan(tan(turns<double>{-inf})));
+static_assert(tan(degrees<double>{big}) >= -inf && tan(degrees<double>{45}) == 1 &&
+              tan(degrees<double>{-big}) == -tan(degrees<double>{big}));
 static_assert(same(math::tan(tinyf), tinyf) && is_nan(math::tan(inff)) && tan(degrees<float>{90.0f}) == inff);
 static_assert(tan(degrees<float>{0x1.680002p+6f}) < -1e6f && same(tan(turns<float>{-0.0f}), -0.0f));
 static_assert(same(math::asin(0.0), 0.0) && same(math::asin(-0.0), -0.0) && same(math::asin(-tiny), -tiny));
 static_assert(same(math::asin(mn), mn) && math::asin(1.0) == pi_2 && math::asin(-1.0) == -pi_2);
 static_assert(is_nan(math::asin(0x1.0000000000001p+0)) && is_nan(math::asin(-big)) && is_nan(math::asin(inf)) &&
               is_nan(math::asin(nan)));
-static_assert(same(math::acos(1.0), 0.0) && math::acos(-1.0) == pi && math::acos(tiny) == pi_2 && math::acos(-0.0) == pi_2);
+static_assert(same(math::acos(1.0), 0.0) && math::acos(-1.0) == pi && math::acos(tiny) == pi_2 &&
+              math::acos(-0.0) == pi_2);
 static_assert(is_nan(math::acos(-0x1.0000000000001p+0)) && is_nan(math::acos(big)) && is_nan(math::acos(-inf)) &&
               is_nan(math::acos(nan)));
 static_assert(math::acos(0x1.fffffffffffffp-1) > 0 && math::asin(0x1.fffffffffffffp-1) < pi_2);
-static_assert(asin(0.5).value() == math::asin(0.5) && acos(-0.5).value() == math::acos(-0.5) && same(asin(-0.0).value(), -0.0));
-static_assert(same(math::asin(tinyf), tinyf) && math::acos(1.0f) == 0 && is_nan(math::acos(nanf)) && is_nan(math::asin(-bigf)));
+static_assert(asin(0.5).value() == math::asin(0.5) && acos(-0.5).value() == math::acos(-0.5) &&
+              same(asin(-0.0).value(), -0.0));
+static_assert(same(math::asin(tinyf), tinyf) && math::acos(1.0f) == 0 && is_nan(math::acos(nanf)) &&
+              is_nan(math::asin(-bigf)));
 
 // =============================================================================================
 // atan2 (Annex F F.10.1.4), atan
@@ -130,7 +135,7 @@ static_assert(math::atan2(tinyf, 0.0f) == 0x1.921fb6p+0f && is_nan(math::atan2(n
 static_assert(same(math::sqrt(-0.0), -0.0) && same(math::sqrt(0.0), 0.0) && math::sqrt(inf) == inf);
 static_assert(is_nan(math::sqrt(-tiny)) && is_nan(math::sqrt(-inf)) && is_nan(math::sqrt(nan)));
 static_assert(math::sqrt(tiny) == 0x1p-537 && math::sqrt(mn) == 0x1p-511);  // exact square roots
-static_assert(math::sqrt(big) == 0x1.fffffffffffffp+511);                  // RN(sqrt(max)), MPFR
+static_assert(math::sqrt(big) == 0x1.fffffffffffffp+511);                   // RN(sqrt(max)), MPFR
 static_assert(math::sqrt(tinyf) == 0x1.6a09e6p-75f && is_nan(math::sqrt(-bigf)));
 static_assert(math::hypot(inf, nan) == inf && math::hypot(nan, -inf) == inf && math::hypot(-inf, 0.0) == inf);
 static_assert(is_nan(math::hypot(nan, 1.0)) && is_nan(math::hypot(0.0, nan)));
@@ -142,8 +147,9 @@ static_assert(math::hypot(bigf, 1.0f) == bigf && math::hypot(-inff, nanf) == inf
 // Unit conversions, angle_cast, wrapped(), comparisons
 // =============================================================================================
 static_assert(same(radians<double>(degrees<double>{-0.0}).value(), -0.0));
-static_assert(radians<double>(degrees<double>{inf}).value() == inf && is_nan(degrees<double>(radians<double>{nan}).value()));
-static_assert(radians<double>(turns<double>{tiny}).value() == 6 * tiny);  // RN(2 pi tiny)
+static_assert(radians<double>(degrees<double>{inf}).value() == inf &&
+              is_nan(degrees<double>(radians<double>{nan}).value()));
+static_assert(radians<double>(turns<double>{tiny}).value() == 6 * tiny);    // RN(2 pi tiny)
 static_assert(degrees<double>(turns<double>{tiny}).value() == 360 * tiny);  // exact
 static_assert(degrees<double>(radians<double>{big / 64}).value() > big / 64);
 static_assert(angle_cast<degrees<float>>(degrees<double>{tiny}).value() == 0);
@@ -151,7 +157,7 @@ static_assert(angle_cast<degrees<float>>(degrees<double>{-inf}).value() == -inff
 static_assert(is_nan(degrees<double>{inf}.wrapped().value()) && is_nan(radians<double>{-inf}.wrapped().value()));
 static_assert(same(degrees<double>{-0.0}.wrapped().value(), -0.0) && degrees<double>{big}.wrapped().value() >= -180);
 static_assert(turns<double>{0x1.0000000000001p-1}.wrapped().value() == -0x1.ffffffffffffep-2);  // exact
-static_assert(radians<double>{0x1.921fb54442d19p+1}.wrapped().value() < 0);  // just above pi wraps
+static_assert(radians<double>{0x1.921fb54442d19p+1}.wrapped().value() < 0);                     // just above pi wraps
 static_assert(!(degrees<double>{nan} == degrees<double>{nan}) && degrees<double>{nan} != degrees<double>{nan});
 static_assert(degrees<double>{-0.0} == degrees<double>{0.0} && !(degrees<double>{nan} <= degrees<double>{nan}));
 
@@ -194,21 +200,30 @@ static_assert(rotation3<double>::try_make(mat3<double>{1, tiny, 0, -tiny, 1, 0, 
 // these are constant expressions now (the squares used to overflow, which constant evaluation
 // rejects); tiny products are dropped where they cannot change the answer.
 static_assert(!rotation3<double>::try_make(mat3<double>{big, 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
-static_assert(!is_rotation(mat3<double>{1, 0, 0, 0, 1, -big, 0, big, 1}) && !is_orthonormal(mat3<float>{bigf, 0, 0, 0, 1, 0, 0, 0, 1}));
-static_assert(is_rotation(mat3<double>{1, 0x1p-600, 0, -0x1p-600, 1, 0, 0, 0, 1}) && is_rotation(mat2<float>{1, tinyf, -tinyf, 1}));
+static_assert(!is_rotation(mat3<double>{1, 0, 0, 0, 1, -big, 0, big, 1}) &&
+              !is_orthonormal(mat3<float>{bigf, 0, 0, 0, 1, 0, 0, 0, 1}));
+static_assert(is_rotation(mat3<double>{1, 0x1p-600, 0, -0x1p-600, 1, 0, 0, 0, 1}) &&
+              is_rotation(mat2<float>{1, tinyf, -tinyf, 1}));
 // tol below sqrt_min: the plain formulas, exact at the underflow level (tiny . 1 counts)
-static_assert(!is_rotation(mat3<double>{0, -1, tiny, 1, 0, 0, 0, 0, 1}, 0.0) && is_rotation(mat3<double>{0, -1, tiny, 1, 0, 0, 0, 0, 1}, tiny));
-static_assert(is_rotation(mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1}, 0.0) && !is_rotation(mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1}, -1.0));
-static_assert(!is_rotation(mat3<double>{3, 0, 0, 0, 1, 0, 0, 0, 1}, 2.5) && is_orthonormal(mat3<double>{2, 0, 0, 0, 1, 0, 0, 0, 1}, 3.0));
+static_assert(!is_rotation(mat3<double>{0, -1, tiny, 1, 0, 0, 0, 0, 1}, 0.0) &&
+              is_rotation(mat3<double>{0, -1, tiny, 1, 0, 0, 0, 0, 1}, tiny));
+static_assert(is_rotation(mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1}, 0.0) &&
+              !is_rotation(mat3<double>{0, -1, 0, 1, 0, 0, 0, 0, 1}, -1.0));
+static_assert(!is_rotation(mat3<double>{3, 0, 0, 0, 1, 0, 0, 0, 1}, 2.5) &&
+              is_orthonormal(mat3<double>{2, 0, 0, 0, 1, 0, 0, 0, 1}, 3.0));
 
 // =============================================================================================
 // quaternion, axis_angle, euler try_ constructors
 // =============================================================================================
-static_assert(!quaternion<double>::try_make(nan, 0, 0, 0).has_value() && !quaternion<double>::try_make(0, 0, 0, 0).has_value());
-static_assert(!quaternion<double>::try_make(inf, 0, 0, 0).has_value() && !quaternion<double>::try_make(tiny, 0, 0, 0).has_value());
+static_assert(!quaternion<double>::try_make(nan, 0, 0, 0).has_value() &&
+              !quaternion<double>::try_make(0, 0, 0, 0).has_value());
+static_assert(!quaternion<double>::try_make(inf, 0, 0, 0).has_value() &&
+              !quaternion<double>::try_make(tiny, 0, 0, 0).has_value());
 static_assert(quaternion<double>::try_make(1, tiny, -0.0, 0).has_value());
-static_assert(!quaternion<double>::try_make(big, 0, 0, 0).has_value() && !quaternion<float>::try_make(0, -bigf, 0, 0).has_value());
-static_assert(!quaternion<double>::try_make(3, 0, 0, 0, 2.5).has_value() && quaternion<double>::try_make(2, 0, 0, 0, 3.0).has_value());
+static_assert(!quaternion<double>::try_make(big, 0, 0, 0).has_value() &&
+              !quaternion<float>::try_make(0, -bigf, 0, 0).has_value());
+static_assert(!quaternion<double>::try_make(3, 0, 0, 0, 2.5).has_value() &&
+              quaternion<double>::try_make(2, 0, 0, 0, 3.0).has_value());
 static_assert(quaternion<float>::try_make(0, 0, tinyf, 1).has_value() && quaternion<double>{1, mn, 0, 0}.x() == mn);
 static_assert(quaternion<double>::try_from_unnormalized(1, big, 0, 0)->w() == 0x1p-1024);  // RN(1/max), exact here
 static_assert(quaternion<double>::try_from_unnormalized(1, tiny, 0, 0)->x() == tiny);
@@ -222,20 +237,28 @@ static_assert(!axis_angle<double, degree>::try_make({0, 0, 0}, degrees<double>{3
 static_assert(!axis_angle<double, degree>::try_make({0, nan, 1}, degrees<double>{30}).has_value());
 static_assert(!axis_angle<double, degree>::try_make({0, 0, 1}, degrees<double>{-inf}).has_value());
 static_assert(axis_angle<double, degree>::try_make({0, 0, 1}, degrees<double>{big}).has_value());
-static_assert(!yaw_pitch_roll<double, degree>::try_make(degrees<double>{0}, degrees<double>{nan}, degrees<double>{0}).has_value());
-static_assert(yaw_pitch_roll<double, degree>::try_make(degrees<double>{-big}, degrees<double>{tiny}, degrees<double>{-0.0}).has_value());
+static_assert(!yaw_pitch_roll<double, degree>::try_make(degrees<double>{0}, degrees<double>{nan}, degrees<double>{0})
+                   .has_value());
+static_assert(yaw_pitch_roll<double, degree>::try_make(degrees<double>{-big}, degrees<double>{tiny},
+                                                       degrees<double>{-0.0})
+                  .has_value());
 
 // =============================================================================================
 // lut look-ups, fixed-point conversions
 // =============================================================================================
 constexpr auto sin64 = lut::sin_table<double, 64>();
-static_assert(is_nan(lut::lookup_nearest(sin64, turns<double>{inf})) && is_nan(lut::lookup_linear(sin64, turns<double>{nan})));
+static_assert(is_nan(lut::lookup_nearest(sin64, turns<double>{inf})) &&
+              is_nan(lut::lookup_linear(sin64, turns<double>{nan})));
 static_assert(is_nan(lut::lookup_cubic(sin64, turns<double>{-inf})));
-static_assert(lut::lookup_nearest(sin64, turns<double>{tiny}) == 0 && lut::lookup_nearest(sin64, turns<double>{-0.0}) == 0);
+static_assert(lut::lookup_nearest(sin64, turns<double>{tiny}) == 0 &&
+              lut::lookup_nearest(sin64, turns<double>{-0.0}) == 0);
 static_assert(lut::lookup_linear(sin64, turns<double>{0x1.0000000000001p-2}) == sin64[16]);
 static_assert(lut::lookup_nearest(sin64, turns<double>{big}) == 0);  // big is an integer: phase 0
-static_assert(q15::from_double(nan).raw() == 0 && q15::from_double(inf).raw() == 32767 && q15::from_double(-big).raw() == -32768);
-static_assert(q31::from_double(tiny).raw() == 0 && q31::from_double(-0.0).raw() == 0 && q31::from_double(big) == q31::max());
-static_assert(q15::from_float(-inff).raw() == -32768 && q15::from_float(nanf).raw() == 0 && q15::from_float(bigf) == q15::max());
+static_assert(q15::from_double(nan).raw() == 0 && q15::from_double(inf).raw() == 32767 &&
+              q15::from_double(-big).raw() == -32768);
+static_assert(q31::from_double(tiny).raw() == 0 && q31::from_double(-0.0).raw() == 0 &&
+              q31::from_double(big) == q31::max());
+static_assert(q15::from_float(-inff).raw() == -32768 && q15::from_float(nanf).raw() == 0 &&
+              q15::from_float(bigf) == q15::max());
 
 }  // namespace

@@ -38,9 +38,11 @@ static_assert(rotkit::sin(0.25_turn) == 1 && rotkit::cos(0.5_turn) == -1 && rotk
 static_assert(rotkit::sin(100_grad) == 1 && rotkit::cos(200_grad) == -1 && rotkit::sin(300_grad) == -1);
 static_assert(rotkit::sin(degrees<double>{0x1p52 + 74}) == 1);  // 2^52 = 16 (mod 360): 2^52 + 74 = 90
 static_assert(rotkit::cos(degrees<double>{0x1p52 + 164}) == -1 && rotkit::sin(degrees<double>{0x1p52 + 164}) == 0);
-static_assert(rotkit::sin(degrees<double>{1e17 + 80}) == 0 && rotkit::cos(degrees<double>{1e17 + 80}) == 1);  // 1e17 = 280
+static_assert(rotkit::sin(degrees<double>{1e17 + 80}) == 0 &&
+              rotkit::cos(degrees<double>{1e17 + 80}) == 1);                   // 1e17 = 280
 static_assert(rotkit::sin(degrees<double>{0x1p1000}) == rotkit::sin(16_deg));  // 2^1000 = 16 (mod 360)
-static_assert(rotkit::sin(degrees<float>{1e30f}) == rotkit::sin(60_degf) && rotkit::cos(degrees<float>{1e30f}) == -0.5f);  // 1e30f = 120
+static_assert(rotkit::sin(degrees<float>{1e30f}) == rotkit::sin(60_degf) &&
+              rotkit::cos(degrees<float>{1e30f}) == -0.5f);         // 1e30f = 120
 static_assert(rotkit::sin(degrees<float>{0x1p23f + 202}) == 1.0f);  // 2^23 = 248 (mod 360)
 static_assert(rotkit::sin(90_degf) == 1.0f && rotkit::cos(90_degf) == 0.0f);
 // the sign of zero: sin(-0) = -0, cos(+-0) = +1
@@ -53,8 +55,10 @@ static_assert(sign_bit(rotkit::math::sin(-0.0f)));
 // ---------------------------------------------------------------------------------------------
 static_assert(rotkit::sin(-1.25_rad) == -rotkit::sin(1.25_rad) && rotkit::cos(-1.25_rad) == rotkit::cos(1.25_rad));
 static_assert(rotkit::sin(-17_deg) == -rotkit::sin(17_deg) && rotkit::cos(-17_deg) == rotkit::cos(17_deg));
-static_assert(rotkit::sincos(1.25_rad).sin == rotkit::sin(1.25_rad) && rotkit::sincos(1.25_rad).cos == rotkit::cos(1.25_rad));
-static_assert(rotkit::sincos(1e22_rad).sin == rotkit::math::sin(1e22) && rotkit::sincos(1e22_rad).cos == rotkit::math::cos(1e22));
+static_assert(rotkit::sincos(1.25_rad).sin == rotkit::sin(1.25_rad) &&
+              rotkit::sincos(1.25_rad).cos == rotkit::cos(1.25_rad));
+static_assert(rotkit::sincos(1e22_rad).sin == rotkit::math::sin(1e22) &&
+              rotkit::sincos(1e22_rad).cos == rotkit::math::cos(1e22));
 static_assert(rotkit::sincos(37_deg).sin == rotkit::sin(37_deg) && rotkit::sincos(37_deg).cos == rotkit::cos(37_deg));
 static_assert(rotkit::sincos(0.7_radf).sin == rotkit::sin(0.7_radf));
 // complementary angles in degrees reduce to the same remainder: sin(90 - x) == cos(x) exactly
@@ -65,12 +69,13 @@ static_assert(rotkit::sin(17_deg + 360_deg) == rotkit::sin(17_deg));
 // ---------------------------------------------------------------------------------------------
 // Known values in radians (correctly rounded references, MPFR)
 // ---------------------------------------------------------------------------------------------
-static_assert(rotkit::math::sin(1.0) == 0x1.aed548f090ceep-1);   // sin(1)
-static_assert(rotkit::math::cos(1.0) == 0x1.14a280fb5068cp-1);   // cos(1)
+static_assert(rotkit::math::sin(1.0) == 0x1.aed548f090ceep-1);    // sin(1)
+static_assert(rotkit::math::cos(1.0) == 0x1.14a280fb5068cp-1);    // cos(1)
 static_assert(rotkit::math::sin(1e22) == -0x1.b453ab76bf397p-1);  // -0.8522008497671888017727...
 static_assert(rotkit::math::sin(1.0f) == 0x1.aed548p-1f);
 static_assert(rotkit::math::sin(0x1p-30) == 0x1p-30 && rotkit::math::cos(0x1p-30) == 1);
-static_assert(rotkit::sin(radians<double>{0x1.921fb54442d18p+1}) == 0x1.1a62633145c07p-53);  // sin(RN(pi)) = pi - RN(pi)
+static_assert(rotkit::sin(radians<double>{0x1.921fb54442d18p+1}) ==
+              0x1.1a62633145c07p-53);  // sin(RN(pi)) = pi - RN(pi)
 
 // ---------------------------------------------------------------------------------------------
 // Special values: NaN in, NaN out; sin and cos of +-Inf are NaN

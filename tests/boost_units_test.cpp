@@ -42,10 +42,29 @@ auto bits(T x) {
 template <class T>
 std::vector<T> sample_values() {
   using lim = std::numeric_limits<T>;
-  std::vector<T> v = {T(0),        -T(0),        T(1),         T(-1),        T(30),       T(45),
-                      T(90),       T(-90),       T(180),       T(360),       T(0.1),      T(-0.3),
-                      T(1e-3),     T(123.456),   T(1e6),       T(1e15),      lim::min(),  lim::denorm_min(),
-                      -lim::min(), lim::max(),   -lim::max(),  lim::infinity(), -lim::infinity(),
+  std::vector<T> v = {T(0),
+                      -T(0),
+                      T(1),
+                      T(-1),
+                      T(30),
+                      T(45),
+                      T(90),
+                      T(-90),
+                      T(180),
+                      T(360),
+                      T(0.1),
+                      T(-0.3),
+                      T(1e-3),
+                      T(123.456),
+                      T(1e6),
+                      T(1e15),
+                      lim::min(),
+                      lim::denorm_min(),
+                      -lim::min(),
+                      lim::max(),
+                      -lim::max(),
+                      lim::infinity(),
+                      -lim::infinity(),
                       lim::quiet_NaN()};
   std::mt19937_64 gen(20240611u);
   std::uniform_real_distribution<T> small(T(-1000), T(1000));
@@ -192,8 +211,7 @@ TEST_CASE("boost_units: rotations from Boost angles equal rotations from rotkit 
     REQUIRE(rotkit::rot_x(x * bu::degree::degrees) == rotkit::rot_x(degrees<double>{x}));
     REQUIRE(rotkit::rot_y(x * bu::gradian::gradians) == rotkit::rot_y(gradians<double>{x}));
     REQUIRE(rotkit::rot_z(x * bu::si::radians) == rotkit::rot_z(radians<double>{x}));
-    REQUIRE(rotkit::rot_z((x / 360.0) * bu::revolution::revolutions) ==
-            rotkit::rot_z(turns<double>{x / 360.0}));
+    REQUIRE(rotkit::rot_z((x / 360.0) * bu::revolution::revolutions) == rotkit::rot_z(turns<double>{x / 360.0}));
     REQUIRE(rotkit::make_rotation2(x * bu::degree::degrees) == rotkit::rotation2(degrees<double>{x}));
     const float xf = static_cast<float>(x);
     REQUIRE(rotkit::make_rotation2(xf * bu::si::radians) == rotkit::rotation2(radians<float>{xf}));

@@ -33,8 +33,22 @@ std::string hex(double v) {
 }
 
 // The exact constants, by name.
-enum class c_id { pi_2, pi, pi_4, two_pi, pi_180, pi_200, deg_per_rad, grad_per_rad, turn_per_rad,
-                  sqrt1_2, sqrt3_2, atan_half, atan_3_2, two_over_pi };
+enum class c_id {
+  pi_2,
+  pi,
+  pi_4,
+  two_pi,
+  pi_180,
+  pi_200,
+  deg_per_rad,
+  grad_per_rad,
+  turn_per_rad,
+  sqrt1_2,
+  sqrt3_2,
+  atan_half,
+  atan_3_2,
+  two_over_pi
+};
 
 void exact(mpfr_ptr v, c_id id) {
   switch (id) {
@@ -42,9 +56,7 @@ void exact(mpfr_ptr v, c_id id) {
       mpfr_const_pi(v, MPFR_RNDN);
       mpfr_div_2ui(v, v, 1, MPFR_RNDN);
       break;
-    case c_id::pi:
-      mpfr_const_pi(v, MPFR_RNDN);
-      break;
+    case c_id::pi: mpfr_const_pi(v, MPFR_RNDN); break;
     case c_id::pi_4:
       mpfr_const_pi(v, MPFR_RNDN);
       mpfr_div_2ui(v, v, 2, MPFR_RNDN);
@@ -109,8 +121,8 @@ void check_single(const char* name, T value, c_id id) {
   mp c(prec);
   exact(c, id);
   const T want = rotkit_test::round_to<T>(c);
-  INFO(name << " (" << (std::is_same_v<T, float> ? "float" : "double") << "): header " << hex(static_cast<double>(value))
-            << ", RN(c) = " << hex(static_cast<double>(want)));
+  INFO(name << " (" << (std::is_same_v<T, float> ? "float" : "double") << "): header "
+            << hex(static_cast<double>(value)) << ", RN(c) = " << hex(static_cast<double>(want)));
   CHECK(rotkit_test::same_bits(value, want));
 }
 
@@ -170,13 +182,13 @@ void check_cody_waite() {
     T want = T(0);
     if (i + 1 < n) {
       mpfr_set_prec(piece, piece_bits);
-      mpfr_set(piece, rest, MPFR_RNDZ);  // truncated to piece_bits significant bits
+      mpfr_set(piece, rest, MPFR_RNDZ);                     // truncated to piece_bits significant bits
       want = static_cast<T>(mpfr_get_d(piece, MPFR_RNDN));  // exact
     } else {
       want = rotkit_test::round_to<T>(rest);
     }
-    INFO(tn << " cody_waite_pi_2[" << i << "]: header " << hex(static_cast<double>(k::cody_waite_pi_2[i]))
-            << ", MPFR " << hex(static_cast<double>(want)));
+    INFO(tn << " cody_waite_pi_2[" << i << "]: header " << hex(static_cast<double>(k::cody_waite_pi_2[i])) << ", MPFR "
+            << hex(static_cast<double>(want)));
     CHECK(rotkit_test::same_bits(k::cody_waite_pi_2[i], want));
     if (i + 1 < n) {
       // k * piece exact for |k| < limit: the piece needs at most digits - log2(limit) bits.
@@ -209,10 +221,10 @@ TEST_CASE("constants: 40 limbs of 2/pi equal MPFR", "[constants][mpfr][REQ-ACC-6
   mpfr_ui_div(f, 2, f, MPFR_RNDN);  // 2/pi < 1: every bit is after the binary point
   mp ip(prec);
   for (std::size_t j = 0; j < limbs; ++j) {
-    mpfr_mul_2ui(f, f, 32, MPFR_RNDN);       // exact
-    mpfr_rint_floor(ip, f, MPFR_RNDN);       // the next 32 bits
+    mpfr_mul_2ui(f, f, 32, MPFR_RNDN);  // exact
+    mpfr_rint_floor(ip, f, MPFR_RNDN);  // the next 32 bits
     const auto want = static_cast<std::uint32_t>(mpfr_get_ui(ip, MPFR_RNDN));
-    mpfr_sub(f, f, ip, MPFR_RNDN);           // exact
+    mpfr_sub(f, f, ip, MPFR_RNDN);  // exact
     char buf[96];
     std::snprintf(buf, sizeof buf, "limb %zu: header 0x%08X, MPFR 0x%08X", j,
                   static_cast<unsigned>(rotkit::detail::two_over_pi_bits[j]), static_cast<unsigned>(want));

@@ -40,13 +40,14 @@ rotkit::mat3<T> opaque(const rotkit::mat3<T>& m) {
 
 }  // namespace
 
-TEST_CASE("coverage: angle == is false when only the second operand is NaN and when a > b", "[coverage][angle][REQ-API-3][REQ-ASR-3]") {
+TEST_CASE("coverage: angle == is false when only the second operand is NaN and when a > b",
+          "[coverage][angle][REQ-API-3][REQ-ASR-3]") {
   using D = rotkit::degrees<double>;
   using F = rotkit::radians<float>;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const D one{opaque(1.0)}, two{opaque(2.0)}, dnan{opaque(nan)};
-  CHECK_FALSE(two == one);  // a > b: the last comparison decides
-  CHECK_FALSE(one == two);  // a < b
+  CHECK_FALSE(two == one);   // a > b: the last comparison decides
+  CHECK_FALSE(one == two);   // a < b
   CHECK_FALSE(one == dnan);  // NaN on the right only
   CHECK_FALSE(dnan == one);
   CHECK_FALSE(dnan == dnan);
@@ -60,12 +61,13 @@ TEST_CASE("coverage: angle == is false when only the second operand is NaN and w
   CHECK(fa == F{opaque(0.5f)});
 }
 
-TEST_CASE("coverage: mat == finds an element where the left matrix is larger", "[coverage][mat][REQ-API-8][REQ-ASR-3]") {
+TEST_CASE("coverage: mat == finds an element where the left matrix is larger",
+          "[coverage][mat][REQ-API-8][REQ-ASR-3]") {
   const auto id = opaque(rotkit::identity<double, 3>());
   auto smaller = id;
   smaller(2, 1) = opaque(-0.5);  // below the identity's 0 at (2, 1)
-  CHECK_FALSE(id == smaller);  // id(2, 1) > smaller(2, 1): a <= b fails first
-  CHECK_FALSE(smaller == id);  // smaller(2, 1) < id(2, 1): b <= a fails
+  CHECK_FALSE(id == smaller);    // id(2, 1) > smaller(2, 1): a <= b fails first
+  CHECK_FALSE(smaller == id);    // smaller(2, 1) < id(2, 1): b <= a fails
   CHECK(id != smaller);
   CHECK(id == opaque(rotkit::identity<double, 3>()));
   rotkit::mat3<float> f{};
@@ -97,7 +99,8 @@ TEST_CASE("coverage: fixed_rotation2 == compares cos and sin", "[coverage][fixed
   CHECK(r.sin().raw() == 200);
 }
 
-TEST_CASE("coverage: same_rotation says no beyond tol, try_rotation_cast of a valid matrix", "[coverage][rotation_cast][REQ-REP-6][REQ-REP-7][REQ-ASR-3]") {
+TEST_CASE("coverage: same_rotation says no beyond tol, try_rotation_cast of a valid matrix",
+          "[coverage][rotation_cast][REQ-REP-6][REQ-REP-7][REQ-ASR-3]") {
   using R3 = rotkit::rotation3<double>;
   using Q = rotkit::quaternion<double>;
   const R3 a = rotkit::rot_z(rotkit::degrees<double>{opaque(30.0)});
@@ -125,7 +128,8 @@ TEST_CASE("coverage: same_rotation says no beyond tol, try_rotation_cast of a va
   CHECK_FALSE(rotkit::try_rotation_cast<Q>(off).has_value());
 }
 
-TEST_CASE("coverage: nearest_rotation of the zero matrix is the identity (documented)", "[coverage][nearest_rotation][REQ-REP-9][REQ-ASR-3]") {
+TEST_CASE("coverage: nearest_rotation of the zero matrix is the identity (documented)",
+          "[coverage][nearest_rotation][REQ-REP-9][REQ-ASR-3]") {
   const rotkit::mat3<double> zero = opaque(rotkit::mat3<double>{});
   CHECK(rotkit::nearest_rotation(zero).matrix() == rotkit::identity<double, 3>());
   const auto t = rotkit::try_nearest_rotation(opaque(rotkit::mat3<float>{}));
@@ -133,7 +137,8 @@ TEST_CASE("coverage: nearest_rotation of the zero matrix is the identity (docume
   CHECK(t->matrix() == rotkit::identity<float, 3>());
 }
 
-TEST_CASE("coverage: run-time identity and half-turn conversions, normalized() of a poisoned quaternion", "[coverage][quaternion][axis_angle][REQ-REP-4][REQ-REP-6][REQ-ASR-3]") {
+TEST_CASE("coverage: run-time identity and half-turn conversions, normalized() of a poisoned quaternion",
+          "[coverage][quaternion][axis_angle][REQ-REP-4][REQ-REP-6][REQ-ASR-3]") {
   using Q = rotkit::quaternion<double>;
   using A = rotkit::axis_angle<double, rotkit::radian>;
   // The identity has no axis: the documented (1, 0, 0) and angle 0.
@@ -149,7 +154,8 @@ TEST_CASE("coverage: run-time identity and half-turn conversions, normalized() o
   CHECK(qh.x() == 0);
   CHECK(qh.y() == 0);
   CHECK(qh.z() == 1);
-  const Q qx = rotkit::rotation_cast<Q>(rotkit::rotation3<double>(rotkit::rot_x(rotkit::degrees<double>{opaque(-180.0)})));
+  const Q qx =
+      rotkit::rotation_cast<Q>(rotkit::rotation3<double>(rotkit::rot_x(rotkit::degrees<double>{opaque(-180.0)})));
   CHECK(qx.w() == 0);
   CHECK(qx.x() == 1);  // -180 deg and +180 deg are one rotation: the canonical sign is +
   // normalized() keeps a poisoned quaternion poisoned (NaN stays NaN).
@@ -161,16 +167,17 @@ TEST_CASE("coverage: run-time identity and half-turn conversions, normalized() o
   CHECK(std::isnan(n.z()));
 }
 
-TEST_CASE("coverage: mul_round_shift ties and near-ties in the high word (shift > 64)", "[coverage][fixed][REQ-ACC-10][REQ-ASR-3]") {
+TEST_CASE("coverage: mul_round_shift ties and near-ties in the high word (shift > 64)",
+          "[coverage][fixed][REQ-ACC-10][REQ-ASR-3]") {
   using rotkit::detail::mul_round_shift;
   // s = 70: the remainder's top bits are in the high 64-bit word (t = s - 64 = 6), and the low
   // word decides between a tie and "above half". x * k below; the exact quotient in the comment.
   const std::uint64_t k62 = std::uint64_t{1} << 62;
-  CHECK(mul_round_shift(opaque(std::int64_t{128}), opaque(k62), 70) == 0);       // 2^69 / 2^70 = 0.5: tie, to even 0
-  CHECK(mul_round_shift(opaque(std::int64_t{384}), opaque(k62), 70) == 2);       // 1.5: tie, to even 2
-  CHECK(mul_round_shift(opaque(std::int64_t{-384}), opaque(k62), 70) == -2);     // symmetric
-  CHECK(mul_round_shift(opaque(std::int64_t{128}), opaque(k62 + 1), 70) == 1);   // 0.5 + 2^-63: above half
-  CHECK(mul_round_shift(opaque(std::int64_t{384}), opaque(k62 + 1), 70) == 2);   // 1.5 + 3 * 2^-63
-  CHECK(mul_round_shift(opaque(std::int64_t{127}), opaque(k62), 70) == 0);       // 127/256: below half
-  CHECK(mul_round_shift(opaque(std::int64_t{129}), opaque(k62), 70) == 1);       // 129/256: above, in the high word
+  CHECK(mul_round_shift(opaque(std::int64_t{128}), opaque(k62), 70) == 0);      // 2^69 / 2^70 = 0.5: tie, to even 0
+  CHECK(mul_round_shift(opaque(std::int64_t{384}), opaque(k62), 70) == 2);      // 1.5: tie, to even 2
+  CHECK(mul_round_shift(opaque(std::int64_t{-384}), opaque(k62), 70) == -2);    // symmetric
+  CHECK(mul_round_shift(opaque(std::int64_t{128}), opaque(k62 + 1), 70) == 1);  // 0.5 + 2^-63: above half
+  CHECK(mul_round_shift(opaque(std::int64_t{384}), opaque(k62 + 1), 70) == 2);  // 1.5 + 3 * 2^-63
+  CHECK(mul_round_shift(opaque(std::int64_t{127}), opaque(k62), 70) == 0);      // 127/256: below half
+  CHECK(mul_round_shift(opaque(std::int64_t{129}), opaque(k62), 70) == 1);      // 129/256: above, in the high word
 }

@@ -48,7 +48,8 @@ std::int64_t reference_mul_round_shift(std::int64_t x, std::uint64_t k, int s) {
 
 }  // namespace
 
-TEST_CASE("coverage: mul_round_shift equals a 128-bit reference, every shift 1..126", "[coverage][fixed][REQ-ACC-10][REQ-ASR-3]") {
+TEST_CASE("coverage: mul_round_shift equals a 128-bit reference, every shift 1..126",
+          "[coverage][fixed][REQ-ACC-10][REQ-ASR-3]") {
   std::mt19937_64 gen(6);
   std::size_t bad = 0, n = 0;
   for (int s = 1; s <= 126; ++s) {
@@ -59,8 +60,8 @@ TEST_CASE("coverage: mul_round_shift equals a 128-bit reference, every shift 1..
       std::int64_t x = static_cast<std::int64_t>(gen() & ((std::uint64_t{1} << xb) - 1));
       if ((gen() & 1u) != 0) x = -x;
       std::uint64_t k = gen() & ((std::uint64_t{1} << kb) - 1);
-      if (i % 7 == 0) k = std::uint64_t{1} << (gen() % 63);                  // powers of two: exact ties
-      if (i % 11 == 0) x = static_cast<std::int64_t>(3) << (gen() % 38);    // 3 * 2^j: halves
+      if (i % 7 == 0) k = std::uint64_t{1} << (gen() % 63);               // powers of two: exact ties
+      if (i % 11 == 0) x = static_cast<std::int64_t>(3) << (gen() % 38);  // 3 * 2^j: halves
       const u128 p = u128(static_cast<std::uint64_t>(x < 0 ? -x : x)) * k;
       if ((p >> s) >= (u128(1) << 62)) continue;  // the callers keep the quotient below 2^62
       ++n;
@@ -80,20 +81,21 @@ TEST_CASE("coverage: mul_round_shift equals a 128-bit reference, every shift 1..
   CHECK(n > 40000);
   CHECK(bad == 0);
   // s = 64 and s > 64 take the high word alone; halfway exactly at 2^63 of the low word.
-  CHECK(rotkit::detail::mul_round_shift(1, std::uint64_t{1} << 63, 64) == 0);        // 1/2: to even 0
-  CHECK(rotkit::detail::mul_round_shift(3, std::uint64_t{1} << 63, 64) == 2);        // 3/2: to even 2
+  CHECK(rotkit::detail::mul_round_shift(1, std::uint64_t{1} << 63, 64) == 0);  // 1/2: to even 0
+  CHECK(rotkit::detail::mul_round_shift(3, std::uint64_t{1} << 63, 64) == 2);  // 3/2: to even 2
   CHECK(rotkit::detail::mul_round_shift(-3, std::uint64_t{1} << 63, 64) == -2);
   CHECK(rotkit::detail::mul_round_shift(std::int64_t{1} << 39, std::uint64_t{1} << 62, 100) == 2);  // 2^101/2^100
 }
 
-TEST_CASE("coverage: round_saturate and fixed-point saturation", "[coverage][fixed][REQ-ACC-10][REQ-BAD-5][REQ-ASR-3]") {
+TEST_CASE("coverage: round_saturate and fixed-point saturation",
+          "[coverage][fixed][REQ-ACC-10][REQ-BAD-5][REQ-ASR-3]") {
   using rotkit::detail::round_saturate;
   CHECK(round_saturate(std::numeric_limits<double>::quiet_NaN(), -8, 7) == 0);
   CHECK(round_saturate(7.0, -8, 7) == 7);
   CHECK(round_saturate(1e300, -8, 7) == 7);
   CHECK(round_saturate(-8.0, -8, 7) == -8);
   CHECK(round_saturate(-1e300, -8, 7) == -8);
-  CHECK(round_saturate(2.5, -8, 7) == 2);    // tie to even
+  CHECK(round_saturate(2.5, -8, 7) == 2);  // tie to even
   CHECK(round_saturate(3.5, -8, 7) == 4);
   CHECK(round_saturate(-2.5, -8, 7) == -2);  // floor(-2.5) = -3, f = 0.5, -3 odd: up to -2
   CHECK(round_saturate(-3.5, -8, 7) == -4);
@@ -112,10 +114,11 @@ TEST_CASE("coverage: round_saturate and fixed-point saturation", "[coverage][fix
   CHECK(q15::from_double(3 * 0x1p-16).raw() == 2);  // one and a half LSB: tie to even 2
 }
 
-TEST_CASE("coverage: the checked rotation3 constructor at run time gives the all-NaN rotation for each defect", "[coverage][rotation3][REQ-BAD-4][REQ-ASR-3]") {
+TEST_CASE("coverage: the checked rotation3 constructor at run time gives the all-NaN rotation for each defect",
+          "[coverage][rotation3][REQ-BAD-4][REQ-ASR-3]") {
   using R = rotkit::rotation3<double>;
   const double n = std::numeric_limits<double>::quiet_NaN();
-  const rotkit::mat3<double> bad[3] = {{1, 0, 0, 0, n, 0, 0, 0, 1},   // non-finite
+  const rotkit::mat3<double> bad[3] = {{1, 0, 0, 0, n, 0, 0, 0, 1},    // non-finite
                                        {1, 0.5, 0, 0, 1, 0, 0, 0, 1},  // not orthonormal
                                        {1, 0, 0, 0, 1, 0, 0, 0, -1}};  // reflection
   for (const auto& m : bad) {
@@ -137,7 +140,8 @@ TEST_CASE("coverage: the checked rotation3 constructor at run time gives the all
   CHECK_FALSE(rotkit::is_rotation(rotkit::mat2<double>{1, 0, 0, -1}));
 }
 
-TEST_CASE("coverage: quaternion defects, canonical half turns, interpolation edge cases", "[coverage][quaternion][REQ-BAD-4][REQ-REP-3][REQ-REP-10][REQ-ASR-3]") {
+TEST_CASE("coverage: quaternion defects, canonical half turns, interpolation edge cases",
+          "[coverage][quaternion][REQ-BAD-4][REQ-REP-3][REQ-REP-10][REQ-ASR-3]") {
   using Q = rotkit::quaternion<double>;
   const double n = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   // The checked constructor at run time: each defect, each component position, gives the poison.
@@ -156,7 +160,7 @@ TEST_CASE("coverage: quaternion defects, canonical half turns, interpolation edg
   CHECK(Q::try_make(0, 0, 0, 1).has_value());
   CHECK_FALSE(rotkit::detail::is_poisoned(Q{}));
   // canonical(): w > 0, or for w = 0 the first non-zero component positive; zeros are +0.
-  const double v[8][4] = {{-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 1, 0, 0}, {0, 0, -1, 0},
+  const double v[8][4] = {{-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 1, 0, 0},       {0, 0, -1, 0},
                           {0, 0, 1, 0},  {0, 0, 0, -1}, {0, -0.0, -0.0, 1}, {-0.6, 0, 0.8, 0}};
   for (const auto& c : v) {
     const Q q = Q{c[0], c[1], c[2], c[3]}.canonical();
@@ -183,7 +187,8 @@ TEST_CASE("coverage: quaternion defects, canonical half turns, interpolation edg
   CHECK(rotkit::same_rotation(h, g, 1e-15));
 }
 
-TEST_CASE("coverage: axis_angle defects and comparisons at run time", "[coverage][axis_angle][REQ-BAD-4][REQ-REP-4][REQ-ASR-3]") {
+TEST_CASE("coverage: axis_angle defects and comparisons at run time",
+          "[coverage][axis_angle][REQ-BAD-4][REQ-REP-4][REQ-ASR-3]") {
   using A = rotkit::axis_angle<double, rotkit::degree>;
   const double n = std::numeric_limits<double>::quiet_NaN();
   const A zero_axis{{0, 0, 0}, rotkit::degrees<double>{30}};
@@ -206,7 +211,8 @@ TEST_CASE("coverage: axis_angle defects and comparisons at run time", "[coverage
   CHECK(rotkit::vec3<double>{1, 0, 0} != rotkit::vec3<double>{1, 0, n});
 }
 
-TEST_CASE("coverage: huge arguments (Payne-Hanek) and both wraps of the periodic reduction", "[coverage][trig][REQ-ACC-1][REQ-ACC-2][REQ-ASR-3]") {
+TEST_CASE("coverage: huge arguments (Payne-Hanek) and both wraps of the periodic reduction",
+          "[coverage][trig][REQ-ACC-1][REQ-ACC-2][REQ-ASR-3]") {
   using rotkit_test::mp;
   // Payne-Hanek for |x| >= 2^20 (double) / 2^12 (float): against MPFR, < 1 ULP, both signs.
   std::mt19937_64 gen(7);
@@ -219,8 +225,8 @@ TEST_CASE("coverage: huge arguments (Payne-Hanek) and both wraps of the periodic
     INFO("x = " << x);
     CHECK(rotkit_test::ulp_error(r.sin, s) < 1.0);
     CHECK(rotkit_test::ulp_error(r.cos, c) < 1.0);
-    const float xf = static_cast<float>(std::ldexp(1.0 + static_cast<double>(gen() >> 41) * 0x1p-23,
-                                                   12 + static_cast<int>(gen() % 115)));
+    const float xf = static_cast<float>(
+        std::ldexp(1.0 + static_cast<double>(gen() >> 41) * 0x1p-23, 12 + static_cast<int>(gen() % 115)));
     mp sf, cf;
     rotkit_test::exact_sin_cos(sf, cf, -xf);
     CHECK(rotkit_test::ulp_error(rotkit::math::sin(-xf), sf) < 1.0);
@@ -231,8 +237,8 @@ TEST_CASE("coverage: huge arguments (Payne-Hanek) and both wraps of the periodic
   CHECK(rotkit::degrees<double>{-540.5}.wrapped().value() == 179.5);
   CHECK(rotkit::degrees<double>{190}.wrapped().value() == -170);
   CHECK(rotkit::degrees<double>{-190}.wrapped().value() == 170);
-  CHECK(rotkit::turns<double>{0x1p60 + 0.75 * 0x1p8}.wrapped().value() == 0);   // an integer: 0 turns
-  CHECK(rotkit::gradians<float>{-0x1.8p+20f}.wrapped().value() == -64);  // -1572864 = -3932 * 400 - 64
+  CHECK(rotkit::turns<double>{0x1p60 + 0.75 * 0x1p8}.wrapped().value() == 0);  // an integer: 0 turns
+  CHECK(rotkit::gradians<float>{-0x1.8p+20f}.wrapped().value() == -64);        // -1572864 = -3932 * 400 - 64
   CHECK(rotkit::degrees<double>{1e300}.wrapped().value() >= -180);
   // wrap_radians at and around +-RN(pi): RN(pi) < pi for double, so RN(pi) stays.
   const double pi = 0x1.921fb54442d18p+1;
@@ -277,7 +283,8 @@ void check_euler_sequence(double lock_b) {
 }
 }  // namespace
 
-TEST_CASE("coverage: every Euler sequence, intrinsic and extrinsic, away from and at gimbal lock", "[coverage][euler][REQ-REP-5][REQ-REP-6][REQ-ASR-3]") {
+TEST_CASE("coverage: every Euler sequence, intrinsic and extrinsic, away from and at gimbal lock",
+          "[coverage][euler][REQ-REP-5][REQ-REP-6][REQ-ASR-3]") {
   using namespace rotkit;
   using x = axis::x;
   using y = axis::y;

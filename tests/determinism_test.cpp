@@ -73,7 +73,9 @@ std::size_t mismatches(const std::array<rotkit::sincos_result<T>, table_size>& t
     if (!same_bits(rt.sin, table[i].sin) || !same_bits(rt.cos, table[i].cos)) ++bad;
     // the separate functions agree with sincos too
     const T x = input<T>(r, vi);
-    if (r != range::degrees && (!same_bits(rotkit::math::sin(x), table[i].sin) || !same_bits(rotkit::math::cos(x), table[i].cos))) ++bad;
+    if (r != range::degrees &&
+        (!same_bits(rotkit::math::sin(x), table[i].sin) || !same_bits(rotkit::math::cos(x), table[i].cos)))
+      ++bad;
   }
   return bad;
 }

@@ -34,12 +34,12 @@
 static_assert(EIGEN_WORLD_VERSION == 3 && EIGEN_MAJOR_VERSION >= 4, "the oracle is Eigen 3.4");
 #endif
 
-#include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>
 #include <rotkit/nearest_rotation.hpp>
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -86,7 +86,8 @@ Eigen::Quaterniond to_eigen(const quaternion<double>& q) { return Eigen::Quatern
 double max_abs_diff(const mat3<double>& a, const Eigen::Matrix3d& b) {
   double w = 0;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) w = std::max(w, std::abs(a(static_cast<std::size_t>(i), static_cast<std::size_t>(j)) - b(i, j)));
+    for (int j = 0; j < 3; ++j)
+      w = std::max(w, std::abs(a(static_cast<std::size_t>(i), static_cast<std::size_t>(j)) - b(i, j)));
   return w;
 }
 double max_abs_diff(const vec3<double>& a, const Eigen::Vector3d& b) {
@@ -112,7 +113,8 @@ struct random_source {
 
 }  // namespace
 
-TEST_CASE("eigen oracle: quaternion component order and the mapping to Eigen", "[eigen][conventions][REQ-REP-1][REQ-REP-12]") {
+TEST_CASE("eigen oracle: quaternion component order and the mapping to Eigen",
+          "[eigen][conventions][REQ-REP-1][REQ-REP-12]") {
   const quaternion<double> q{0.5, -0.5, 0.5, 0.5};
   const Eigen::Quaterniond e(0.5, -0.5, 0.5, 0.5);  // Eigen's constructor is w first, like rotkit's
   CHECK(e.w() == q.w());
@@ -141,11 +143,12 @@ TEST_CASE("eigen oracle: quaternion component order and the mapping to Eigen", "
   Eigen::Matrix3d em;
   em << 0, -1, 0, 1, 0, 0, 0, 0, 1;
   CHECK((to_eigen(m) == em));
-  CHECK((Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&m(0, 0)) == em));
+  CHECK((Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> >(&m(0, 0)) == em));
   CHECK((Eigen::Map<const Eigen::Matrix3d>(&m(0, 0)) == em.transpose()));  // the trap
 }
 
-TEST_CASE("eigen oracle: Quaterniond <-> Matrix3d, products and apply", "[eigen][property][REQ-REP-2][REQ-REP-6][REQ-REP-12]") {
+TEST_CASE("eigen oracle: Quaterniond <-> Matrix3d, products and apply",
+          "[eigen][property][REQ-REP-2][REQ-REP-6][REQ-REP-12]") {
   random_source rnd(42);
   // q -> matrix: rotkit 12 u (tests/representations_test.cpp), Eigen's toRotationMatrix 1 - (a + b)
   // and a +- b of doubled products: 4 u; apart by < 16 u = 8 eps.
@@ -167,25 +170,25 @@ TEST_CASE("eigen oracle: Quaterniond <-> Matrix3d, products and apply", "[eigen]
     w_matrix = std::max(w_matrix, max_abs_diff(q.matrix(), eq.toRotationMatrix()));
     // from a matrix: Eigen may return either sign (w < 0 in its non-trace branches); rotkit the
     // canonical w >= 0 one. Map Eigen's to canonical before comparing.
-    const rotation3<double> R = rotation_cast<rotation3<double>>(q);
+    const rotation3<double> R = rotation_cast<rotation3<double> >(q);
     Eigen::Quaterniond from(to_eigen(R.matrix()));
     if (from.w() < 0) {
       ++eigen_negative_w;
       from.coeffs() = -from.coeffs();
     }
-    w_from = std::max(w_from, max_abs_diff(rotation_cast<quaternion<double>>(R), from));
+    w_from = std::max(w_from, max_abs_diff(rotation_cast<quaternion<double> >(R), from));
     w_prod = std::max(w_prod, max_abs_diff(q * r, eq * er));
     const vec3<double> p = rnd.vector();
     const double np = rotkit::norm(p);
     w_apply = std::max(w_apply, max_abs_diff(q * p, eq * to_eigen(p)) / np);
-    const rotation3<double> S = rotation_cast<rotation3<double>>(r);
+    const rotation3<double> S = rotation_cast<rotation3<double> >(r);
     w_mprod = std::max(w_mprod, max_abs_diff((R * S).matrix(), to_eigen(R.matrix()) * to_eigen(S.matrix())));
     w_mapply = std::max(w_mapply, max_abs_diff(R * p, to_eigen(R.matrix()) * to_eigen(p)) / np);
   }
-  INFO("toRotationMatrix " << w_matrix / eps << " eps, from Matrix3d " << w_from / eps << " eps, product " << w_prod / eps
-                           << " eps, apply " << w_apply / eps << " eps, Matrix3d product " << w_mprod / eps
-                           << " eps, Matrix3d apply " << w_mapply / eps << " eps; Eigen's w < 0 in " << eigen_negative_w
-                           << " of " << samples);
+  INFO("toRotationMatrix " << w_matrix / eps << " eps, from Matrix3d " << w_from / eps << " eps, product "
+                           << w_prod / eps << " eps, apply " << w_apply / eps << " eps, Matrix3d product "
+                           << w_mprod / eps << " eps, Matrix3d apply " << w_mapply / eps << " eps; Eigen's w < 0 in "
+                           << eigen_negative_w << " of " << samples);
   CHECK(w_matrix <= tol_matrix);
   CHECK(w_from <= tol_from_matrix);
   CHECK(w_prod <= tol_product);
@@ -211,17 +214,18 @@ TEST_CASE("eigen oracle: AngleAxisd", "[eigen][property][REQ-REP-6][REQ-REP-12]"
     w_matrix = std::max(w_matrix, max_abs_diff(a.matrix(), ea.toRotationMatrix()));
     const quaternion<double> q = rnd.rotation();
     const Eigen::AngleAxisd from(to_eigen(q));  // angle in [0, pi], axis sign from w, (1,0,0) at 0
-    const auto r = rotation_cast<axis_angle<double>>(q);
+    const auto r = rotation_cast<axis_angle<double> >(q);
     w_angle = std::max(w_angle, std::abs(r.angle().value() - from.angle()));
     if (from.angle() > 1e-6) w_axis = std::max(w_axis, max_abs_diff(r.axis(), from.axis()));
   }
-  INFO("AngleAxis matrix " << w_matrix / eps << " eps, angle " << w_angle / eps << " eps, axis " << w_axis / eps << " eps");
+  INFO("AngleAxis matrix " << w_matrix / eps << " eps, angle " << w_angle / eps << " eps, axis " << w_axis / eps
+                           << " eps");
   CHECK(w_matrix <= tol_matrix);
   CHECK(w_angle <= tol_angle);
   CHECK(w_axis <= tol_axis);
   // the same conventions at the edges: identity -> axis (1, 0, 0), angle 0
   const Eigen::AngleAxisd id(Eigen::Quaterniond::Identity());
-  const auto rid = rotation_cast<axis_angle<double>>(quaternion<double>{});
+  const auto rid = rotation_cast<axis_angle<double> >(quaternion<double>{});
   CHECK(id.angle() == rid.angle().value());
   CHECK(max_abs_diff(rid.axis(), id.axis()) == 0);
   // Eigen does not normalise the axis (a non-unit axis gives a non-rotation); rotkit does
@@ -312,15 +316,18 @@ void check_sequences_against_eigen(int n) {
 
 }  // namespace
 
-TEST_CASE("eigen oracle: intrinsic Euler = AngleAxis products, and eulerAngles through the range mapping", "[eigen][euler][property][REQ-REP-5][REQ-REP-12]") {
+TEST_CASE("eigen oracle: intrinsic Euler = AngleAxis products, and eulerAngles through the range mapping",
+          "[eigen][euler][property][REQ-REP-5][REQ-REP-12]") {
   check_sequences_against_eigen<rotkit::intrinsic>(samples);
 }
 
-TEST_CASE("eigen oracle: extrinsic Euler = reversed AngleAxis products", "[eigen][euler][property][REQ-REP-5][REQ-REP-12]") {
+TEST_CASE("eigen oracle: extrinsic Euler = reversed AngleAxis products",
+          "[eigen][euler][property][REQ-REP-5][REQ-REP-12]") {
   check_sequences_against_eigen<rotkit::extrinsic>(samples);
 }
 
-TEST_CASE("eigen oracle: eulerAngles ranges and gimbal lock differ from rotkit's", "[eigen][euler][conventions][REQ-REP-6][REQ-REP-12]") {
+TEST_CASE("eigen oracle: eulerAngles ranges and gimbal lock differ from rotkit's",
+          "[eigen][euler][conventions][REQ-REP-6][REQ-REP-12]") {
   using ypr = rotkit::yaw_pitch_roll<double>;
   // yaw -90 deg: rotkit keeps (-90, 0, 0); Eigen's first angle must be in [0, pi]: (90, 180, 180)
   const ypr e{rotkit::radians<double>{-pi / 2}, 0_rad, 0_rad};
@@ -365,9 +372,9 @@ TEST_CASE("eigen oracle: nearest_rotation = the SVD's U diag(1, 1, det) V^T", "[
   double w_near = 0, w_positive = 0, w_negative = 0;
   for (int i = 0; i < samples; ++i) {
     const int kind = i % 4;  // 0, 2: near a rotation; 1: det > 0; 3: det < 0
-    mat3<double> M = rotation_cast<rotation3<double>>(rnd.rotation()).matrix();
+    mat3<double> M = rotation_cast<rotation3<double> >(rnd.rotation()).matrix();
     if (kind % 2 == 1) {
-      const mat3<double> U = rotation_cast<rotation3<double>>(rnd.rotation()).matrix();
+      const mat3<double> U = rotation_cast<rotation3<double> >(rnd.rotation()).matrix();
       const double s3 = (kind == 3 ? -1 : 1) * sv(rnd.gen);
       const mat3<double> S{sv(rnd.gen), 0, 0, 0, sv(rnd.gen), 0, 0, 0, s3};
       M = U * S * M;
@@ -388,7 +395,7 @@ TEST_CASE("eigen oracle: nearest_rotation = the SVD's U diag(1, 1, det) V^T", "[
     else w_negative = std::max(w_negative, d * (s[1] - s[2]) / 2);
   }
   INFO("nearest_rotation vs JacobiSVD: near rotations " << w_near / eps << " eps, det > 0 " << w_positive / eps
-                                                         << " eps, det < 0 (weighted) " << w_negative / eps << " eps");
+                                                        << " eps, det < 0 (weighted) " << w_negative / eps << " eps");
   CHECK(w_near <= 16 * eps);
   CHECK(w_positive <= 64 * eps);
   CHECK(w_negative <= 64 * eps);

@@ -13,19 +13,18 @@ struct type_list {};
 
 // The six Tait–Bryan sequences (three distinct axes), then the six proper Euler sequences.
 template <class Order, class T>
-using all_euler_sequences = type_list<
-    rotkit::euler<rotkit::axis::x, rotkit::axis::y, rotkit::axis::z, Order, T>,
-    rotkit::euler<rotkit::axis::x, rotkit::axis::z, rotkit::axis::y, Order, T>,
-    rotkit::euler<rotkit::axis::y, rotkit::axis::x, rotkit::axis::z, Order, T>,
-    rotkit::euler<rotkit::axis::y, rotkit::axis::z, rotkit::axis::x, Order, T>,
-    rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::y, Order, T>,
-    rotkit::euler<rotkit::axis::z, rotkit::axis::y, rotkit::axis::x, Order, T>,
-    rotkit::euler<rotkit::axis::x, rotkit::axis::y, rotkit::axis::x, Order, T>,
-    rotkit::euler<rotkit::axis::x, rotkit::axis::z, rotkit::axis::x, Order, T>,
-    rotkit::euler<rotkit::axis::y, rotkit::axis::x, rotkit::axis::y, Order, T>,
-    rotkit::euler<rotkit::axis::y, rotkit::axis::z, rotkit::axis::y, Order, T>,
-    rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, Order, T>,
-    rotkit::euler<rotkit::axis::z, rotkit::axis::y, rotkit::axis::z, Order, T>>;
+using all_euler_sequences = type_list<rotkit::euler<rotkit::axis::x, rotkit::axis::y, rotkit::axis::z, Order, T>,
+                                      rotkit::euler<rotkit::axis::x, rotkit::axis::z, rotkit::axis::y, Order, T>,
+                                      rotkit::euler<rotkit::axis::y, rotkit::axis::x, rotkit::axis::z, Order, T>,
+                                      rotkit::euler<rotkit::axis::y, rotkit::axis::z, rotkit::axis::x, Order, T>,
+                                      rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::y, Order, T>,
+                                      rotkit::euler<rotkit::axis::z, rotkit::axis::y, rotkit::axis::x, Order, T>,
+                                      rotkit::euler<rotkit::axis::x, rotkit::axis::y, rotkit::axis::x, Order, T>,
+                                      rotkit::euler<rotkit::axis::x, rotkit::axis::z, rotkit::axis::x, Order, T>,
+                                      rotkit::euler<rotkit::axis::y, rotkit::axis::x, rotkit::axis::y, Order, T>,
+                                      rotkit::euler<rotkit::axis::y, rotkit::axis::z, rotkit::axis::y, Order, T>,
+                                      rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, Order, T>,
+                                      rotkit::euler<rotkit::axis::z, rotkit::axis::y, rotkit::axis::z, Order, T>>;
 
 }  // namespace rotkit_test
 

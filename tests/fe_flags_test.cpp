@@ -188,8 +188,8 @@ rotkit::mat3<T> opaque_m(const rotkit::mat3<T>& m) {
 
 // Every operation family on one pair of rotations (a, b), one vector p and one angle.
 template <class T>
-void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::quaternion<T>& qb, const rotkit::vec3<T>& pv,
-              T ang, T t) {
+void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::quaternion<T>& qb,
+              const rotkit::vec3<T>& pv, T ang, T t) {
   using Q = rotkit::quaternion<T>;
   using R3 = rotkit::rotation3<T>;
   using AA = rotkit::axis_angle<T>;
@@ -215,7 +215,8 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(AA{rotkit::vec3<T>{opaque(pv[0]), opaque(pv[1]), opaque(pv[2])}, rotkit::radians<T>{opaque(ang)}});
   });
   ck("construct: euler", [&](outputs<T>& o) {
-    o.add(E{rotkit::radians<T>{opaque(ang)}, rotkit::radians<T>{opaque(ea.second().value())}, rotkit::radians<T>{opaque(ang)}});
+    o.add(E{rotkit::radians<T>{opaque(ang)}, rotkit::radians<T>{opaque(ea.second().value())},
+            rotkit::radians<T>{opaque(ang)}});
   });
   ck("construct: rotation3(m), rotation3::try_make", [&](outputs<T>& o) {
     o.add(R3{opaque_m(ra.matrix())});
@@ -223,9 +224,8 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     if (m) o.add(*m);
   });
   ck("product: quaternion * quaternion", [&](outputs<T>& o) { o.add(opaque_q(qa) * opaque_q(qb)); });
-  ck("product: rotation3 * rotation3", [&](outputs<T>& o) {
-    o.add(R3{opaque_m(ra.matrix())} * R3{opaque_m(rb.matrix())});
-  });
+  ck("product: rotation3 * rotation3",
+     [&](outputs<T>& o) { o.add(R3{opaque_m(ra.matrix())} * R3{opaque_m(rb.matrix())}); });
   ck("product: other-axis", [&](outputs<T>& o) {
     o.add(rotkit::rot_x(rotkit::radians<T>{opaque(ang)}) * rotkit::rot_y(rotkit::radians<T>{opaque(ang)}));
   });
@@ -244,7 +244,8 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(opaque_q(qa) * R3{opaque_m(rb.matrix())});
     o.add(rotkit::rot_z(rotkit::radians<T>{opaque(ang)}) * opaque_q(qb));
   });
-  ck("apply: quaternion * vec3", [&](outputs<T>& o) { o.add(opaque_q(qa) * rotkit::vec3<T>{opaque(pv[0]), pv[1], pv[2]}); });
+  ck("apply: quaternion * vec3",
+     [&](outputs<T>& o) { o.add(opaque_q(qa) * rotkit::vec3<T>{opaque(pv[0]), pv[1], pv[2]}); });
   ck("apply: rotation3, axis_rotation, rotation2", [&](outputs<T>& o) {
     const rotkit::vec3<T> p{opaque(pv[0]), opaque(pv[1]), opaque(pv[2])};
     o.add(R3{opaque_m(ra.matrix())} * p);
@@ -264,7 +265,8 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(rotkit::rotation_cast<E>(r));
   });
   ck("convert: axis_angle, euler -> the others", [&](outputs<T>& o) {
-    const AA a{rotkit::vec3<T>{opaque(aa.axis()[0]), opaque(aa.axis()[1]), opaque(aa.axis()[2])}, rotkit::radians<T>{opaque(aa.angle().value())}};
+    const AA a{rotkit::vec3<T>{opaque(aa.axis()[0]), opaque(aa.axis()[1]), opaque(aa.axis()[2])},
+               rotkit::radians<T>{opaque(aa.angle().value())}};
     const E e{rotkit::radians<T>{opaque(ea.first().value())}, rotkit::radians<T>{opaque(ea.second().value())},
               rotkit::radians<T>{opaque(ea.third().value())}};
     o.add(rotkit::rotation_cast<Q>(a));
@@ -364,20 +366,36 @@ int flags_of(F&& f) {
   return std::fetestexcept(all_but_inexact);
 }
 }  // namespace
-TEST_CASE("fe flags: tiny angles in degrees, turns and gradians, and a quaternion to axis-angle", "[fenv][REQ-BAD-11]") {
+TEST_CASE("fe flags: tiny angles in degrees, turns and gradians, and a quaternion to axis-angle",
+          "[fenv][REQ-BAD-11]") {
   using namespace rotkit;
   for (int e = -960; e <= -20; e += 7) {
     const double x = opaque(std::ldexp(1.37, e));
     CHECK(flags_of([&] { sink(sin(degrees<double>{x}) + cos(degrees<double>{x})); }) == 0);
-    CHECK(flags_of([&] { const auto r = sincos(turns<double>{-x}); sink(r.sin + r.cos); }) == 0);
-    CHECK(flags_of([&] { const auto r = sincos(gradians<double>{x}); sink(r.sin + r.cos); }) == 0);
+    CHECK(flags_of([&] {
+            const auto r = sincos(turns<double>{-x});
+            sink(r.sin + r.cos);
+          }) == 0);
+    CHECK(flags_of([&] {
+            const auto r = sincos(gradians<double>{x});
+            sink(r.sin + r.cos);
+          }) == 0);
     CHECK(flags_of([&] { sink(tan(turns<double>{x})); }) == 0);
     const axis_angle<double, degree> aa{vec3<double>{0.6, 0.6, 0.6}, degrees<double>{x}};
-    CHECK(flags_of([&] { const auto q = rotation_cast<quaternion<double>>(aa); sink(q.w() + q.x()); }) == 0);
+    CHECK(flags_of([&] {
+            const auto q = rotation_cast<quaternion<double>>(aa);
+            sink(q.w() + q.x());
+          }) == 0);
   }
   // axis-angle of a float quaternion with x = 2^-79 (x^2 = 2^-158 was formed in |v|)
   const auto q = quaternion<float>::from_unnormalized(opaque(0x1.b7cdfep-35f), opaque(0x1.b8fc5cp-79f),
-                                                       opaque(0x1.add80ep-24f), opaque(1.0f));
-  CHECK(flags_of([&] { const auto a = rotation_cast<axis_angle<float>>(q); sink(a.angle().value() + a.axis()[0]); }) == 0);
-  CHECK(flags_of([&] { const auto a = rotation_cast<axis_angle<float, turn>>(q); sink(a.angle().value()); }) == 0);
+                                                      opaque(0x1.add80ep-24f), opaque(1.0f));
+  CHECK(flags_of([&] {
+          const auto a = rotation_cast<axis_angle<float>>(q);
+          sink(a.angle().value() + a.axis()[0]);
+        }) == 0);
+  CHECK(flags_of([&] {
+          const auto a = rotation_cast<axis_angle<float, turn>>(q);
+          sink(a.angle().value());
+        }) == 0);
 }

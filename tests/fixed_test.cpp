@@ -68,7 +68,7 @@ TEST_CASE("fixed: from_double rounds to nearest-even and saturates", "[REQ-ACC-1
   lcg g{1};
   int bad = 0;
   for (int i = 0; i < 200000; ++i) {
-    const double x = (static_cast<double>(g.next() >> 5) * 0x1p-43 - 1.0) * 1.25;  // [-1.25, 1.25)
+    const double x = (static_cast<double>(g.next() >> 5) * 0x1p-43 - 1.0) * 1.25;     // [-1.25, 1.25)
     const double half_lsb = (i % 3 == 0) ? std::nearbyint(x * 0x1p16) * 0x1p-16 : x;  // exact midpoints too
     const auto e15 = clamp<q15>(static_cast<std::int64_t>(std::nearbyint(half_lsb * 0x1p15)));
     const auto e31 = clamp<q31>(static_cast<std::int64_t>(std::nearbyint(half_lsb * 0x1p31)));
@@ -160,7 +160,8 @@ void clarke_bound(std::uint64_t seed) {
     mpfr_rint(e, t, MPFR_RNDN);
     if (mpfr_get_si(e, MPFR_RNDN) != r.beta.raw()) ++not_rn;
   }
-  std::printf("clarke q%d: max |beta error| = %.9f LSB, %d results not the correctly rounded one\n", Q::frac_bits, worst, not_rn);
+  std::printf("clarke q%d: max |beta error| = %.9f LSB, %d results not the correctly rounded one\n", Q::frac_bits,
+              worst, not_rn);
   CHECK(worst <= 0.5 + 0x1p-28);
   CHECK(not_rn == 0);
 }
@@ -202,8 +203,12 @@ void rotation_given_pair(std::uint64_t seed) {
   CHECK(bad == 0);
 }
 
-TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q15)", "[REQ-ACC-11]") { rotation_given_pair<q15>(8); }
-TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q31)", "[REQ-ACC-11]") { rotation_given_pair<q31>(9); }
+TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q15)", "[REQ-ACC-11]") {
+  rotation_given_pair<q15>(8);
+}
+TEST_CASE("fixed: rotation, Park, inverse Park round the exact dot product once (q31)", "[REQ-ACC-11]") {
+  rotation_given_pair<q31>(9);
+}
 
 // Against the exact rotation by the angle k / 4096 turn (MPFR), with the table's correctly rounded
 // (cos, sin): error in LSB compared with 0.5 + dc |x| + ds |y|, dc and ds the entries' own errors
@@ -248,20 +253,22 @@ void park_against_angle(std::uint64_t seed) {
       if (ex >= static_cast<double>(Q::raw_max) || ex <= static_cast<double>(Q::raw_min)) return 0.0;  // saturated
       return std::fabs(ex - static_cast<double>(got));
     };
-    const double e1 = err(X, true, Y, false, d.d.raw());     // c x + s y
-    const double e2 = err(Y, true, X, true, d.q.raw());      // c y - s x
-    const double e3 = err(X, true, Y, true, ab.alpha.raw()); // c x - s y
-    const double e4 = err(X, false, Y, false, ab.beta.raw()); // s x + c y
+    const double e1 = err(X, true, Y, false, d.d.raw());       // c x + s y
+    const double e2 = err(Y, true, X, true, d.q.raw());        // c y - s x
+    const double e3 = err(X, true, Y, true, ab.alpha.raw());   // c x - s y
+    const double e4 = err(X, false, Y, false, ab.beta.raw());  // s x + c y
     worst_park = std::max({worst_park, e1, e2});
     worst_inv = std::max({worst_inv, e3, e4});
     const double ex_margin = std::max({e1 - limit, e2 - limit2, e3 - limit, e4 - limit2});
     if (ex_margin > 1e-9 && worst_margin <= 1e-9)
-      std::printf("  k=%ld x=%.0f y=%.0f dc=%.3f ds=%.3f e=%.3f %.3f %.3f %.3f limit %.3f\n", k, X, Y, dc, ds, e1, e2, e3, e4, limit);
+      std::printf("  k=%ld x=%.0f y=%.0f dc=%.3f ds=%.3f e=%.3f %.3f %.3f %.3f limit %.3f\n", k, X, Y, dc, ds, e1, e2,
+                  e3, e4, limit);
     worst_margin = std::max(worst_margin, ex_margin);
   }
-  std::printf("park q%d vs exact angle (4096-entry table, |x|, |y| <= 0.7): max error park %.4f LSB, inverse park %.4f LSB "
-              "(bound 0.5 + 0.5(|x|+|y|) = 1.2; 1.55 next to the saturated +1 entries)\n",
-              Q::frac_bits, worst_park, worst_inv);
+  std::printf(
+      "park q%d vs exact angle (4096-entry table, |x|, |y| <= 0.7): max error park %.4f LSB, inverse park %.4f LSB "
+      "(bound 0.5 + 0.5(|x|+|y|) = 1.2; 1.55 next to the saturated +1 entries)\n",
+      Q::frac_bits, worst_park, worst_inv);
   CHECK(worst_margin <= 1e-9);
 }
 

@@ -53,7 +53,8 @@ constexpr int samples = 5000;
 
 }  // namespace
 
-TEST_CASE("frames: framed composition and application are the plain ones, bit for bit", "[frames][REQ-FRM-1][REQ-DET-3]") {
+TEST_CASE("frames: framed composition and application are the plain ones, bit for bit",
+          "[frames][REQ-FRM-1][REQ-DET-3]") {
   std::mt19937_64 gen(7070);
   std::uniform_real_distribution<double> angle(-400.0, 400.0);
   std::uniform_real_distribution<double> coord(-100.0, 100.0);
@@ -97,14 +98,16 @@ TEST_CASE("frames: axis rotations, 2D and float through frames, bit for bit", "[
     // same-axis composition stays an axis rotation, framed or not
     const rotkit::radians<float> a{anglef(gen)}, b{anglef(gen)};
     const auto zz = rotkit::frames<world, body>(rotkit::rot_z(a)) * rotkit::frames<body, sensor>(rotkit::rot_z(b));
-    static_assert(std::is_same_v<decltype(zz), const framed<world, sensor, rotkit::axis_rotation<rotkit::axis::z, float>>>);
+    static_assert(
+        std::is_same_v<decltype(zz), const framed<world, sensor, rotkit::axis_rotation<rotkit::axis::z, float>>>);
     const auto plain_zz = rotkit::rot_z(a) * rotkit::rot_z(b);
     REQUIRE(zz.unframed() == plain_zz);
     const rotkit::vec3<float> q{anglef(gen), anglef(gen), anglef(gen)};
     REQUIRE(same_bits((zz * rotkit::in<sensor>(q)).coords(), plain_zz * q));
     // 2D
     const rotkit::radians<double> t{angle(gen)}, u{angle(gen)};
-    const auto P = rotkit::frames<world, body>(rotkit::rotation2(t)) * rotkit::frames<body, sensor>(rotkit::rotation2(u));
+    const auto P =
+        rotkit::frames<world, body>(rotkit::rotation2(t)) * rotkit::frames<body, sensor>(rotkit::rotation2(u));
     REQUIRE(same_bits(P.matrix(), (rotkit::rotation2(t) * rotkit::rotation2(u)).matrix()));
     const rotkit::vec2<double> r{angle(gen), angle(gen)};
     REQUIRE(same_bits((P * rotkit::in<sensor>(r)).coords(), (rotkit::rotation2(t) * rotkit::rotation2(u)) * r));
@@ -157,7 +160,7 @@ TEST_CASE("frames: chains and their inverses come back to the identity", "[frame
     const auto R_WB = rotkit::frames<world, body>(rotkit::rot_x(a) * rotkit::rot_y(b));
     const auto R_BS = rotkit::frames<body, sensor>(rotkit::rot_z(c) * rotkit::rot_x(b));
     const auto R_WS = R_WB * R_BS;
-    const auto I_W = R_WS * R_WS.inverse();  // framed<world, world, ...>
+    const auto I_W = R_WS * R_WS.inverse();                   // framed<world, world, ...>
     const auto I_S = R_BS.inverse() * R_WB.inverse() * R_WS;  // framed<sensor, sensor, ...>
     static_assert(std::is_same_v<decltype(I_W)::from_frame, world> && std::is_same_v<decltype(I_W)::to_frame, world>);
     static_assert(std::is_same_v<decltype(I_S)::from_frame, sensor> && std::is_same_v<decltype(I_S)::to_frame, sensor>);

@@ -132,9 +132,9 @@ double wrap_pi(double x) {
 template <class T>
 std::vector<T> extrapolation_parameters() {
   using L = std::numeric_limits<T>;
-  std::vector<T> v = {T(-1e-3), T(1.0001), T(1.5), T(-1.5), T(2), T(-3), T(10), T(1000), T(-1000), T(12345.5),
-                      T(1e6), T(-1e6), T(1e7), T(1e16), T(-1e16), T(1e30), T(-1e30), L::max(), -L::max(),
-                      L::max() / T(3), T(1e38)};
+  std::vector<T> v = {T(-1e-3), T(1.0001), T(1.5),     T(-1.5),  T(2),      T(-3),           T(10),
+                      T(1000),  T(-1000),  T(12345.5), T(1e6),   T(-1e6),   T(1e7),          T(1e16),
+                      T(-1e16), T(1e30),   T(-1e30),   L::max(), -L::max(), L::max() / T(3), T(1e38)};
   return v;
 }
 
@@ -192,7 +192,8 @@ quaternion<T> plain_slerp(const quaternion<T>& a, const quaternion<T>& b, T t) {
   rotkit::vec<T, 4> q = b.wxyz();
   if (rotkit::dot(p, q) < T(0)) q = -q;
   const rotkit::vec<T, 4> d = p - q, s = p + q;
-  const T omega = T(2) * rotkit::math::atan2(rotkit::math::sqrt(rotkit::dot(d, d)), rotkit::math::sqrt(rotkit::dot(s, s)));
+  const T omega =
+      T(2) * rotkit::math::atan2(rotkit::math::sqrt(rotkit::dot(d, d)), rotkit::math::sqrt(rotkit::dot(s, s)));
   const T so = rotkit::math::sin(omega);
   if (!(so > T(0))) return a;
   const T ca = rotkit::math::sin((T(1) - t) * omega) / so;
@@ -245,7 +246,8 @@ void check_unchanged_bits(std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("interpolation: a poisoned end or a non-finite t gives the poisoned quaternion", "[interpolation][slerp][REQ-REP-13][REQ-BAD-4]") {
+TEST_CASE("interpolation: a poisoned end or a non-finite t gives the poisoned quaternion",
+          "[interpolation][slerp][REQ-REP-13][REQ-BAD-4]") {
   using Q = quaternion<double>;
   const Q a = Q::from_unnormalized(0.3, 0.2, -0.5, 0.7), b = Q::from_unnormalized(-0.1, 0.9, 0.2, 0.3);
   const Q bad = rotkit::detail::access::poisoned<rotkit::quaternion<double>>();
@@ -269,19 +271,24 @@ TEST_CASE("interpolation: a poisoned end or a non-finite t gives the poisoned qu
   // poison also with equal ends (the path that used to return a before any check)
   CHECK(rotkit::detail::is_poisoned(rotkit::slerp(bad, bad, opaque(0.5))));
   const quaternion<float> fa = quaternion<float>::from_unnormalized(0.3f, 0.2f, -0.5f, 0.7f);
-  CHECK(rotkit::detail::is_poisoned(rotkit::slerp(fa, rotkit::detail::access::poisoned<rotkit::quaternion<float>>(), opaque(0.25f))));
-  CHECK(rotkit::detail::is_poisoned(rotkit::nlerp(rotkit::detail::access::poisoned<rotkit::quaternion<float>>(), fa, opaque(0.25f))));
+  CHECK(rotkit::detail::is_poisoned(
+      rotkit::slerp(fa, rotkit::detail::access::poisoned<rotkit::quaternion<float>>(), opaque(0.25f))));
+  CHECK(rotkit::detail::is_poisoned(
+      rotkit::nlerp(rotkit::detail::access::poisoned<rotkit::quaternion<float>>(), fa, opaque(0.25f))));
 }
 
-TEST_CASE("interpolation: every finite t gives a unit quaternion on the great circle, double", "[interpolation][slerp][property][REQ-REP-13]") {
+TEST_CASE("interpolation: every finite t gives a unit quaternion on the great circle, double",
+          "[interpolation][slerp][property][REQ-REP-13]") {
   check_every_t<double>(31);
 }
 
-TEST_CASE("interpolation: every finite t gives a unit quaternion on the great circle, float", "[interpolation][slerp][property][REQ-REP-13]") {
+TEST_CASE("interpolation: every finite t gives a unit quaternion on the great circle, float",
+          "[interpolation][slerp][property][REQ-REP-13]") {
   check_every_t<float>(37);
 }
 
-TEST_CASE("interpolation: the cases of issue 19 (t = 1000, nlerp(q, q, t) for t >= 1e16)", "[interpolation][slerp][REQ-REP-13]") {
+TEST_CASE("interpolation: the cases of issue 19 (t = 1000, nlerp(q, q, t) for t >= 1e16)",
+          "[interpolation][slerp][REQ-REP-13]") {
   using Q = quaternion<double>;
   constexpr double eps = std::numeric_limits<double>::epsilon();
   const Q one{};
@@ -300,12 +307,14 @@ TEST_CASE("interpolation: the cases of issue 19 (t = 1000, nlerp(q, q, t) for t 
   }
 }
 
-TEST_CASE("interpolation: t from 0 to 1 keeps the bits of the plain formulas", "[interpolation][slerp][determinism][REQ-REP-13]") {
+TEST_CASE("interpolation: t from 0 to 1 keeps the bits of the plain formulas",
+          "[interpolation][slerp][determinism][REQ-REP-13]") {
   check_unchanged_bits<double>(41);
   check_unchanged_bits<float>(43);
 }
 
-TEST_CASE("interpolation: poisoned input to slerp, nlerp and canonical raises no floating-point exception", "[interpolation][fenv][REQ-REP-13][REQ-BAD-11]") {
+TEST_CASE("interpolation: poisoned input to slerp, nlerp and canonical raises no floating-point exception",
+          "[interpolation][fenv][REQ-REP-13][REQ-BAD-11]") {
   // They test the ends on the bits before any arithmetic, so the poisoned result comes without
   // FE_INVALID (the general policy only promises "at most FE_INVALID": tests/fe_flags_test.cpp).
   using Q = quaternion<double>;

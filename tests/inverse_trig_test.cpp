@@ -45,10 +45,6 @@ using rotkit_test::worst;
 
 using rng = rotkit_test::seeded_rng<seed>;  // this file's streams
 
-
-
-
-
 template <class T>
 T random_sign(rng& g, T v) {
   return (g.next() & 1u) != 0 ? -v : v;
@@ -89,7 +85,7 @@ constexpr double pi_2_lo = 0x1.1a62633145c07p-54;
 // ---- tan, radians ----
 
 enum class tan_range { eighth, half, near_poles, e5, e22, all_finite, tiny };
-constexpr tan_range tan_ranges[] = {tan_range::eighth, tan_range::half, tan_range::near_poles, tan_range::e5,
+constexpr tan_range tan_ranges[] = {tan_range::eighth, tan_range::half,       tan_range::near_poles, tan_range::e5,
                                     tan_range::e22,    tan_range::all_finite, tan_range::tiny};
 
 const char* name(tan_range r) {
@@ -176,7 +172,8 @@ T draw_unit(rng& g, unit_range r, double period) {
     case unit_range::eighth: return uniform_or_log<T>(g, period / 8, lo);
     case unit_range::half: {
       // a third of the samples on whole multiples of an eighth turn (exact cases, poles included)
-      if (g.next() % 3 == 0) return static_cast<T>(static_cast<double>(static_cast<int>(g.next() % 9) - 4) * period / 8);
+      if (g.next() % 3 == 0)
+        return static_cast<T>(static_cast<double>(static_cast<int>(g.next() % 9) - 4) * period / 8);
       return uniform_or_log<T>(g, period / 2, lo);
     }
     case unit_range::e5: return uniform_or_log<T>(g, 1e5, lo);
@@ -498,7 +495,8 @@ TEST_CASE("special values: tan asin acos", "[accuracy][special][inverse_trig][RE
   check_specials<double>();
 }
 
-TEST_CASE("special values: tan at exact angles of degrees turns gradians", "[accuracy][special][inverse_trig][REQ-ACC-14]") {
+TEST_CASE("special values: tan at exact angles of degrees turns gradians",
+          "[accuracy][special][inverse_trig][REQ-ACC-14]") {
   check_tan_exact_angles<float, rotkit::degree>();
   check_tan_exact_angles<double, rotkit::degree>();
   check_tan_exact_angles<float, rotkit::turn>();
@@ -507,7 +505,8 @@ TEST_CASE("special values: tan at exact angles of degrees turns gradians", "[acc
   check_tan_exact_angles<double, rotkit::gradian>();
 }
 
-TEST_CASE("constants: tan and asin constants against MPFR", "[accuracy][constants][inverse_trig][REQ-ACC-15][REQ-ACC-6]") {
+TEST_CASE("constants: tan and asin constants against MPFR",
+          "[accuracy][constants][inverse_trig][REQ-ACC-15][REQ-ACC-6]") {
   mp v(2048);
   mp w(2048);
   // RN(sqrt 3), RN(1/sqrt 3)
@@ -549,7 +548,8 @@ TEST_CASE("constants: tan and asin constants against MPFR", "[accuracy][constant
   CHECK(rn_pi<float>(1, 6) == 0x1.0c1524p-1f);
 }
 
-TEST_CASE("determinism: constexpr tan asin acos tables equal run-time results bit for bit", "[determinism][REQ-DET-1]") {
+TEST_CASE("determinism: constexpr tan asin acos tables equal run-time results bit for bit",
+          "[determinism][REQ-DET-1]") {
   CHECK(mismatches(d_tan_rad, det::tan_rad) == 0);
   CHECK(mismatches(d_tan_bits, det::tan_bits) == 0);
   CHECK(mismatches(d_tan_deg, det::tan_deg) == 0);

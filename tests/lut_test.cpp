@@ -108,18 +108,19 @@ void check_entries_at(lut::turn_range rg, std::size_t n) {
   CHECK(bad == 0);
 }
 
-TEST_CASE("lut: the range limit is den N < 2^48, and entries at the limit are correctly rounded", "[REQ-BAD-6][REQ-ACC-8]") {
+TEST_CASE("lut: the range limit is den N < 2^48, and entries at the limit are correctly rounded",
+          "[REQ-BAD-6][REQ-ACC-8]") {
   constexpr std::int64_t l = std::int64_t{1} << 48;
   struct at_limit {
     lut::turn_range rg;
     std::size_t n;
   };
   const at_limit accepted[] = {
-      {{0, 1, (std::int64_t{1} << 47) - 1}, 2},                       // den N = 2^48 - 2 (the issue's case)
-      {{1 << 20, (1 << 20) + 1, (std::int64_t{1} << 47) - 1}, 2},     // the same, 2^20 / (2^47 - 1) turns
-      {{5, 7, 3}, static_cast<std::size_t>((l - 1) / 3)},              // den N = 2^48 - 1
-      {{-1, 1, std::int64_t{1} << 24}, (std::size_t{1} << 24) - 1},   // den N = 2^48 - 2^24
-      {{0, 1, l - 1}, 1},                                              // den = 2^48 - 1, N = 1
+      {{0, 1, (std::int64_t{1} << 47) - 1}, 2},                      // den N = 2^48 - 2 (the issue's case)
+      {{1 << 20, (1 << 20) + 1, (std::int64_t{1} << 47) - 1}, 2},    // the same, 2^20 / (2^47 - 1) turns
+      {{5, 7, 3}, static_cast<std::size_t>((l - 1) / 3)},            // den N = 2^48 - 1
+      {{-1, 1, std::int64_t{1} << 24}, (std::size_t{1} << 24) - 1},  // den N = 2^48 - 2^24
+      {{0, 1, l - 1}, 1},                                            // den = 2^48 - 1, N = 1
   };
   for (const at_limit& a : accepted) {
     CHECK(lut::is_valid_range(a.rg, a.n));
@@ -129,10 +130,10 @@ TEST_CASE("lut: the range limit is den N < 2^48, and entries at the limit are co
     check_entries_at<q15>(a.rg, a.n);
   }
   const at_limit refused[] = {
-      {{0, 1, std::int64_t{1} << 24}, std::size_t{1} << 24},          // den N = 2^48
-      {{0, 1, (std::int64_t{1} << 47) - 1}, 3},                       // den N > 2^48
-      {{5, 7, 3}, static_cast<std::size_t>((l - 1) / 3) + 1},          // den N = 2^48 + 2
-      {{0, 1, l}, 1},                                                  // den = 2^48
+      {{0, 1, std::int64_t{1} << 24}, std::size_t{1} << 24},   // den N = 2^48
+      {{0, 1, (std::int64_t{1} << 47) - 1}, 3},                // den N > 2^48
+      {{5, 7, 3}, static_cast<std::size_t>((l - 1) / 3) + 1},  // den N = 2^48 + 2
+      {{0, 1, l}, 1},                                          // den = 2^48
   };
   for (const at_limit& r : refused) {
     CHECK_FALSE(lut::is_valid_range(r.rg, r.n));
@@ -204,7 +205,8 @@ double bound(mode md, std::size_t n) {
   switch (md) {
     case mode::nearest: return std::sin(h / 2) + 1.0 * u;
     case mode::linear: return h * h / 8 + 2.0 * u;
-    case mode::cubic: default: return h * h * h * h * (9.0 / 16.0) / 24.0 + 4.0 * u;
+    case mode::cubic:
+    default: return h * h * h * h * (9.0 / 16.0) / 24.0 + 4.0 * u;
   }
 }
 
@@ -213,8 +215,9 @@ void interpolation_row(const char* type) {
   const double en = max_interpolation_error<T, N>(mode::nearest);
   const double el = max_interpolation_error<T, N>(mode::linear);
   const double ec = max_interpolation_error<T, N>(mode::cubic);
-  std::printf("lut interpolation %-6s N=%5zu  nearest %.3e (bound %.3e)  linear %.3e (bound %.3e)  cubic %.3e (bound %.3e)\n",
-              type, N, en, bound<T>(mode::nearest, N), el, bound<T>(mode::linear, N), ec, bound<T>(mode::cubic, N));
+  std::printf(
+      "lut interpolation %-6s N=%5zu  nearest %.3e (bound %.3e)  linear %.3e (bound %.3e)  cubic %.3e (bound %.3e)\n",
+      type, N, en, bound<T>(mode::nearest, N), el, bound<T>(mode::linear, N), ec, bound<T>(mode::cubic, N));
   CHECK(en <= bound<T>(mode::nearest, N));
   CHECK(el <= bound<T>(mode::linear, N));
   CHECK(ec <= bound<T>(mode::cubic, N));
@@ -238,7 +241,7 @@ TEST_CASE("lut: interpolation error per table size (double)", "[REQ-ACC-9]") {
 TEST_CASE("lut: interpolation special phases", "[REQ-ACC-9][REQ-BAD-6]") {
   const auto t = lut::sin_table<float, 256>();
   CHECK(std::isnan(lut::lookup_linear(t, rotkit::turns<float>{std::numeric_limits<float>::infinity()})));
-  CHECK(lut::lookup_linear(t, rotkit::turns<float>{-1e30f}) == 0.0f);  // an integer number of turns
+  CHECK(lut::lookup_linear(t, rotkit::turns<float>{-1e30f}) == 0.0f);    // an integer number of turns
   CHECK(lut::lookup_cubic(t, rotkit::turns<float>{-0x1p-30f}) == t[0]);  // wraps to 1 turn = entry 0
 }
 

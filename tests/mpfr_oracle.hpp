@@ -55,8 +55,8 @@ class mp {
   mp& operator=(const mp&) = delete;
   mpfr_ptr get() noexcept { return v_; }
   mpfr_srcptr get() const noexcept { return v_; }
-  operator mpfr_ptr() noexcept { return v_; }             // NOLINT(google-explicit-constructor)
-  operator mpfr_srcptr() const noexcept { return v_; }    // NOLINT(google-explicit-constructor)
+  operator mpfr_ptr() noexcept { return v_; }           // NOLINT(google-explicit-constructor)
+  operator mpfr_srcptr() const noexcept { return v_; }  // NOLINT(google-explicit-constructor)
 
  private:
   mpfr_t v_;
@@ -110,8 +110,8 @@ inline T round_to(mpfr_srcptr v) {
   const long u = ulp_exponent<T>(v);
   mpfr_ptr n = detail::scratch(0, mpfr_get_prec(v) > 64 ? mpfr_get_prec(v) : 64);
   mpfr_mul_2si(n, v, -u, MPFR_RNDN);  // exact: n has at least v's precision
-  mpfr_roundeven(n, n);                // an integer of at most digits + 1 bits: exact
-  mpfr_mul_2si(n, n, u, MPFR_RNDN);    // exact
+  mpfr_roundeven(n, n);               // an integer of at most digits + 1 bits: exact
+  mpfr_mul_2si(n, n, u, MPFR_RNDN);   // exact
   if (!mpfr_zero_p(n) && mpfr_get_exp(n) > f::emax)
     return neg ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::infinity();
   // n is now a value of T (float values are doubles too), so the conversions are exact.
@@ -171,9 +171,7 @@ class reference {
   }
   /// RN(exact) in T.
   T rn() const noexcept { return rn_; }
-  bool correctly_rounded(T computed) const noexcept {
-    return std::isnan(rn_) ? std::isnan(computed) : computed == rn_;
-  }
+  bool correctly_rounded(T computed) const noexcept { return std::isnan(rn_) ? std::isnan(computed) : computed == rn_; }
   double ulp_error(T computed) const noexcept {
     constexpr double inf = std::numeric_limits<double>::infinity();
     if (std::isnan(rn_)) return std::isnan(computed) ? 0.0 : inf;

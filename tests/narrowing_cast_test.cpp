@@ -79,8 +79,7 @@ void measure(const From& src, errors& e) {
 
 }  // namespace
 
-TEST_CASE("narrowing casts: axis_angle and Euler angles of any size round the rotation",
-          "[narrowing][REQ-REP-14]") {
+TEST_CASE("narrowing casts: axis_angle and Euler angles of any size round the rotation", "[narrowing][REQ-REP-14]") {
   // the issue's angles (94, 446 and 3.8e6 float eps off before), beyond FLT_MAX, and huge ones
   const double radians_in[] = {1000.3, 1e10, -1e10, 3.4e38, 1e39, -1e300, 1.7976931348623157e308, 0.5, -3.0};
   const double degrees_in[] = {123456.7, -123456.7, 1e39, 1e300, -1.7976931348623157e308, 180.0, -540.0};
@@ -91,14 +90,17 @@ TEST_CASE("narrowing casts: axis_angle and Euler angles of any size round the ro
       const axis_angle<double> src{n, rotkit::radians<double>{opaque(a)}};
       measure<axis_angle<float>>(src, aa);
       measure<axis_angle<float, rotkit::degree>>(src, aa);
-      measure<rotkit::yaw_pitch_roll<float>>(rotkit::yaw_pitch_roll<double>{src.angle(), -src.angle(), src.angle()}, eu);
+      measure<rotkit::yaw_pitch_roll<float>>(rotkit::yaw_pitch_roll<double>{src.angle(), -src.angle(), src.angle()},
+                                             eu);
     }
     for (const double a : degrees_in) {
       const axis_angle<double, rotkit::degree> src{n, rotkit::degrees<double>{opaque(a)}};
       measure<axis_angle<float, rotkit::degree>>(src, aa);
       measure<axis_angle<float>>(src, aa);
-      using e3 = rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, double, rotkit::degree>;
-      using f3 = rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, float, rotkit::degree>;
+      using e3 =
+          rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, double, rotkit::degree>;
+      using f3 =
+          rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, float, rotkit::degree>;
       measure<f3>(e3{src.angle(), src.angle(), -src.angle()}, eu);
     }
   }
@@ -110,7 +112,9 @@ TEST_CASE("narrowing casts: axis_angle and Euler angles of any size round the ro
     const double a = std::copysign(std::pow(10.0, big(gen)), u(gen));
     measure<axis_angle<float>>(axis_angle<double>{n, rotkit::radians<double>{a}}, aa);
     measure<rotkit::roll_pitch_yaw<float>>(
-        rotkit::roll_pitch_yaw<double>{rotkit::radians<double>{a}, rotkit::radians<double>{-0.5 * a}, rotkit::radians<double>{3 * u(gen)}}, eu);
+        rotkit::roll_pitch_yaw<double>{rotkit::radians<double>{a}, rotkit::radians<double>{-0.5 * a},
+                                       rotkit::radians<double>{3 * u(gen)}},
+        eu);
   }
   std::printf("narrowing casts: axis_angle %.3g eps vs source, %.3g eps vs matrix route; Euler %.3g, %.3g\n",
               aa.vs_source / epsf, aa.vs_route / epsf, eu.vs_source / epsf, eu.vs_route / epsf);
@@ -137,8 +141,8 @@ TEST_CASE("narrowing casts: quaternion double -> float is canonical and rounds t
     worst = std::max(worst, max_abs_diff(as_double_matrix(f), src.matrix()));
   }
   // w = 0 in float although w != 0 in double: the sign goes to the first non-zero component
-  const quaternion<float> h = rotation_cast<quaternion<float>>(
-      quaternion<double>::from_unnormalized(opaque(1e-60), -1, 0, 0));
+  const quaternion<float> h =
+      rotation_cast<quaternion<float>>(quaternion<double>::from_unnormalized(opaque(1e-60), -1, 0, 0));
   CHECK(h.w() == 0.0f);
   CHECK(h.x() == 1.0f);
   INFO("worst " << worst / epsf << " eps over 20000, " << flipped << " with w < 0 in double");
@@ -166,9 +170,11 @@ TEST_CASE("unit conversions of the same value type reduce huge angles first", "[
   INFO("error " << e.vs_source / epsf << " eps");
   CHECK(e.vs_source <= 2 * epsf);
   // within a half turn: the plain unit conversion, unchanged (+180 degrees stays +pi)
-  const auto half = rotation_cast<axis_angle<double>>(axis_angle<double, rotkit::degree>{vec3<double>{1, 0, 0}, 180_deg});
+  const auto half =
+      rotation_cast<axis_angle<double>>(axis_angle<double, rotkit::degree>{vec3<double>{1, 0, 0}, 180_deg});
   CHECK(half.angle().value() == rotkit::radians<double>{180_deg}.value());
-  const auto e180 = rotation_cast<rotkit::yaw_pitch_roll<double>>(rotkit::yaw_pitch_roll<double, rotkit::degree>{180_deg, 90_deg, -180_deg});
+  const auto e180 = rotation_cast<rotkit::yaw_pitch_roll<double>>(
+      rotkit::yaw_pitch_roll<double, rotkit::degree>{180_deg, 90_deg, -180_deg});
   CHECK(e180.first().value() == -e180.third().value());
   CHECK(e180.first().value() > 3.14);
 }
@@ -177,7 +183,8 @@ TEST_CASE("casts: the issue-19 poison cases give the poisoned axis_angle and all
           "[poison][REQ-BAD-12]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto poisoned_aa = [](const auto& a) {
-    return std::isnan(a.angle().value()) && std::isnan(a.axis()[0]) && std::isnan(a.axis()[1]) && std::isnan(a.axis()[2]);
+    return std::isnan(a.angle().value()) && std::isnan(a.axis()[0]) && std::isnan(a.axis()[1]) &&
+           std::isnan(a.axis()[2]);
   };
   const auto all_nan_euler = [](const auto& e) {
     return std::isnan(e.first().value()) && std::isnan(e.second().value()) && std::isnan(e.third().value());
@@ -194,9 +201,11 @@ TEST_CASE("casts: the issue-19 poison cases give the poisoned axis_angle and all
   CHECK(poisoned_aa(rotation_cast<axis_angle<float>>(q)));
   const quaternion<float> qf{opaque(std::numeric_limits<float>::quiet_NaN()), 0, 0, 0};
   CHECK(poisoned_aa(rotation_cast<axis_angle<double, rotkit::degree>>(qf)));
-  const rotkit::yaw_pitch_roll<double> e{rotkit::radians<double>{0}, rotkit::radians<double>{opaque(nan)}, rotkit::radians<double>{0}};
+  const rotkit::yaw_pitch_roll<double> e{rotkit::radians<double>{0}, rotkit::radians<double>{opaque(nan)},
+                                         rotkit::radians<double>{0}};
   CHECK(poisoned_aa(rotation_cast<axis_angle<float>>(e)));
-  CHECK(all_nan_euler(rotation_cast<rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::intrinsic, float>>(e)));
+  CHECK(all_nan_euler(
+      rotation_cast<rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::intrinsic, float>>(e)));
   // rot_x(NaN) (g++ constant-evaluated it to the identity)
   CHECK(poisoned_aa(rotation_cast<axis_angle<double>>(rotkit::rot_x(rotkit::radians<double>{opaque(nan)}))));
   CHECK(poisoned_aa(rotation_cast<axis_angle<float>>(rotkit::rot_x(rotkit::radians<double>{opaque(nan)}))));

@@ -141,7 +141,8 @@ bool is_poisoned_value(const R& r) {
   } else if constexpr (k == representation_kind::quaternion) {
     return std::isnan(r.w()) && std::isnan(r.x()) && std::isnan(r.y()) && std::isnan(r.z());
   } else if constexpr (k == representation_kind::axis_angle) {
-    return std::isnan(r.axis()[0]) && std::isnan(r.axis()[1]) && std::isnan(r.axis()[2]) && std::isnan(r.angle().value());
+    return std::isnan(r.axis()[0]) && std::isnan(r.axis()[1]) && std::isnan(r.axis()[2]) &&
+           std::isnan(r.angle().value());
   } else if constexpr (k == representation_kind::euler) {
     return std::isnan(r.first().value()) && std::isnan(r.second().value()) && std::isnan(r.third().value());
   } else {
@@ -182,7 +183,8 @@ struct sampler {
     } else if constexpr (k == representation_kind::axis_angle) {
       return R{unit_vector(), typename R::angle_type{A{angle()}}};
     } else if constexpr (k == representation_kind::euler) {
-      return R{typename R::angle_type{A{angle()}}, typename R::angle_type{A{angle()}}, typename R::angle_type{A{angle()}}};
+      return R{typename R::angle_type{A{angle()}}, typename R::angle_type{A{angle()}},
+               typename R::angle_type{A{angle()}}};
     } else {
       return R{A{angle()}};
     }
@@ -194,10 +196,11 @@ struct sampler {
 template <class R>
 constexpr int bad_slots() {
   constexpr representation_kind k = kind_v<R>;
-  return k == representation_kind::rotation3 ? 9 : k == representation_kind::quaternion ? 4
-         : k == representation_kind::axis_angle                                        ? 4
-         : k == representation_kind::euler                                             ? 3
-                                                                                       : 1;
+  return k == representation_kind::rotation3    ? 9
+         : k == representation_kind::quaternion ? 4
+         : k == representation_kind::axis_angle ? 4
+         : k == representation_kind::euler      ? 3
+                                                : 1;
 }
 template <class R, class T>
 R make_bad(T bad, int slot) {
@@ -386,20 +389,21 @@ void check_frames(tally& t, long& framed_types) {
   for_each_type(rotkit::rotation_types<T>{}, [&](auto* tag) {
     using R = std::remove_pointer_t<decltype(tag)>;
     if constexpr (rotkit::detail::is_rotation_like<R>::value) {
-    ++framed_types;
-    const auto name = &type_name<R>;
-    const auto good = rotkit::frames<frame_b, frame_c>(s.template make<R>());
-    const auto v = rotkit::in<frame_c>(vec3<T>{1, 2, 3});
-    for_each_bad<R>([&](const R& bad) {
-      const auto f = rotkit::frames<frame_a, frame_b>(bad);
-      const auto fg = product(f, good).unframed();
-      t(is_poisoned_value(fg) && is_rejected(fg), "framed poisoned * framed", name);
-      t(is_poisoned_value(f.inverse().unframed()) && is_rejected(f.inverse().unframed()), "framed poisoned inverse", name);
-      const vec3<T> w = product(rotkit::frames<frame_a, frame_c>(bad), v).coords();
-      t(std::isnan(w[0]) && std::isnan(w[1]) && std::isnan(w[2]), "framed poisoned * vec_in", name);
-      t(all_nan(f.matrix()), "framed poisoned matrix", name);
-    });
-    t(!any_nonfinite(product(good, v).coords()), "control, framed", name);
+      ++framed_types;
+      const auto name = &type_name<R>;
+      const auto good = rotkit::frames<frame_b, frame_c>(s.template make<R>());
+      const auto v = rotkit::in<frame_c>(vec3<T>{1, 2, 3});
+      for_each_bad<R>([&](const R& bad) {
+        const auto f = rotkit::frames<frame_a, frame_b>(bad);
+        const auto fg = product(f, good).unframed();
+        t(is_poisoned_value(fg) && is_rejected(fg), "framed poisoned * framed", name);
+        t(is_poisoned_value(f.inverse().unframed()) && is_rejected(f.inverse().unframed()), "framed poisoned inverse",
+          name);
+        const vec3<T> w = product(rotkit::frames<frame_a, frame_c>(bad), v).coords();
+        t(std::isnan(w[0]) && std::isnan(w[1]) && std::isnan(w[2]), "framed poisoned * vec_in", name);
+        t(all_nan(f.matrix()), "framed poisoned matrix", name);
+      });
+      t(!any_nonfinite(product(good, v).coords()), "control, framed", name);
     }
   });
 }
@@ -432,10 +436,13 @@ void check_boost(tally& t) {
     const auto qd = bu::quantity<bu::degree::plane_angle, T>::from_value(opaque(b));
     const auto qr = bu::quantity<bu::si::plane_angle, T>::from_value(opaque(b));
     t(nonfinite(rotkit::from_boost(qd).value()), "from_boost keeps the non-finite value", &type_name<T>);
-    t(is_poisoned_value(rotkit::rot_x(qr)) && is_poisoned_value(rotkit::rot_y(qd)) && is_poisoned_value(rotkit::rot_z(qr)),
+    t(is_poisoned_value(rotkit::rot_x(qr)) && is_poisoned_value(rotkit::rot_y(qd)) &&
+          is_poisoned_value(rotkit::rot_z(qr)),
       "boost rot_x/y/z of a non-finite quantity", &type_name<T>);
-    t(is_poisoned_value(rotation_cast<axis_angle<T>>(rotkit::rot_z(qd))), "boost rot_z -> axis_angle poisons", &type_name<T>);
-    t(is_poisoned_value(rotation_cast<rotkit::yaw_pitch_roll<T>>(rotkit::rot_x(qr))), "boost rot_x -> euler poisons", &type_name<T>);
+    t(is_poisoned_value(rotation_cast<axis_angle<T>>(rotkit::rot_z(qd))), "boost rot_z -> axis_angle poisons",
+      &type_name<T>);
+    t(is_poisoned_value(rotation_cast<rotkit::yaw_pitch_roll<T>>(rotkit::rot_x(qr))), "boost rot_x -> euler poisons",
+      &type_name<T>);
     const auto r2 = rotkit::make_rotation2(qd);
     t(std::isnan(r2.cos()) && std::isnan(r2.sin()), "boost make_rotation2 of a non-finite quantity", &type_name<T>);
   }

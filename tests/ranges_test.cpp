@@ -99,7 +99,7 @@ void check_radians_ranges() {
     for (const T x : {T(-1), T(-1e30), -std::numeric_limits<T>::max(), -std::numeric_limits<T>::min()})
       atan2c.add(rotkit::math::atan2(opaque(y), opaque(x)), -ph, ph);
   INFO("wrapped(): " << norm.checked << " inputs, " << norm.at_minus << " at -RN(pi), " << norm.at_plus
-                        << " at +RN(pi); rotation2 angle(): " << r2.at_minus << " / " << r2.at_plus);
+                     << " at +RN(pi); rotation2 angle(): " << r2.at_minus << " / " << r2.at_plus);
   CHECK(norm.outside == 0);
   CHECK(r2.outside == 0);
   CHECK(axr.outside == 0);
@@ -120,7 +120,8 @@ void check_euler_ranges(rotkit_test::type_list<E...>, std::uint64_t seed, long& 
       rotkit::quaternion<T> q{};
       if (i < 8) {
         // half turns and the identity: exact +-pi candidates
-        const T c[8][4] = {{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}, {1, 0, 0, 0}, {0, 1, 1, 0}, {0, 0, 1, 1}, {0, 1, 0, 1}, {1, 1, 0, 0}};
+        const T c[8][4] = {{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}, {1, 0, 0, 0},
+                           {0, 1, 1, 0}, {0, 0, 1, 1}, {0, 1, 0, 1}, {1, 1, 0, 0}};
         q = rotkit::quaternion<T>::from_unnormalized(c[i][0], c[i][1], c[i][2], c[i][3]);
       } else {
         q = rotkit::quaternion<T>::from_unnormalized(static_cast<T>(normal(gen)), static_cast<T>(normal(gen)),
@@ -146,14 +147,16 @@ void check_representation_ranges() {
   long outside = 0, checked = 0;
   for (int i = 0; i < 20000; ++i) {
     const auto q = rotkit::quaternion<T>::from_unnormalized(static_cast<T>(normal(gen) * (i % 5 == 0 ? 1e-6 : 1)),
-                                                           static_cast<T>(normal(gen)), static_cast<T>(normal(gen)),
-                                                           static_cast<T>(normal(gen)));
+                                                            static_cast<T>(normal(gen)), static_cast<T>(normal(gen)),
+                                                            static_cast<T>(normal(gen)));
     const auto aa = rotkit::rotation_cast<rotkit::axis_angle<T>>(q);
     ++checked;
     if (!(aa.angle().value() >= T(0) && aa.angle().value() <= ph)) ++outside;
   }
-  check_euler_ranges<T, rotkit::intrinsic>(rotkit_test::all_euler_sequences<rotkit::intrinsic, T>{}, 5, outside, checked);
-  check_euler_ranges<T, rotkit::extrinsic>(rotkit_test::all_euler_sequences<rotkit::extrinsic, T>{}, 6, outside, checked);
+  check_euler_ranges<T, rotkit::intrinsic>(rotkit_test::all_euler_sequences<rotkit::intrinsic, T>{}, 5, outside,
+                                           checked);
+  check_euler_ranges<T, rotkit::extrinsic>(rotkit_test::all_euler_sequences<rotkit::extrinsic, T>{}, 6, outside,
+                                           checked);
   INFO(checked << " extracted angles (axis_angle, 24 Euler conventions)");
   CHECK(outside == 0);
 }
@@ -188,16 +191,19 @@ TEST_CASE("ranges: wrapped radians lie between -RN(pi) and RN(pi) (double)", "[r
   check_radians_ranges<double>();
   CHECK(rotkit::rotation2<double>(rotkit::degrees<double>{opaque(-180.0)}).angle().value() == -pi_hat<double>());
 }
-TEST_CASE("ranges: extracted angles (axis_angle, Euler) are in their closed ranges", "[ranges][REQ-API-18][REQ-REP-6]") {
+TEST_CASE("ranges: extracted angles (axis_angle, Euler) are in their closed ranges",
+          "[ranges][REQ-API-18][REQ-REP-6]") {
   check_representation_ranges<float>();
   check_representation_ranges<double>();
 }
-TEST_CASE("ranges: degrees, gradians and turns are reduced exactly, below a half turn in magnitude", "[ranges][REQ-API-18]") {
+TEST_CASE("ranges: degrees, gradians and turns are reduced exactly, below a half turn in magnitude",
+          "[ranges][REQ-API-18]") {
   check_periodic_ranges<float>();
   check_periodic_ranges<double>();
 }
 
-TEST_CASE("ranges: angle_cast overflow gives +-Inf at run time, with no floating-point exception", "[ranges][REQ-API-19]") {
+TEST_CASE("ranges: angle_cast overflow gives +-Inf at run time, with no floating-point exception",
+          "[ranges][REQ-API-19]") {
   const double mid = 0x1.ffffffp+127;  // FLT_MAX + ulp/2: rounds to Inf
   const double below = 0x1.fffffefffffffp+127;
   std::feclearexcept(FE_ALL_EXCEPT);

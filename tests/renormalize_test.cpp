@@ -53,13 +53,12 @@ void check_type() {
   double w1 = 0, p1 = 0, r1 = 0, w2 = 0, p2 = 0, r2 = 0;
   check_chain<rotkit::axis_rotation<rotkit::axis::x, T>>(rotkit::rot_x(step), w1, p1, r1);
   check_chain<rotkit::rotation2<T>>(rotkit::rotation2<T>(step), w2, p2, r2);
-  INFO("10^6 steps of 2^-10 degree: |c^2 + s^2 - 1| plain " << p1 / eps << " eps, renormalised every 1000 steps "
-                                                            << r1 / eps << " eps (worst after a renormalisation "
-                                                            << w1 / eps << " eps); rotation2 " << p2 / eps << " / "
-                                                            << r2 / eps << " / " << w2 / eps << " eps");
+  INFO("10^6 steps of 2^-10 degree: |c^2 + s^2 - 1| plain "
+       << p1 / eps << " eps, renormalised every 1000 steps " << r1 / eps << " eps (worst after a renormalisation "
+       << w1 / eps << " eps); rotation2 " << p2 / eps << " / " << r2 / eps << " / " << w2 / eps << " eps");
   CHECK(w1 <= 4 * eps);
   CHECK(w2 <= 4 * eps);
-  CHECK(p1 == p2);  // the same arithmetic
+  CHECK(p1 == p2);                                                 // the same arithmetic
   if constexpr (std::is_same_v<T, double>) CHECK(p1 > 1e4 * eps);  // the drift the renormalisation removes
 }
 
@@ -79,8 +78,8 @@ void check_random_pairs() {
     const double da = std::abs(static_cast<double>(n.angle().value()) - static_cast<double>(d.angle().value()));
     worst_angle = std::max(worst_angle, da);
   }
-  INFO("100,000 pairs scaled by 1 + k eps, |k| <= 10^4: |c^2 + s^2 - 1| " << worst_circle / eps
-                                                                          << " eps, angle moved " << worst_angle / eps << " eps");
+  INFO("100,000 pairs scaled by 1 + k eps, |k| <= 10^4: |c^2 + s^2 - 1| " << worst_circle / eps << " eps, angle moved "
+                                                                          << worst_angle / eps << " eps");
   CHECK(worst_circle <= 4 * eps);
   // the angle: atan2 of the scaled and of the normalised pair, each < 1 ULP of |angle| <= pi (2 eps
   // per ULP at most), and the normalisation moves each component by <= 2u relative: 8 eps
@@ -89,10 +88,12 @@ void check_random_pairs() {
 
 }  // namespace
 
-TEST_CASE("renormalisation: same-axis chains come back to the unit circle (double)", "[renormalize][drift][REQ-API-20]") {
+TEST_CASE("renormalisation: same-axis chains come back to the unit circle (double)",
+          "[renormalize][drift][REQ-API-20]") {
   check_type<double>();
 }
-TEST_CASE("renormalisation: same-axis chains come back to the unit circle (float)", "[renormalize][drift][REQ-API-20]") {
+TEST_CASE("renormalisation: same-axis chains come back to the unit circle (float)",
+          "[renormalize][drift][REQ-API-20]") {
   check_type<float>();
 }
 TEST_CASE("renormalisation: drifted pairs keep their angle", "[renormalize][REQ-API-20]") {
@@ -100,9 +101,11 @@ TEST_CASE("renormalisation: drifted pairs keep their angle", "[renormalize][REQ-
   check_random_pairs<float>();
 }
 TEST_CASE("renormalisation: non-finite pairs give NaN, quarter turns are unchanged", "[renormalize][REQ-API-20]") {
-  const auto bad = rotkit::rot_z(rotkit::radians<double>{opaque(std::numeric_limits<double>::quiet_NaN())}).normalized();
+  const auto bad =
+      rotkit::rot_z(rotkit::radians<double>{opaque(std::numeric_limits<double>::quiet_NaN())}).normalized();
   CHECK((std::isnan(bad.cos()) && std::isnan(bad.sin())));
-  const auto inf = rotkit::rotation2<float>(rotkit::radians<float>{opaque(std::numeric_limits<float>::infinity())}).normalized();
+  const auto inf =
+      rotkit::rotation2<float>(rotkit::radians<float>{opaque(std::numeric_limits<float>::infinity())}).normalized();
   CHECK((std::isnan(inf.cos()) && std::isnan(inf.sin())));
   for (int k = -4; k <= 4; ++k) {
     const auto q = rotkit::rot_y(rotkit::degrees<double>{opaque(90.0 * k)});

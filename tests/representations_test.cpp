@@ -8,12 +8,12 @@
 // and Stability of Numerical Algorithms, 2nd ed., Lemma 3.1); the bound used is rounded up to a
 // power-of-two multiple of epsilon. The worst observed error is printed (INFO) next to it.
 // Independent oracles: tests/eigen_oracle_test.cpp (Eigen 3.4).
-#include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/euler.hpp>
 #include <rotkit/nearest_rotation.hpp>
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -109,7 +109,8 @@ struct random_rotations {
 
 }  // namespace
 
-TEST_CASE("representations: rotation3 <-> quaternion (Shepperd) on random rotations", "[representations][property][REQ-REP-6]") {
+TEST_CASE("representations: rotation3 <-> quaternion (Shepperd) on random rotations",
+          "[representations][property][REQ-REP-6]") {
   random_rotations<double> rnd(20261214);
   // q -> R: each entry is 1 - s (a + b) or s (a +- b) with products of unit components (1 rounding
   // each), the sum (1), s = 2/|q|^2 (|q|^2: 4 products + 3 sums, then the division: 8), the
@@ -145,7 +146,8 @@ TEST_CASE("representations: rotation3 <-> quaternion (Shepperd) on random rotati
   CHECK(not_canonical == 0);
 }
 
-TEST_CASE("representations: quaternion product = matrix product, apply = matrix apply", "[representations][property][REQ-REP-2]") {
+TEST_CASE("representations: quaternion product = matrix product, apply = matrix apply",
+          "[representations][property][REQ-REP-2]") {
   random_rotations<double> rnd(11);
   std::uniform_real_distribution<double> coord(-10, 10);
   // (q1 q2).matrix() vs q1.matrix() q2.matrix(): the Hamilton product has 4 products and 3 sums per
@@ -172,7 +174,8 @@ TEST_CASE("representations: quaternion product = matrix product, apply = matrix 
   CHECK(worst_chain <= 2 * tol_apply);  // two applies against one apply of the product
 }
 
-TEST_CASE("representations: axis_angle <-> rotation3 / quaternion on random rotations", "[representations][property][REQ-REP-6]") {
+TEST_CASE("representations: axis_angle <-> rotation3 / quaternion on random rotations",
+          "[representations][property][REQ-REP-6]") {
   random_rotations<double> rnd(7);
   std::uniform_real_distribution<double> rad(-4 * pi, 4 * pi), deg(-720, 720);
   // Rodrigues (sincos < 1 ULP; v = 1 - c or s^2/(1 + c): 3 roundings; entries c + v n_i n_j +- s n_k:
@@ -204,7 +207,8 @@ TEST_CASE("representations: axis_angle <-> rotation3 / quaternion on random rota
   CHECK(out_of_range == 0);
 }
 
-TEST_CASE("representations: axis_angle accurate near the identity and near a half turn", "[representations][property][REQ-ACC-13]") {
+TEST_CASE("representations: axis_angle accurate near the identity and near a half turn",
+          "[representations][property][REQ-ACC-13]") {
   random_rotations<double> rnd(5);
   std::uniform_real_distribution<double> expo(-12, -2);
   // Near 0: the angle 2 atan2(|v|, w) has a relative error of a few u (|v| from Shepperd's d * h:
@@ -217,16 +221,19 @@ TEST_CASE("representations: axis_angle accurate near the identity and near a hal
   for (int i = 0; i < samples; ++i) {
     const vec3<double> n = rnd.unit_vector();
     const double theta = std::pow(10.0, expo(rnd.gen));
-    const auto small = rotation_cast<axis_angle<double>>(rotation_cast<rotation3<double>>(axis_angle<double>{n, rotkit::radians<double>{theta}}));
+    const auto small = rotation_cast<axis_angle<double>>(
+        rotation_cast<rotation3<double>>(axis_angle<double>{n, rotkit::radians<double>{theta}}));
     worst_small_angle = std::max(worst_small_angle, std::abs(small.angle().value() - theta) / theta);
     worst_small_axis = std::max(worst_small_axis, max_abs_diff(small.axis(), n) * theta);
     const double near_pi = pi - theta;
-    const auto half = rotation_cast<axis_angle<double>>(rotation_cast<rotation3<double>>(axis_angle<double>{n, rotkit::radians<double>{near_pi}}));
+    const auto half = rotation_cast<axis_angle<double>>(
+        rotation_cast<rotation3<double>>(axis_angle<double>{n, rotkit::radians<double>{near_pi}}));
     worst_half_angle = std::max(worst_half_angle, std::abs(half.angle().value() - near_pi));
     worst_half_axis = std::max(worst_half_axis, max_abs_diff(half.axis(), n));
   }
   INFO("near 0: angle " << worst_small_angle / eps << " eps relative, axis * angle " << worst_small_axis / eps
-                        << " eps; near pi: angle " << worst_half_angle / eps << " eps, axis " << worst_half_axis / eps << " eps");
+                        << " eps; near pi: angle " << worst_half_angle / eps << " eps, axis " << worst_half_axis / eps
+                        << " eps");
   CHECK(worst_small_angle <= 8 * eps);
   CHECK(worst_small_axis <= 8 * eps);
   CHECK(worst_half_angle <= 8 * eps);
@@ -312,15 +319,18 @@ void check_all_sequences(int n) {
 
 }  // namespace
 
-TEST_CASE("representations: every intrinsic Euler sequence on random rotations", "[representations][euler][property][REQ-REP-5][REQ-REP-6]") {
+TEST_CASE("representations: every intrinsic Euler sequence on random rotations",
+          "[representations][euler][property][REQ-REP-5][REQ-REP-6]") {
   check_all_sequences<rotkit::intrinsic>(samples);
 }
 
-TEST_CASE("representations: every extrinsic Euler sequence on random rotations", "[representations][euler][property][REQ-REP-5][REQ-REP-6]") {
+TEST_CASE("representations: every extrinsic Euler sequence on random rotations",
+          "[representations][euler][property][REQ-REP-5][REQ-REP-6]") {
   check_all_sequences<rotkit::extrinsic>(samples);
 }
 
-TEST_CASE("representations: nearest_rotation projects drifted matrices", "[representations][nearest][property][REQ-REP-9]") {
+TEST_CASE("representations: nearest_rotation projects drifted matrices",
+          "[representations][nearest][property][REQ-REP-9]") {
   random_rotations<double> rnd(3);
   std::uniform_real_distribution<double> expo(-12, -3), unif(-1, 1);
   // Oracle: the polar factor by Newton's iteration X <- (X + X^-T)/2 (Higham), in double, run to
@@ -365,12 +375,13 @@ TEST_CASE("representations: nearest_rotation projects drifted matrices", "[repre
   }
   INFO("worst |N N^T - I| " << worst_orth / eps << " eps, vs Newton polar " << worst_polar / eps
                             << " eps, |N - M| - |R - M| " << worst_excess / eps << " eps");
-  CHECK(worst_orth <= 16 * eps);   // the quaternion-to-matrix map, as above
+  CHECK(worst_orth <= 16 * eps);  // the quaternion-to-matrix map, as above
   CHECK(worst_polar <= 16 * eps);
   CHECK(worst_excess <= 16 * eps);
 }
 
-TEST_CASE("representations: slerp is uniform in the angle, nlerp stays on the arc", "[representations][slerp][property][REQ-REP-10]") {
+TEST_CASE("representations: slerp is uniform in the angle, nlerp stays on the arc",
+          "[representations][slerp][property][REQ-REP-10]") {
   random_rotations<double> rnd(9);
   std::uniform_real_distribution<double> unit(0, 1);
   // angle(a, slerp(a, b, t)) = t angle(a, b): the arc angle (2 sqrt + atan2: 3 ULP), the weights
@@ -386,7 +397,8 @@ TEST_CASE("representations: slerp is uniform in the angle, nlerp stays on the ar
     worst_norm = std::max(worst_norm, std::abs(rotkit::dot(s, s) - 1));
     const quaternion<double> l = rotkit::nlerp(a, b, t);
     // on the same arc: the angles from a and to b add up to the whole
-    worst_nlerp_arc = std::max(worst_nlerp_arc, std::abs(rotation_angle_between(a, l) + rotation_angle_between(l, b) - total));
+    worst_nlerp_arc =
+        std::max(worst_nlerp_arc, std::abs(rotation_angle_between(a, l) + rotation_angle_between(l, b) - total));
   }
   INFO("slerp angle error " << worst_slerp / eps << " eps, nlerp off the arc " << worst_nlerp_arc / eps
                             << " eps, slerp ||q|^2 - 1| " << worst_norm / eps << " eps");
@@ -447,7 +459,8 @@ TEST_CASE("representations: internal rsqrt against MPFR", "[representations][acc
   CHECK(rotkit::detail::rsqrt(opaque(2.0f)) == 0x1.6a09e6p-1f);
 }
 
-TEST_CASE("representations: bad input at run time: poisoned values and empty optionals", "[representations][bad-input][REQ-BAD-4][REQ-REP-3]") {
+TEST_CASE("representations: bad input at run time: poisoned values and empty optionals",
+          "[representations][bad-input][REQ-BAD-4][REQ-REP-3]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   // quaternion: the checked constructor poisons, try_ is empty
   const quaternion<double> bad{opaque(1.0), opaque(1.0), 0, 0};
@@ -459,7 +472,7 @@ TEST_CASE("representations: bad input at run time: poisoned values and empty opt
   CHECK(std::isnan(quaternion<double>::from_unnormalized(opaque(0.0), 0, 0, 0).x()));
   CHECK(quaternion<double>::try_make(opaque(0.5), 0.5, 0.5, 0.5).has_value());
   CHECK_FALSE(rotkit::try_rotation_cast<rotation3<double>>(bad).has_value());
-  CHECK_FALSE(rotkit::same_rotation(bad, bad));  // NaN is equal to nothing
+  CHECK_FALSE(rotkit::same_rotation(bad, bad));                             // NaN is equal to nothing
   CHECK(std::isnan(rotation_cast<rotation3<double>>(bad).matrix()(1, 1)));  // poison propagates, documented
   CHECK(std::isnan(rotkit::slerp(quaternion<double>{}, quaternion<double>{}, opaque(nan)).w()));
   // a drifted quaternion is refused by try_rotation_cast
@@ -484,7 +497,9 @@ TEST_CASE("representations: bad input at run time: poisoned values and empty opt
   // matrices
   const mat3<double> skew{1, opaque(0.01), 0, 0, 1, 0, 0, 0, 1};
   CHECK_FALSE(rotkit::try_rotation_cast<quaternion<double>>(skew).has_value());
-  CHECK_FALSE(rotkit::try_rotation_cast<rotkit::yaw_pitch_roll<double>>(mat3<double>{opaque(-1.0), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
+  CHECK_FALSE(
+      rotkit::try_rotation_cast<rotkit::yaw_pitch_roll<double>>(mat3<double>{opaque(-1.0), 0, 0, 0, 1, 0, 0, 0, 1})
+          .has_value());
   CHECK(std::isnan(rotation_cast<quaternion<double>>(skew).w()));  // through rotation3(m): poisoned
   CHECK_FALSE(rotkit::try_nearest_rotation(mat3<double>{opaque(nan), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
   CHECK(std::isnan(rotkit::nearest_rotation(mat3<double>{opaque(nan), 0, 0, 0, 1, 0, 0, 0, 1}).matrix()(2, 2)));
@@ -503,8 +518,9 @@ TEST_CASE("representations: run time gives the compile-time bits", "[representat
   constexpr auto ec = rotation_cast<euler<ax::z, ax::x, ax::z, rotkit::extrinsic, double>>(qc);
   constexpr auto nc = rotkit::nearest_rotation(Rc.matrix() * 1.5);
   constexpr auto sc = rotkit::slerp(qc, quaternion<double>{0.5, -0.5, 0.5, 0.5}, 0.3);
-  const auto er = rotkit::yaw_pitch_roll<double>{rotkit::radians<double>{opaque(0.3)}, rotkit::radians<double>{opaque(-1.1)},
-                                                 rotkit::radians<double>{opaque(2.5)}};
+  const auto er =
+      rotkit::yaw_pitch_roll<double>{rotkit::radians<double>{opaque(0.3)}, rotkit::radians<double>{opaque(-1.1)},
+                                     rotkit::radians<double>{opaque(2.5)}};
   const auto Rr = rotation_cast<rotation3<double>>(er);
   const auto qr = rotation_cast<quaternion<double>>(Rr);
   CHECK(Rr == Rc);

@@ -33,7 +33,8 @@ constexpr int samples = 20000;
 
 }  // namespace
 
-TEST_CASE("derivation matrices at run time equal the compile-time ones", "[derivation][REQ-DER-1][REQ-DER-3][REQ-DER-4][REQ-DER-5][REQ-DET-3]") {
+TEST_CASE("derivation matrices at run time equal the compile-time ones",
+          "[derivation][REQ-DER-1][REQ-DER-3][REQ-DER-4][REQ-DER-5][REQ-DET-3]") {
   constexpr auto z30 = rotkit::rot_z(30_deg).matrix();
   constexpr auto x45 = rotkit::rot_x(45_deg).matrix();
   constexpr auto y60 = rotkit::rot_y(60_deg).matrix();
@@ -92,7 +93,8 @@ TEST_CASE("random rotations: composition, orthonormality, determinant, inverse",
     // lengths are preserved
     REQUIRE(std::abs(rotkit::norm(R * p) - rotkit::norm(p)) <= tol * rotkit::norm(p));
   }
-  INFO("worst |R R^T - I| = " << worst_orth << ", worst |det - 1| = " << worst_det << ", worst apply = " << worst_apply);
+  INFO("worst |R R^T - I| = " << worst_orth << ", worst |det - 1| = " << worst_det
+                              << ", worst apply = " << worst_apply);
   CHECK(worst_orth <= tol);
   CHECK(worst_det <= tol);
   CHECK(worst_apply <= tol);

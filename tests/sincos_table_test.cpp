@@ -89,8 +89,8 @@ TEST_CASE("sin/cos node table: every entry equals MPFR's, bit for bit", "[consta
     const rotkit::detail::trig_node& n = trig_nodes[k];
     INFO("k = " << k << " sin {" << hex(n.sin_hi) << ", " << hex(n.sin_lo) << ", " << hex(n.sin) << "} expected {"
                 << hex(es.hi) << ", " << hex(es.lo) << ", " << hex(es.rn) << "}; cos {" << hex(n.cos_hi) << ", "
-                << hex(n.cos_lo) << ", " << hex(n.cos) << "} expected {" << hex(ec.hi) << ", " << hex(ec.lo)
-                << ", " << hex(ec.rn) << "}");
+                << hex(n.cos_lo) << ", " << hex(n.cos) << "} expected {" << hex(ec.hi) << ", " << hex(ec.lo) << ", "
+                << hex(ec.rn) << "}");
     check_same_node(n, rotkit::detail::trig_node{es.hi, es.lo, ec.hi, ec.lo, es.rn, ec.rn});
     CHECK(significant_bits(n.sin_hi) <= 26);
     CHECK(significant_bits(n.cos_hi) <= 26);
@@ -144,7 +144,8 @@ TEST_CASE("small-argument Cody-Waite pieces of pi/2 equal MPFR's", "[constants][
 // separate steps: reduce_half_pi, the dword kernel, the quadrant rotation. 2^20 random x of
 // either sign in (pi/4, 2^6), the doubles within 8 ULP of each multiple q pi/2 (q = 1 .. 40, where
 // r is smallest and the low word matters most) and the ends of the range.
-TEST_CASE("double sin/cos/sincos: the kernel's own Cody-Waite branch equals reduce_half_pi, bit for bit", "[reduce][REQ-ACC-1]") {
+TEST_CASE("double sin/cos/sincos: the kernel's own Cody-Waite branch equals reduce_half_pi, bit for bit",
+          "[reduce][REQ-ACC-1]") {
   using namespace rotkit::detail;
   std::vector<double> xs = {std::nextafter(0.78539816339744830962, 1.0), std::nextafter(64.0, 0.0)};
   rotkit_test::seeded_rng<0x5c0de5u> g(1);
@@ -168,7 +169,8 @@ TEST_CASE("double sin/cos/sincos: the kernel's own Cody-Waite branch equals redu
     const rotkit::sincos_result<double> k = sincos_kernel(red.r), want = rotate_quadrant(k.sin, k.cos, red.quadrant),
                                         got = rotkit::math::sincos(x);
     const bool same = rotkit_test::same_bits(got.sin, want.sin) && rotkit_test::same_bits(got.cos, want.cos) &&
-                      rotkit_test::same_bits(rotkit::math::sin(x), want.sin) && rotkit_test::same_bits(rotkit::math::cos(x), want.cos);
+                      rotkit_test::same_bits(rotkit::math::sin(x), want.sin) &&
+                      rotkit_test::same_bits(rotkit::math::cos(x), want.cos);
     if (!same && mismatches++ < 5) UNSCOPED_INFO("x = " << hex(x));
   }
   INFO(xs.size() << " inputs");

@@ -105,8 +105,8 @@ bool tiny(T r) {
 template <class T>
 std::vector<T> specials() {
   using L = std::numeric_limits<T>;
-  return {T(0),      -T(0),     L::denorm_min(), -L::denorm_min(), L::min(),     -L::min(),
-          L::max(),  -L::max(), L::infinity(),   -L::infinity(),   L::quiet_NaN()};
+  return {T(0),     -T(0),     L::denorm_min(), -L::denorm_min(), L::min(),      -L::min(),
+          L::max(), -L::max(), L::infinity(),   -L::infinity(),   L::quiet_NaN()};
 }
 template <class T>
 std::vector<T> quarter_neighbours(T quarter) {
@@ -261,8 +261,7 @@ void check_asin_acos() {
       keep(ta = rotkit::asin(opaque(x)).value());
       keep(tc = rotkit::acos(opaque(x)).value());
     });
-    INFO("asin(" << hex(x) << ") = " << hex(a) << " acos = " << hex(c) << ", flags" << names(fa) << " /"
-                 << names(fc));
+    INFO("asin(" << hex(x) << ") = " << hex(a) << " acos = " << hex(c) << ", flags" << names(fa) << " /" << names(fc));
     CHECK(same_bits(ta, a));  // the typed functions are the kernels
     CHECK(same_bits(tc, c));
     if (std::isnan(x) || std::fabs(x) > T(1)) {
@@ -275,7 +274,7 @@ void check_asin_acos() {
       mpfr_acos(ec, xm, MPFR_RNDN);
       CHECK(rotkit_test::ulp_error(a, ea.get()) < 1.0);
       CHECK(rotkit_test::ulp_error(c, ec.get()) < 1.0);
-      if (x == T(0)) CHECK(same_bits(a, x));  // asin(+-0) = +-0
+      if (x == T(0)) CHECK(same_bits(a, x));     // asin(+-0) = +-0
       if (x == T(1)) CHECK(same_bits(c, T(0)));  // acos(1) = +0
       if (x == T(1)) CHECK(a == pi_2);
       if (x == T(-1)) CHECK(c == pi);
@@ -390,8 +389,7 @@ void check_sqrt_hypot_atan() {
   }
   // hypot(max, max) overflows (the result does); hypot of two subnormals is tiny and inexact.
   CHECK(raised([] { keep(rotkit::math::hypot(opaque(L::max()), opaque(L::max()))); }) == FE_OVERFLOW);
-  CHECK(raised([] { keep(rotkit::math::hypot(opaque(L::denorm_min()), opaque(L::denorm_min()))); }) ==
-        FE_UNDERFLOW);
+  CHECK(raised([] { keep(rotkit::math::hypot(opaque(L::denorm_min()), opaque(L::denorm_min()))); }) == FE_UNDERFLOW);
 }
 
 TEST_CASE("special values: atan2 (Annex F), sqrt, hypot, atan", "[special][REQ-BAD-7]") {
@@ -493,8 +491,8 @@ void check_rotations() {
       keep(p3[1]);
       keep(p3[2]);
     });
-    const int vector_allowed = allowed_for(p[0], std::isfinite(x)) | allowed_for(p[1], std::isfinite(x)) |
-                               (std::isinf(x) ? FE_INVALID : 0);
+    const int vector_allowed =
+        allowed_for(p[0], std::isfinite(x)) | allowed_for(p[1], std::isfinite(x)) | (std::isinf(x) ? FE_INVALID : 0);
     CHECK((fp & ~vector_allowed) == 0);
     CHECK((fp3 & ~(allowed_for(p3[0], std::isfinite(x)) | allowed_for(p3[1], std::isfinite(x)) |
                    (std::isinf(x) ? FE_INVALID : 0))) == 0);
@@ -549,8 +547,9 @@ TEST_CASE("special values: rotation2, axis_rotation, rotation3 construction and 
     INFO("m(0,0) = " << hex(x));
     bool ok = true;
     const int f = raised([&] {
-      keep(ok = rotkit::rotation3<double>::try_make(rotkit::mat3<double>{opaque(x), 0, 0, 0, 1, 0, 0, 0, 1})
-                    .has_value());
+      keep(
+          ok =
+              rotkit::rotation3<double>::try_make(rotkit::mat3<double>{opaque(x), 0, 0, 0, 1, 0, 0, 0, 1}).has_value());
     });
     CHECK_FALSE(ok);
     // The check decides |entry| > 2 before forming a product (no overflow) and drops the
@@ -656,7 +655,7 @@ TEST_CASE("special values: quaternion, axis_angle and euler try_ constructors", 
     bool e = false;
     f = raised([&] {
       keep(e = yaw_pitch_roll<double, degree>::try_make(degrees<double>{opaque(x)}, degrees<double>{0},
-                                                          degrees<double>{opaque(x)})
+                                                        degrees<double>{opaque(x)})
                    .has_value());
     });
     CHECK(e == fin);

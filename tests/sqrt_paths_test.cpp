@@ -37,5 +37,6 @@ TEST_CASE("sqrt: instruction and integer algorithm agree bit for bit", "[sqrt][R
   }
   CHECK(bad == 0);
   CHECK(rotkit::detail::sqrt_integer(std::numeric_limits<double>::denorm_min()) == 0x1p-537);
-  CHECK(rotkit::detail::sqrt_integer(std::numeric_limits<float>::max()) == rotkit::math::sqrt(std::numeric_limits<float>::max()));
+  CHECK(rotkit::detail::sqrt_integer(std::numeric_limits<float>::max()) ==
+        rotkit::math::sqrt(std::numeric_limits<float>::max()));
 }

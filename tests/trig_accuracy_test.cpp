@@ -42,10 +42,10 @@ using rotkit_test::worst;
 using rng = rotkit_test::seeded_rng<seed>;  // this file's streams
 
 enum class range { eighth_turn, half_turn, e5, e22, all_finite, tiny, near_half_pi };
-constexpr range all_ranges[] = {range::eighth_turn, range::half_turn, range::e5,
+constexpr range all_ranges[] = {range::eighth_turn, range::half_turn,  range::e5,
                                 range::e22,         range::all_finite, range::tiny};
 // Radian sin/cos also get inputs next to multiples of pi/2, where the reduction is hardest.
-constexpr range trig_ranges[] = {range::eighth_turn, range::half_turn, range::e5,   range::e22,
+constexpr range trig_ranges[] = {range::eighth_turn, range::half_turn, range::e5,          range::e22,
                                  range::all_finite,  range::tiny,      range::near_half_pi};
 
 const char* range_name(range r) {
@@ -111,16 +111,12 @@ std::uint64_t stream_id(int func, range r, bool is_float) {
 
 // ---- worst-case tracking ----
 
-
-
-
 template <class T>
 std::string describe2(const char* fn, T a, T b, T got, mpfr_srcptr exact) {
   return std::string(fn) + "(" + hex(static_cast<double>(a)) + ", " + hex(static_cast<double>(b)) +
-         ") = " + hex(static_cast<double>(got)) + ", RN(exact) = " +
-         hex(static_cast<double>(rotkit_test::round_to<T>(exact)));
+         ") = " + hex(static_cast<double>(got)) +
+         ", RN(exact) = " + hex(static_cast<double>(rotkit_test::round_to<T>(exact)));
 }
-
 
 // ---- per-function checks ----
 
@@ -223,8 +219,8 @@ void check_atan2() {
       const T got = rotkit::math::atan2(y, x);
       w.update(rotkit_test::ulp_error(got, e), describe2("atan2", y, x, got, e));
     }
-    INFO(type_name<T>() << ", both arguments " << range_name(r) << "; worst: " << w.where << ", error "
-                        << w.err << " ULP");
+    INFO(type_name<T>() << ", both arguments " << range_name(r) << "; worst: " << w.where << ", error " << w.err
+                        << " ULP");
     CHECK(w.err < 2.0);
   }
 }
@@ -262,8 +258,8 @@ void check_hypot() {
       const T got = rotkit::math::hypot(x, y);
       w.update(rotkit_test::ulp_error(got, e), describe2("hypot", x, y, got, e));
     }
-    INFO(type_name<T>() << ", both arguments " << range_name(r) << "; worst: " << w.where << ", error "
-                        << w.err << " ULP");
+    INFO(type_name<T>() << ", both arguments " << range_name(r) << "; worst: " << w.where << ", error " << w.err
+                        << " ULP");
     CHECK(w.err < 1.0);
   }
 }
@@ -399,8 +395,8 @@ void check_sqrt_hypot_specials() {
   CHECK(sqrt(inf) == inf);
   CHECK(sqrt(T(4)) == T(2));
   mp e;
-  for (T x : {std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), std::numeric_limits<T>::max(),
-              T(2), T(0.5)}) {
+  for (T x : {std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), T(2),
+              T(0.5)}) {
     rotkit_test::exact_sqrt(e, x);
     INFO("sqrt(" << hex(static_cast<double>(x)) << ")");
     CHECK(rotkit_test::same_bits(sqrt(x), rotkit_test::round_to<T>(e)));

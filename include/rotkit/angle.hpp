@@ -166,7 +166,8 @@ constexpr T wrap_radians(T x) noexcept {
   if (!is_finite(x)) return is_nan(x) ? x : quiet_nan<T>();
   // Already in [-pi, pi)? RN(pi) is below pi for double (pi.lo > 0) and above it for float.
   constexpr dword<T> pi = constants<T>::pi;
-  if (abs(x) < pi.hi || (exactly_equal(x, pi.hi) && pi.lo > T(0)) || (exactly_equal(x, -pi.hi) && pi.lo >= T(0))) return x;
+  if (abs(x) < pi.hi || (exactly_equal(x, pi.hi) && pi.lo > T(0)) || (exactly_equal(x, -pi.hi) && pi.lo >= T(0)))
+    return x;
   const quadrant_reduced<T> red = reduce_half_pi(x);
   // x = q*pi/2 + r (mod 2 pi), |r| <= pi/4: take k = q, q - 4 or, for q = 2, -2 when r >= 0.
   int k = (red.quadrant == 3u) ? -1 : static_cast<int>(red.quadrant);
@@ -188,8 +189,7 @@ template <class T, class Unit>
 class angle {
   static_assert(detail::is_supported_float_v<T>,
                 "rotkit: angle<T, Unit> holds float or double (fixed point has its own types)");
-  static_assert(detail::unit_traits<Unit>::known,
-                "rotkit: angle unit must be rotkit::radian, degree, turn or gradian");
+  static_assert(detail::unit_traits<Unit>::known, "rotkit: angle unit must be rotkit::radian, degree, turn or gradian");
 
  public:
   using value_type = T;
@@ -224,8 +224,8 @@ class angle {
     }
   }
   /// Deprecated spelling of wrapped() (normalized() of the rotation types renormalises instead).
-  [[deprecated("use wrapped() (on the rotation types normalized() renormalises)")]]
-  [[nodiscard]] constexpr angle normalized() const noexcept {
+  [[deprecated("use wrapped() (on the rotation types normalized() renormalises)")]] [[nodiscard]] constexpr angle
+  normalized() const noexcept {
     return wrapped();
   }
 
@@ -256,8 +256,7 @@ namespace detail {
 // Scalars allowed next to an angle<T, U>: T itself and integers (the usual "2 * a"). Other
 // floating types are refused rather than silently rounded or promoted.
 template <class S, class T>
-inline constexpr bool is_angle_scalar_v =
-    std::is_same_v<S, T> || (std::is_integral_v<S> && !std::is_same_v<S, bool>);
+inline constexpr bool is_angle_scalar_v = std::is_same_v<S, T> || (std::is_integral_v<S> && !std::is_same_v<S, bool>);
 }  // namespace detail
 
 template <class T, class U>

@@ -106,9 +106,8 @@ class axis_angle : public rotation_base<axis_angle<T, Unit>> {
     const T xx = m(x, x), yy = m(y, y), zz = m(z, z);
     const auto diag = [v, c, m](T ii, T other) { return ii >= T(0.5) ? T(1) - m(v, other) : c + m(v, ii); };
     const T vxy = m(m(v, x), y), vxz = m(m(v, x), z), vyz = m(m(v, y), z);
-    return {diag(xx, yy + zz), vxy - m(s, z),        vxz + m(s, y),
-            vxy + m(s, z),        diag(yy, xx + zz), vyz - m(s, x),
-            vxz - m(s, y),        vyz + m(s, x),        diag(zz, xx + yy)};
+    return {diag(xx, yy + zz), vxy - m(s, z), vxz + m(s, y), vxy + m(s, z),    diag(yy, xx + zz),
+            vyz - m(s, x),     vxz - m(s, y), vyz + m(s, x), diag(zz, xx + yy)};
   }
   // row(i), col(i), transpose(), ==, !=: rotation_base.
 
@@ -167,8 +166,7 @@ namespace detail {
 
 template <class T, class U>
 constexpr bool is_poisoned(const axis_angle<T, U>& r) noexcept {
-  return !is_finite(r.angle().value()) || !is_finite(r.axis()[0]) || !is_finite(r.axis()[1]) ||
-         !is_finite(r.axis()[2]);
+  return !is_finite(r.angle().value()) || !is_finite(r.axis()[0]) || !is_finite(r.axis()[1]) || !is_finite(r.axis()[2]);
 }
 
 // (cos(a/2), sin(a/2) n), canonical (w >= 0). a/2 is exact in every unit (a power of two), so a
@@ -177,7 +175,8 @@ template <class T, class U>
 constexpr quaternion<T> quaternion_from_axis_angle(const axis_angle<T, U>& r) noexcept {
   const sincos_result<T> h = sincos(r.angle() / 2);
   const vec3<T>& n = r.axis();
-  return access::unchecked(h.cos, ROTKIT_MUL(h.sin, n[0]), ROTKIT_MUL(h.sin, n[1]), ROTKIT_MUL(h.sin, n[2])).canonical();
+  return access::unchecked(h.cos, ROTKIT_MUL(h.sin, n[0]), ROTKIT_MUL(h.sin, n[1]), ROTKIT_MUL(h.sin, n[2]))
+      .canonical();
 }
 
 // The inverse map on the canonical quaternion (w >= 0): angle = 2 atan2(|v|, w) in [0, pi] and

@@ -19,10 +19,10 @@
 #include <type_traits>
 
 #include "angle.hpp"
+#include "axis.hpp"
 #include "detail/float_bits.hpp"
 #include "detail/plane_product.hpp"
 #include "detail/rsqrt.hpp"
-#include "axis.hpp"
 #include "mat.hpp"
 #include "rotation3.hpp"
 #include "rotation_base.hpp"
@@ -163,12 +163,11 @@ template <class T, class U>
 }
 
 // A plain number is not an angle: say so instead of "no matching function".
-#define ROTKIT_DETAIL_NOT_AN_ANGLE(fn)                                                        \
-  template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>                      \
-  constexpr void fn(N) noexcept {                                                             \
-    static_assert(detail::dependent_false<N>::value,                                         \
-                  "rotkit: " #fn " takes an angle, not a plain number; write " #fn            \
-                  "(30_deg) or " #fn "(radians<double>{x})");                                 \
+#define ROTKIT_DETAIL_NOT_AN_ANGLE(fn)                                                                                \
+  template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>                                               \
+  constexpr void fn(N) noexcept {                                                                                     \
+    static_assert(detail::dependent_false<N>::value, "rotkit: " #fn " takes an angle, not a plain number; write " #fn \
+                                                     "(30_deg) or " #fn "(radians<double>{x})");                      \
   }
 ROTKIT_DETAIL_NOT_AN_ANGLE(rot_x)
 ROTKIT_DETAIL_NOT_AN_ANGLE(rot_y)

@@ -120,8 +120,7 @@ namespace bu = ::boost::units;
 template <class BoostUnit>
 struct is_plane_angle_unit : std::false_type {};
 template <class Dim, class System, class Enable>
-struct is_plane_angle_unit<bu::unit<Dim, System, Enable>>
-    : std::is_same<Dim, bu::plane_angle_dimension> {};
+struct is_plane_angle_unit<bu::unit<Dim, System, Enable>> : std::is_same<Dim, bu::plane_angle_dimension> {};
 template <class BoostUnit>
 inline constexpr bool is_plane_angle_unit_v = is_plane_angle_unit<BoostUnit>::value;
 
@@ -170,15 +169,14 @@ struct single_base_unit {
 };
 template <class List>
 struct single_base_unit<bu::unit<bu::plane_angle_dimension, bu::homogeneous_system<List>>> {
-  using type =
-      std::conditional_t<find_angle_base<List>::count == 1, typename find_angle_base<List>::type, void>;
+  using type = std::conditional_t<find_angle_base<List>::count == 1, typename find_angle_base<List>::type, void>;
 };
 template <class BaseUnit>
-struct single_base_unit<bu::unit<
-    bu::plane_angle_dimension,
-    bu::heterogeneous_system<bu::heterogeneous_system_impl<
-        bu::list<bu::heterogeneous_system_dim<BaseUnit, bu::static_rational<1>>, bu::dimensionless_type>,
-        bu::plane_angle_dimension, bu::no_scale>>>> {
+struct single_base_unit<
+    bu::unit<bu::plane_angle_dimension,
+             bu::heterogeneous_system<bu::heterogeneous_system_impl<
+                 bu::list<bu::heterogeneous_system_dim<BaseUnit, bu::static_rational<1>>, bu::dimensionless_type>,
+                 bu::plane_angle_dimension, bu::no_scale>>>> {
   using type = BaseUnit;
 };
 
@@ -186,8 +184,8 @@ template <class BoostUnit>
 using mapping = base_unit_map<typename single_base_unit<BoostUnit>::type>;
 
 template <class BoostUnit, class Y>
-inline constexpr bool supported_v = is_plane_angle_unit_v<BoostUnit> && mapping<BoostUnit>::known &&
-                                    is_supported_float_v<Y>;
+inline constexpr bool supported_v =
+    is_plane_angle_unit_v<BoostUnit> && mapping<BoostUnit>::known && is_supported_float_v<Y>;
 
 // The rotkit angle for quantity<BoostUnit, Y> of plane-angle dimension. Instantiated in the
 // return types of the accepting overloads, so its messages come first.
@@ -238,10 +236,11 @@ using if_not_angle = std::enable_if_t<!is_plane_angle_unit_v<BoostUnit>, int>;
 
 }  // namespace boost_bridge
 
-#define ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE                                                          \
+#define ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE \
   "rotkit: a Boost.Units quantity of dimension other than plane angle cannot be used as an angle"
-#define ROTKIT_DETAIL_BOOST_MIXED(op)                                                             \
-  "rotkit: a rotkit angle " op " a Boost.Units angle quantity needs an explicit conversion; write " \
+#define ROTKIT_DETAIL_BOOST_MIXED(op)                                  \
+  "rotkit: a rotkit angle " op                                         \
+  " a Boost.Units angle quantity needs an explicit conversion; write " \
   "a " op " rotkit::from_boost(q), or rotkit::to_boost(a) " op " q for a Boost result"
 
 }  // namespace detail
@@ -276,8 +275,7 @@ template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 
 template <class T, class U>
 [[nodiscard]] constexpr boost::units::quantity<typename detail::boost_bridge::boost_unit_of<U>::type, T> to_boost(
     angle<T, U> a) noexcept {
-  return boost::units::quantity<typename detail::boost_bridge::boost_unit_of<U>::type, T>::from_value(
-      a.value());
+  return boost::units::quantity<typename detail::boost_bridge::boost_unit_of<U>::type, T>::from_value(a.value());
 }
 
 /// sin, cos, sincos of a Boost angle quantity: those of from_boost(q), in q's own unit.
@@ -324,8 +322,7 @@ template <class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 
 /// angle_cast<To>(q): angle_cast<To>(from_boost(q)).
 template <class To, class BoostUnit, class Y, detail::boost_bridge::if_angle<BoostUnit> = 0>
 [[nodiscard]] constexpr To angle_cast(const boost::units::quantity<BoostUnit, Y>& q) noexcept {
-  static_assert(is_angle_v<To>,
-                "rotkit: angle_cast<To> needs an angle type, e.g. angle_cast<radians<float>>(q)");
+  static_assert(is_angle_v<To>, "rotkit: angle_cast<To> needs an angle type, e.g. angle_cast<radians<float>>(q)");
   return angle_cast<To>(from_boost(q));
 }
 
@@ -333,10 +330,10 @@ template <class To, class BoostUnit, class Y, detail::boost_bridge::if_angle<Boo
 // deduced, so the body (the static_assert) is instantiated at the call, before the caller's own
 // use of the result is checked: the message leads on GCC as on Clang. The price: these overloads
 // are not SFINAE-detectable (a decltype of such a call is the error); test is_boost_angle_v<Q>.
-#define ROTKIT_DETAIL_BOOST_REJECT(fn)                                                          \
-  template <class BoostUnit, class Y, detail::boost_bridge::if_not_angle<BoostUnit> = 0>        \
-  constexpr auto fn(const boost::units::quantity<BoostUnit, Y>&) noexcept {                     \
-    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);         \
+#define ROTKIT_DETAIL_BOOST_REJECT(fn)                                                   \
+  template <class BoostUnit, class Y, detail::boost_bridge::if_not_angle<BoostUnit> = 0> \
+  constexpr auto fn(const boost::units::quantity<BoostUnit, Y>&) noexcept {              \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);  \
   }
 ROTKIT_DETAIL_BOOST_REJECT(from_boost)
 ROTKIT_DETAIL_BOOST_REJECT(sin)
@@ -355,22 +352,22 @@ constexpr auto angle_cast(const boost::units::quantity<BoostUnit, Y>&) noexcept 
 
 // A rotkit angle plus or minus a Boost quantity: never implicit. Another dimension is refused
 // for what it is; a Boost angle asks for from_boost. Deduced return types, as above.
-#define ROTKIT_DETAIL_BOOST_MIXED_OP(op, name)                                                  \
-  template <class T, class U, class BU, class Y, detail::boost_bridge::if_not_angle<BU> = 0>    \
-  constexpr auto operator op(angle<T, U>, const boost::units::quantity<BU, Y>&) noexcept {      \
-    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);         \
-  }                                                                                             \
-  template <class T, class U, class BU, class Y, detail::boost_bridge::if_not_angle<BU> = 0>    \
-  constexpr auto operator op(const boost::units::quantity<BU, Y>&, angle<T, U>) noexcept {      \
-    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);         \
-  }                                                                                             \
-  template <class T, class U, class BU, class Y, detail::boost_bridge::if_angle<BU> = 0>        \
-  constexpr auto operator op(angle<T, U>, const boost::units::quantity<BU, Y>&) noexcept {      \
-    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_MIXED(name));          \
-  }                                                                                             \
-  template <class T, class U, class BU, class Y, detail::boost_bridge::if_angle<BU> = 0>        \
-  constexpr auto operator op(const boost::units::quantity<BU, Y>&, angle<T, U>) noexcept {      \
-    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_MIXED(name));          \
+#define ROTKIT_DETAIL_BOOST_MIXED_OP(op, name)                                               \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_not_angle<BU> = 0> \
+  constexpr auto operator op(angle<T, U>, const boost::units::quantity<BU, Y>&) noexcept {   \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);      \
+  }                                                                                          \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_not_angle<BU> = 0> \
+  constexpr auto operator op(const boost::units::quantity<BU, Y>&, angle<T, U>) noexcept {   \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_NOT_AN_ANGLE);      \
+  }                                                                                          \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_angle<BU> = 0>     \
+  constexpr auto operator op(angle<T, U>, const boost::units::quantity<BU, Y>&) noexcept {   \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_MIXED(name));       \
+  }                                                                                          \
+  template <class T, class U, class BU, class Y, detail::boost_bridge::if_angle<BU> = 0>     \
+  constexpr auto operator op(const boost::units::quantity<BU, Y>&, angle<T, U>) noexcept {   \
+    static_assert(detail::dependent_false<Y>::value, ROTKIT_DETAIL_BOOST_MIXED(name));       \
   }
 ROTKIT_DETAIL_BOOST_MIXED_OP(+, "+")
 ROTKIT_DETAIL_BOOST_MIXED_OP(-, "-")

@@ -64,7 +64,7 @@ constexpr T product_unless_negligible(T a, T b) noexcept {
   constexpr T r = sqrt_min<T>;
   const T aa = abs(a), ab = abs(b);
   if (aa >= r && ab >= r) return ROTKIT_MUL(a, b);  // >= m: normal
-  if (aa < r && ab < r) return T(0);     // < m
+  if (aa < r && ab < r) return T(0);                // < m
   constexpr int k = float_format<T>::digits - float_format<T>::min_exponent / 2;
   const T small = aa < r ? aa : ab, other = aa < r ? ab : aa;
   if ((small * pow2<T>(k)) * other < pow2<T>(float_format<T>::min_exponent + 1 + k)) return T(0);

@@ -15,27 +15,37 @@
 #include "detail/fence.hpp"
 
 #if defined(__FAST_MATH__) && !defined(ROTKIT_ALLOW_FAST_MATH)
-#error "rotkit: -ffast-math (or -Ofast) breaks every accuracy and exactness guarantee rotkit makes (it assumes no NaN/Inf, drops signed zeros, reassociates). Compile rotkit code without -ffast-math, or define ROTKIT_ALLOW_FAST_MATH to accept unverified results."
+// It assumes no NaN/Inf, drops signed zeros and reassociates. ROTKIT_ALLOW_FAST_MATH accepts
+// unverified results.
+#error "rotkit: -ffast-math (or -Ofast) breaks every accuracy and exactness guarantee (docs/conventions.md)"
 #endif
 
 // The parts of -ffast-math, one by one, where the compiler reveals them (GCC defines a macro for
 // each; Clang only for -ffinite-math-only): each breaks a documented result, so each is refused.
 // Flags no macro reveals are listed in docs/conventions.md with what they break.
 #if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__ && !defined(ROTKIT_ALLOW_FAST_MATH)
-#error "rotkit: -ffinite-math-only (or -ffast-math) lets the compiler assume no NaN and no Inf, so rotkit's poisoned (NaN) results and non-finite checks disappear: bad input would become a wrong rotation. Compile rotkit code without it (add -fno-finite-math-only)."
+// rotkit's poisoned (NaN) results and non-finite checks would disappear: bad input would become a
+// wrong rotation. Fix: -fno-finite-math-only.
+#error "rotkit: -ffinite-math-only (or -ffast-math) lets the compiler assume no NaN and no Inf (docs/conventions.md)"
 #endif
 #if defined(__NO_SIGNED_ZEROS__) && !defined(ROTKIT_ALLOW_FAST_MATH)
-#error "rotkit: -fno-signed-zeros (or -funsafe-math-optimizations) lets the compiler drop the sign of zero, which rotkit's results and its exact quarter turns define (sin(-0) = -0). Compile rotkit code without it (add -fsigned-zeros)."
+// rotkit's results and exact quarter turns define the sign of zero (sin(-0) = -0). Fix: -fsigned-zeros.
+#error "rotkit: -fno-signed-zeros (or -funsafe-math-optimizations) lets the compiler drop the sign of zero"
 #endif
 #if defined(__ASSOCIATIVE_MATH__) && !defined(ROTKIT_ALLOW_FAST_MATH)
-#error "rotkit: -fassociative-math (or -funsafe-math-optimizations) lets the compiler reassociate sums, which destroys the error-free transformations of rotkit's kernels and their error bounds. Compile rotkit code without it (add -fno-associative-math)."
+// Reassociation destroys the error-free transformations of the kernels and their error bounds.
+// Fix: -fno-associative-math.
+#error "rotkit: -fassociative-math (or -funsafe-math-optimizations) lets the compiler reassociate sums"
 #endif
 #if defined(__RECIPROCAL_MATH__) && !defined(ROTKIT_ALLOW_FAST_MATH)
-#error "rotkit: -freciprocal-math (or -funsafe-math-optimizations) replaces x / y by x * (1 / y), two roundings instead of one, which breaks rotkit's correctly rounded results. Compile rotkit code without it (add -fno-reciprocal-math)."
+// Two roundings instead of one break the correctly rounded results. Fix: -fno-reciprocal-math.
+#error "rotkit: -freciprocal-math (or -funsafe-math-optimizations) replaces x / y by x * (1 / y)"
 #endif
 
 #if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(ROTKIT_ALLOW_EXCESS_PRECISION)
-#error "rotkit: FLT_EVAL_METHOD != 0 (e.g. x87 code, -mfpmath=387): intermediate results would carry excess precision and rotkit's error-free transformations would break. Use SSE2/VFP arithmetic (FLT_EVAL_METHOD == 0), or define ROTKIT_ALLOW_EXCESS_PRECISION."
+// Excess precision in intermediate results breaks the error-free transformations.
+// ROTKIT_ALLOW_EXCESS_PRECISION accepts it.
+#error "rotkit: FLT_EVAL_METHOD != 0 (e.g. x87 code, -mfpmath=387): use SSE2/VFP arithmetic"
 #endif
 
 // No contraction, whatever the flags. Every rotkit product that feeds an addition is written

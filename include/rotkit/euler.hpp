@@ -200,9 +200,8 @@ class euler : public rotation_base<euler<A1, A2, A3, Order, T, Unit>> {
   ///   auto g = rotkit::rotation_cast<euler<axis::x, axis::y, axis::z, intrinsic, double>>(ypr_value);  // ok
   /// (Intrinsic <A1, A2, A3> (a1, a2, a3) is the same rotation as extrinsic <A3, A2, A1> (a3, a2, a1).)
   template <class B1, class B2, class B3, class O2, class T2, class U2,
-            class = std::enable_if_t<!(std::is_same_v<B1, A1> && std::is_same_v<B2, A2> &&
-                                       std::is_same_v<B3, A3> && std::is_same_v<O2, Order> &&
-                                       std::is_same_v<T2, T>)>>
+            class = std::enable_if_t<!(std::is_same_v<B1, A1> && std::is_same_v<B2, A2> && std::is_same_v<B3, A3> &&
+                                       std::is_same_v<O2, Order> && std::is_same_v<T2, T>)>>
   // Clang quotes this line in its "marked deleted here" note and GCC in "declared here": the
   // comment on it is part of the diagnostic.
   // NOLINTNEXTLINE(google-explicit-constructor)

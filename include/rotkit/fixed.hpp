@@ -133,8 +133,8 @@ constexpr std::int64_t round_saturate(double v, std::int64_t lo, std::int64_t hi
   if (is_nan(v)) return 0;
   if (v >= static_cast<double>(hi)) return hi;
   if (v <= static_cast<double>(lo)) return lo;
-  auto t = static_cast<std::int64_t>(v);  // in range: truncation is defined
-  if (v < static_cast<double>(t)) t -= 1;  // floor
+  auto t = static_cast<std::int64_t>(v);        // in range: truncation is defined
+  if (v < static_cast<double>(t)) t -= 1;       // floor
   const double f = v - static_cast<double>(t);  // exact: |v| < 2^32, f in [0, 1)
   if (f > 0.5 || (detail::exactly_equal(f, 0.5) && (t % 2) != 0)) t += 1;
   return t < lo ? lo : (t > hi ? hi : t);
@@ -185,7 +185,9 @@ class fixed {
 
   [[nodiscard]] constexpr Int raw() const noexcept { return v_; }
   /// Exact (every q15 and q31 is a double).
-  [[nodiscard]] constexpr double to_double() const noexcept { return detail::scale2(static_cast<double>(v_), -FracBits); }
+  [[nodiscard]] constexpr double to_double() const noexcept {
+    return detail::scale2(static_cast<double>(v_), -FracBits);
+  }
   /// Exact for q15; for q31 rounded once to nearest-even (float has 24 significand bits).
   [[nodiscard]] constexpr float to_float() const noexcept { return detail::scale2(static_cast<float>(v_), -FracBits); }
 
@@ -224,13 +226,13 @@ using q15 = fixed<std::int16_t, 15>;
 using q31 = fixed<std::int32_t, 31>;
 
 // Mixing formats is refused with a message instead of "no match for operator+".
-#define ROTKIT_DETAIL_FIXED_MIX(op)                                                                  \
-  template <class I1, int F1, class I2, int F2,                                                      \
+#define ROTKIT_DETAIL_FIXED_MIX(op)                                                                   \
+  template <class I1, int F1, class I2, int F2,                                                       \
             class = std::enable_if_t<!std::is_same_v<fixed<I1, F1>, fixed<I2, F2>>>>                  \
-  constexpr void operator op(fixed<I1, F1>, fixed<I2, F2>) noexcept {                                \
-    static_assert(detail::dependent_false<I1>::value,                                                \
+  constexpr void operator op(fixed<I1, F1>, fixed<I2, F2>) noexcept {                                 \
+    static_assert(detail::dependent_false<I1>::value,                                                 \
                   "rotkit: mixing q15 and q31 in one operation; convert one with fixed_cast<q31>(x) " \
-                  "or fixed_cast<q15>(x) first");                                                    \
+                  "or fixed_cast<q15>(x) first");                                                     \
   }
 ROTKIT_DETAIL_FIXED_MIX(+)
 ROTKIT_DETAIL_FIXED_MIX(-)
@@ -282,7 +284,8 @@ class fixed_rotation2 {
   /// within 1 ULP of a Q midpoint may round the wrong way); use rotkit/lut.hpp's generators for
   /// correctly rounded entries. Unchecked: a non-finite angle gives (0, 0) (from_double of NaN).
   template <class U>
-  constexpr explicit fixed_rotation2(angle<double, U> rotation_angle) noexcept : fixed_rotation2(sincos(rotation_angle)) {}
+  constexpr explicit fixed_rotation2(angle<double, U> rotation_angle) noexcept
+      : fixed_rotation2(sincos(rotation_angle)) {}
 
   /// Deprecated spelling of the constructor fixed_rotation2(a).
   template <class U>

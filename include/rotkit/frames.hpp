@@ -81,8 +81,8 @@ struct frames_match {
 // A frame: a class type (complete or not), not cv-qualified. std::is_class has no completeness
 // precondition, so `struct world;` alone is a frame.
 template <class F>
-inline constexpr bool is_frame_v = std::is_class_v<F> && !std::is_const_v<F> && !std::is_volatile_v<F> &&
-                                   !is_framed_v<F> && !is_vec_in_v<F>;
+inline constexpr bool is_frame_v =
+    std::is_class_v<F> && !std::is_const_v<F> && !std::is_volatile_v<F> && !is_framed_v<F> && !is_vec_in_v<F>;
 
 template <class T>
 struct is_rotkit_vec : std::false_type {};
@@ -95,8 +95,8 @@ struct is_rotkit_vec<vec<T, N>> : std::true_type {};
 template <class R, class = void>
 struct has_rotation_members : std::false_type {};
 template <class R>
-struct has_rotation_members<R, std::void_t<decltype(std::declval<const R&>().matrix()),
-                                           decltype(std::declval<const R&>().inverse())>>
+struct has_rotation_members<
+    R, std::void_t<decltype(std::declval<const R&>().matrix()), decltype(std::declval<const R&>().inverse())>>
     : std::bool_constant<std::is_class_v<R> && !std::is_const_v<R> && !std::is_volatile_v<R> &&
                          std::is_same_v<decltype(std::declval<const R&>().inverse()), R>> {};
 template <class R>
@@ -145,12 +145,15 @@ using matrix_t = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<
 ///   static_assert((R_WB * R_WB.inverse()).unframed() == rotkit::rot_z(0_deg));  // R_WW = I, exactly
 template <class A, class B, class R>
 class framed {
-  static_assert(detail::is_frame_v<A> && detail::is_frame_v<B>,
-                "rotkit: framed<A, B, R>: the frames A and B must be (non-cv) class types you declare, e.g. struct world {};");
+  static_assert(
+      detail::is_frame_v<A> && detail::is_frame_v<B>,
+      "rotkit: framed<A, B, R>: the frames A and B must be (non-cv) class types you declare, e.g. struct world {};");
   static_assert(!is_framed_v<R>,
-                "rotkit: framed<A, B, R>: R is already a framed rotation; relabelling its frames must be explicit: frames<A, B>(r.unframed())");
+                "rotkit: framed<A, B, R>: R is already a framed rotation; relabelling its frames must be explicit: "
+                "frames<A, B>(r.unframed())");
   static_assert(is_framed_v<R> || detail::is_rotation_like<R>::value,
-                "rotkit: framed<A, B, R>: R must be a rotation type (rotation2, axis_rotation, rotation3, ...) with .matrix() and an .inverse() returning R");
+                "rotkit: framed<A, B, R>: R must be a rotation type (rotation2, axis_rotation, rotation3, ...) with "
+                ".matrix() and an .inverse() returning R");
 
  public:
   using to_frame = A;    ///< the frame results are expressed in
@@ -171,7 +174,8 @@ class framed {
   /// Same frames, another representation that converts implicitly to R (e.g. an axis_rotation
   /// to a rotation3). There is no conversion between different frame pairs.
   template <class R2, class = std::enable_if_t<!std::is_same_v<R2, R> && std::is_convertible_v<const R2&, R>>>
-  constexpr framed(const framed<A, B, R2>& other) noexcept(std::is_nothrow_constructible_v<R, const R2&>)  // NOLINT(google-explicit-constructor)
+  // NOLINTNEXTLINE(google-explicit-constructor)
+  constexpr framed(const framed<A, B, R2>& other) noexcept(std::is_nothrow_constructible_v<R, const R2&>)
       : r_(other.unframed()) {}
 
   /// The plain rotation, without frames.
@@ -186,12 +190,12 @@ class framed {
   /// rows are the axes of the rotated frame, here A).
   [[nodiscard]] constexpr auto row(std::size_t i) const noexcept(noexcept(std::declval<const R&>().matrix())) {
     return vec_in<B, decltype(std::declval<const detail::matrix_t<R>&>().row(i))>(detail::in_place_from,
-                                                                                 [&] { return r_.matrix().row(i); });
+                                                                                  [&] { return r_.matrix().row(i); });
   }
   /// Column j (j < dimension): the j-th axis of frame B, expressed in frame A (R_AB e_j).
   [[nodiscard]] constexpr auto col(std::size_t j) const noexcept(noexcept(std::declval<const R&>().matrix())) {
     return vec_in<A, decltype(std::declval<const detail::matrix_t<R>&>().col(j))>(detail::in_place_from,
-                                                                                 [&] { return r_.matrix().col(j); });
+                                                                                  [&] { return r_.matrix().col(j); });
   }
 
   /// R_BA = R_AB^-1, which takes coordinates in A back to B.
@@ -208,8 +212,9 @@ class framed {
   /// (The return type is framed<A, C, detail::product_t<R, R2>>, deduced so that diagnostics
   /// spell the plain product type; the overload exists only when R * R2 does.)
   template <class C, class R2, class P = detail::product_t<R, R2>>
-  friend constexpr auto operator*(const framed& lhs, const framed<B, C, R2>& rhs) noexcept(
-      noexcept(std::declval<const R&>() * std::declval<const R2&>())) {
+  friend constexpr auto operator*(const framed& lhs,
+                                  const framed<B, C, R2>& rhs) noexcept(noexcept(std::declval<const R&>() *
+                                                                                 std::declval<const R2&>())) {
     return framed<A, C, P>(detail::in_place_from, [&] { return lhs.r_ * rhs.unframed(); });
   }
 
@@ -226,8 +231,9 @@ class framed {
   /// (Exists only when R * V does; if that product is one of R's own static_assert overloads,
   /// e.g. rotation2 * vec3, R's message is the error.)
   template <class V, class = detail::product_t<R, V>>
-  friend constexpr auto operator*(const framed& lhs, const vec_in<B, V>& rhs) noexcept(
-      noexcept(std::declval<const R&>() * std::declval<const V&>())) {
+  friend constexpr auto operator*(const framed& lhs,
+                                  const vec_in<B, V>& rhs) noexcept(noexcept(std::declval<const R&>() *
+                                                                             std::declval<const V&>())) {
     using result = decltype(std::declval<const R&>() * std::declval<const V&>());
     if constexpr (std::is_void_v<result>) {
       static_cast<void>(lhs.r_ * rhs.coords());  // R refuses V with its own message (e.g. rotation2 * vec3)
@@ -245,12 +251,12 @@ class framed {
   }
 
   /// Equality of the plain rotations (same frames and same R only).
-  friend constexpr bool operator==(const framed& lhs, const framed& rhs) noexcept(
-      noexcept(std::declval<const R&>() == std::declval<const R&>())) {
+  friend constexpr bool operator==(const framed& lhs, const framed& rhs) noexcept(noexcept(std::declval<const R&>() ==
+                                                                                           std::declval<const R&>())) {
     return lhs.r_ == rhs.r_;
   }
-  friend constexpr bool operator!=(const framed& lhs, const framed& rhs) noexcept(
-      noexcept(std::declval<const R&>() == std::declval<const R&>())) {
+  friend constexpr bool operator!=(const framed& lhs, const framed& rhs) noexcept(noexcept(std::declval<const R&>() ==
+                                                                                           std::declval<const R&>())) {
     return !(lhs.r_ == rhs.r_);
   }
 
@@ -282,8 +288,9 @@ template <class F, class V>
 class vec_in {
   static_assert(detail::is_frame_v<F>,
                 "rotkit: vec_in<F, V>: the frame F must be a (non-cv) class type you declare, e.g. struct world {};");
-  static_assert(detail::is_rotkit_vec<V>::value,
-                "rotkit: vec_in<F, V>: V must be a rotkit::vec<T, N> (vec2<T>, vec3<T>); in<F>(v) takes a plain vector");
+  static_assert(
+      detail::is_rotkit_vec<V>::value,
+      "rotkit: vec_in<F, V>: V must be a rotkit::vec<T, N> (vec2<T>, vec3<T>); in<F>(v) takes a plain vector");
 
  public:
   using frame = F;
@@ -334,15 +341,17 @@ class vec_in {
   /// v_F + w_G and v_F - w_G with G != F: compile errors naming F and G.
   template <class G, class V2, class = std::enable_if_t<!detail::frames_match<F, G>::value>>
   friend constexpr auto operator+(const vec_in&, const vec_in<G, V2>&) noexcept {
-    static_assert(detail::frames_match<F, G>::value,
-                  "rotkit: frame mismatch in v_F + w_G: the vectors are expressed in different frames F and G; "
-                  "rotate one into the other's frame first, e.g. v_F + R_FG * w_G (frames_match<F, G>: F = left, G = right)");
+    static_assert(
+        detail::frames_match<F, G>::value,
+        "rotkit: frame mismatch in v_F + w_G: the vectors are expressed in different frames F and G; "
+        "rotate one into the other's frame first, e.g. v_F + R_FG * w_G (frames_match<F, G>: F = left, G = right)");
   }
   template <class G, class V2, class = std::enable_if_t<!detail::frames_match<F, G>::value>>
   friend constexpr auto operator-(const vec_in&, const vec_in<G, V2>&) noexcept {
-    static_assert(detail::frames_match<F, G>::value,
-                  "rotkit: frame mismatch in v_F - w_G: the vectors are expressed in different frames F and G; "
-                  "rotate one into the other's frame first, e.g. v_F - R_FG * w_G (frames_match<F, G>: F = left, G = right)");
+    static_assert(
+        detail::frames_match<F, G>::value,
+        "rotkit: frame mismatch in v_F - w_G: the vectors are expressed in different frames F and G; "
+        "rotate one into the other's frame first, e.g. v_F - R_FG * w_G (frames_match<F, G>: F = left, G = right)");
   }
 
   /// Exact element-wise equality (same frame and same V only).
@@ -379,7 +388,8 @@ constexpr auto dot(const vec_in<F, V>&, const vec_in<G, V2>&) noexcept {
 
 /// cross(v_F, w_F) = (v x w)_F, right-handed; both in the same 3D frame.
 template <class F, class T>
-[[nodiscard]] constexpr vec_in<F, vec3<T>> cross(const vec_in<F, vec3<T>>& lhs, const vec_in<F, vec3<T>>& rhs) noexcept {
+[[nodiscard]] constexpr vec_in<F, vec3<T>> cross(const vec_in<F, vec3<T>>& lhs,
+                                                 const vec_in<F, vec3<T>>& rhs) noexcept {
   return vec_in<F, vec3<T>>(detail::in_place_from, [&] { return cross(lhs.coords(), rhs.coords()); });
 }
 /// cross(v_F, w_G) with G != F: a compile error naming F and G.

@@ -161,7 +161,7 @@ struct bounded {
 };
 constexpr bounded sin_turns(std::int64_t m, std::int64_t d, bool precise) noexcept {
   const turn_reduced t = reduce_turns(m, d);
-  const bool odd = (t.quadrant & 1u) != 0;   // cos of the remainder
+  const bool odd = (t.quadrant & 1u) != 0;  // cos of the remainder
   const bool negate = (t.quadrant & 2u) != 0;
   dword<double> v{0.0, 0.0};
   double err = 0.0;
@@ -270,7 +270,7 @@ constexpr bool valid_range(lut::turn_range rg, std::size_t n) noexcept {
   const std::int64_t a = rg.first < 0 ? -rg.first : rg.first;
   const std::int64_t b = rg.last < 0 ? -rg.last : rg.last;
   const std::int64_t mx = a > b ? a : b;
-  if (mx / rg.den >= (std::int64_t{1} << 20)) return false;  // |x| < 2^20 den <=> floor(|x| / den) < 2^20
+  if (mx / rg.den >= (std::int64_t{1} << 20)) return false;            // |x| < 2^20 den <=> floor(|x| / den) < 2^20
   return mx < (std::int64_t{1} << 60) / static_cast<std::int64_t>(n);  // |x| n < 2^60
 }
 
@@ -338,7 +338,8 @@ constexpr raw_tables<V, N> make_raw(lut::turn_range rg, which w) noexcept {
     // full turn: a quarter wave q[j] = sin(j / N), j = 0 .. N/4, and exact symmetry
     constexpr std::size_t Q = N / 4;
     std::array<typename G::rep, N / 4 + 1> q{};
-    for (std::size_t j = 0; j <= Q; ++j) q[j] = full_turn_sin<V>(static_cast<std::int64_t>(N), static_cast<std::int64_t>(j));
+    for (std::size_t j = 0; j <= Q; ++j)
+      q[j] = full_turn_sin<V>(static_cast<std::int64_t>(N), static_cast<std::int64_t>(j));
     const auto sin_at = [&q](std::size_t k) {
       k %= N;
       if (k <= Q) return q[k];
@@ -401,8 +402,8 @@ struct table_position {
 };
 template <class T>
 constexpr table_position<T> position(T t, std::size_t n) noexcept {
-  T u = wrap_period(t, 1u);  // [-1/2, 1/2), exact
-  if (u < T(0)) u += T(1);   // [0, 1]: rounded at most once (1 - tiny may give 1)
+  T u = wrap_period(t, 1u);                      // [-1/2, 1/2), exact
+  if (u < T(0)) u += T(1);                       // [0, 1]: rounded at most once (1 - tiny may give 1)
   const T p = ROTKIT_MUL(u, static_cast<T>(n));  // exact for power-of-two n
   auto i = static_cast<std::size_t>(p);
   const T f = p - static_cast<T>(i);  // exact
@@ -456,11 +457,13 @@ template <class Rot, std::size_t N>
 [[nodiscard]] constexpr std::array<Rot, N> rotation_table(turn_range rg = full_turn) noexcept {
   static_assert(N > 0, "rotkit: a look-up table needs at least one entry (N > 0)");
   using traits = detail::lut_rotation_traits<Rot>;
-  static_assert(traits::known, "rotkit: rotation_table makes rotation2<T>, axis_rotation<Axis, T> or fixed_rotation2<Q>");
+  static_assert(traits::known,
+                "rotkit: rotation_table makes rotation2<T>, axis_rotation<Axis, T> or fixed_rotation2<Q>");
   using V = typename traits::value;
   const auto raw = detail::make_raw<V, N>(rg, detail::which::both);
   std::array<Rot, N> out{};
-  for (std::size_t k = 0; k < N; ++k) out[k] = traits::make(detail::grid<V>::finish(raw.c[k]), detail::grid<V>::finish(raw.s[k]));
+  for (std::size_t k = 0; k < N; ++k)
+    out[k] = traits::make(detail::grid<V>::finish(raw.c[k]), detail::grid<V>::finish(raw.s[k]));
   return out;
 }
 
@@ -468,7 +471,9 @@ template <class Rot, std::size_t N>
 /// checks at compile time, for callers that know n only at run time (e.g. tools/rotkit-gen).
 /// Never overflows, for any arguments.
 /// Example: `static_assert(is_valid_range(quarter_wave, 256) && !is_valid_range({1, 1, 4}, 8));`
-[[nodiscard]] constexpr bool is_valid_range(turn_range rg, std::size_t n) noexcept { return detail::valid_range(rg, n); }
+[[nodiscard]] constexpr bool is_valid_range(turn_range rg, std::size_t n) noexcept {
+  return detail::valid_range(rg, n);
+}
 
 /// Entry k of the n-entry sin table over rg, for n known only at run time: bit for bit the value
 /// sin_table<V, n>(rg)[k] (the same code computes both). Empty if !is_valid_range(rg, n), if

@@ -110,7 +110,8 @@ constexpr mat<T, R, C> mat_product(const mat<T, R, K>& a, const mat<T, K, C>& b,
 }
 // sum over k of m(i, k) v[k], in k order
 template <class T, std::size_t R, std::size_t C, std::size_t... k>
-constexpr T mat_vec_entry(const mat<T, R, C>& m, const vec<T, C>& v, std::size_t i, std::index_sequence<k...>) noexcept {
+constexpr T mat_vec_entry(const mat<T, R, C>& m, const vec<T, C>& v, std::size_t i,
+                          std::index_sequence<k...>) noexcept {
   return (... + ROTKIT_MUL(m(i, k), v[k]));
 }
 template <class T, std::size_t R, std::size_t C, std::size_t... i>

@@ -129,7 +129,8 @@ constexpr bool all_finite(const mat3<T>& m) noexcept {
 // Precondition: every entry of m is finite.
 template <class T>
 constexpr quaternion<T> nearest_rotation_quaternion(const mat3<T>& m_in) noexcept {
-  const T in[9] = {m_in(0, 0), m_in(0, 1), m_in(0, 2), m_in(1, 0), m_in(1, 1), m_in(1, 2), m_in(2, 0), m_in(2, 1), m_in(2, 2)};
+  const T in[9] = {m_in(0, 0), m_in(0, 1), m_in(0, 2), m_in(1, 0), m_in(1, 1),
+                   m_in(1, 2), m_in(2, 0), m_in(2, 1), m_in(2, 2)};
   const scaled_components<T, 9> sc = scale_to_unit_range(in);
   if (sc.status == scaled_status::zero) return quaternion<T>{};
   const auto& m = sc.c;  // row-major, max |entry| in [1, 2)

@@ -63,7 +63,8 @@ template <class T>
 constexpr quaternion_defect classify_quaternion(T w, T x, T y, T z, T tol) noexcept {
   // The largest magnitude, as bits (ordered like the magnitudes; NaN above Inf above finite):
   // it is non-finite iff a component is, 0 iff all are (+-0).
-  const bits_t<T> big = max_of(max_of(magnitude_bits(w), magnitude_bits(x)), max_of(magnitude_bits(y), magnitude_bits(z)));
+  const bits_t<T> big =
+      max_of(max_of(magnitude_bits(w), magnitude_bits(x)), max_of(magnitude_bits(y), magnitude_bits(z)));
   if (big >= exponent_mask<T>) return quaternion_defect::non_finite;
   if (big == 0) return quaternion_defect::zero;
   // No spurious overflow: a component above 2 in magnitude makes the computed |q|^2 >= 4 (its
@@ -123,7 +124,7 @@ class quaternion : public rotation_base<quaternion<T>> {
 
   /// The run-time form of the checked constructor: empty unless finite and unit within tol.
   [[nodiscard]] static constexpr std::optional<quaternion> try_make(T w, T x, T y, T z,
-                                                                   T tol = default_tolerance<T>) noexcept {
+                                                                    T tol = default_tolerance<T>) noexcept {
     if (detail::classify_quaternion(w, x, y, z, tol) != detail::quaternion_defect::none) return std::nullopt;
     return quaternion{detail::unchecked_t{}, w, x, y, z};
   }
@@ -182,9 +183,8 @@ class quaternion : public rotation_base<quaternion<T>> {
     const T wx = detail::product_unless_tiny(w_, x_), wy = detail::product_unless_tiny(w_, y_),
             wz = detail::product_unless_tiny(w_, z_);
     const auto sm = [s](T v) { return detail::product_unless_tiny(s, v); };
-    return {T(1) - sm(yy + zz), sm(xy - wz),         sm(xz + wy),
-            sm(xy + wz),         T(1) - sm(xx + zz), sm(yz - wx),
-            sm(xz - wy),         sm(yz + wx),         T(1) - sm(xx + yy)};
+    return {T(1) - sm(yy + zz), sm(xy - wz), sm(xz + wy), sm(xy + wz),       T(1) - sm(xx + zz),
+            sm(yz - wx),        sm(xz - wy), sm(yz + wx), T(1) - sm(xx + yy)};
   }
   // row(i), col(i), transpose(), ==, !=: rotation_base.
 
@@ -213,7 +213,9 @@ class quaternion : public rotation_base<quaternion<T>> {
   [[nodiscard]] constexpr quaternion canonical() const noexcept {
     if (detail::is_nan(w_) || detail::is_nan(x_) || detail::is_nan(y_) || detail::is_nan(z_)) return poisoned();
     bool flip = w_ < T(0);
-    if (detail::exactly_equal(w_, T(0))) flip = x_ < T(0) || (detail::exactly_equal(x_, T(0)) && (y_ < T(0) || (detail::exactly_equal(y_, T(0)) && z_ < T(0))));
+    if (detail::exactly_equal(w_, T(0)))
+      flip = x_ < T(0) ||
+             (detail::exactly_equal(x_, T(0)) && (y_ < T(0) || (detail::exactly_equal(y_, T(0)) && z_ < T(0))));
     const T s = flip ? T(-1) : T(1);
     return quaternion{detail::unchecked_t{}, ROTKIT_MUL(s, w_) + T(0), ROTKIT_MUL(s, x_) + T(0),
                       ROTKIT_MUL(s, y_) + T(0), ROTKIT_MUL(s, z_) + T(0)};
@@ -244,9 +246,9 @@ class quaternion : public rotation_base<quaternion<T>> {
   constexpr quaternion operator*(const quaternion& b) const noexcept {
     const T aw = w_, ax = x_, ay = y_, az = z_, bw = b.w_, bx = b.x_, by = b.y_, bz = b.z_;
     const auto m = [](T u, T v) { return detail::product_unless_tiny(u, v); };
-    return quaternion{detail::unchecked_t{},
-                      m(aw, bw) - m(ax, bx) - m(ay, by) - m(az, bz), m(aw, bx) + m(ax, bw) + m(ay, bz) - m(az, by),
-                      m(aw, by) + m(ay, bw) + m(az, bx) - m(ax, bz), m(aw, bz) + m(az, bw) + m(ax, by) - m(ay, bx)};
+    return quaternion{detail::unchecked_t{}, m(aw, bw) - m(ax, bx) - m(ay, by) - m(az, bz),
+                      m(aw, bx) + m(ax, bw) + m(ay, bz) - m(az, by), m(aw, by) + m(ay, bw) + m(az, bx) - m(ax, bz),
+                      m(aw, bz) + m(az, bw) + m(ax, by) - m(ay, bx)};
   }
 
  private:
@@ -308,7 +310,8 @@ constexpr quaternion<T> quaternion_from_rotation_matrix(const mat3<T>& m) noexce
   // w = row[0] * h: give h the sign of row[0], so that w >= 0
   const T half = from_bits<T>(static_cast<bits_t<T>>(to_bits(T(0.5)) | (to_bits(row[0]) & sign_mask<T>)));
   const T h = half / math::sqrt(t);
-  quaternion<T> q = access::unchecked(ROTKIT_MUL(row[0], h), ROTKIT_MUL(row[1], h), ROTKIT_MUL(row[2], h), ROTKIT_MUL(row[3], h));
+  quaternion<T> q =
+      access::unchecked(ROTKIT_MUL(row[0], h), ROTKIT_MUL(row[1], h), ROTKIT_MUL(row[2], h), ROTKIT_MUL(row[3], h));
   // Shepperd's formula passes the matrix's own defect on to |q|: a matrix accepted at the edge of
   // default_tolerance (orthonormality and det within 64 eps) can give |q|^2 - 1 = -67.5 eps
   // (double; fuzz/findings/try_construct-quaternion-not-unit-*). For a matrix within a few

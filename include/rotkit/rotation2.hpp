@@ -97,7 +97,8 @@ class rotation2 : public rotation_base<rotation2<T>> {
   template <class V, class = std::enable_if_t<std::is_same_v<V, vec3<T>>>>
   constexpr void operator*(const V&) const noexcept {
     static_assert(detail::dependent_false<V>::value,
-                  "rotkit: a 2D rotation (rotation2) cannot be applied to a 3D vector; use rot_z(angle) for a rotation in the xy-plane of 3D space");
+                  "rotkit: a 2D rotation (rotation2) cannot be applied to a 3D vector; use rot_z(angle) for a rotation "
+                  "in the xy-plane of 3D space");
   }
 
  private:

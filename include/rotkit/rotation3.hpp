@@ -116,7 +116,7 @@ class rotation3 : public rotation_base<rotation3<T>> {
   /// The run-time form of the checked constructor: empty unless m is a rotation within tol,
   /// otherwise rotation3(m, tol) (m stored unchanged).
   [[nodiscard]] static constexpr std::optional<rotation3> try_make(const mat3<T>& m,
-                                                                  T tol = default_tolerance<T>) noexcept {
+                                                                   T tol = default_tolerance<T>) noexcept {
     if (detail::classify_rotation_matrix(m, tol) != detail::matrix_defect::none) return std::nullopt;
     return rotation3{detail::unchecked_t{}, m};
   }
@@ -130,8 +130,8 @@ class rotation3 : public rotation_base<rotation3<T>> {
   }
   /// The run-time form of from_rows: try_make of the matrix of those rows.
   [[nodiscard]] static constexpr std::optional<rotation3> try_from_rows(const vec3<T>& x_axis, const vec3<T>& y_axis,
-                                                                       const vec3<T>& z_axis,
-                                                                       T tol = default_tolerance<T>) noexcept {
+                                                                        const vec3<T>& z_axis,
+                                                                        T tol = default_tolerance<T>) noexcept {
     return try_make(rotkit::from_rows(x_axis, y_axis, z_axis), tol);
   }
 

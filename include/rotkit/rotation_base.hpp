@@ -132,8 +132,9 @@ template <class R, class = void>
 struct is_rotation_type : std::false_type {};
 template <class R>
 struct is_rotation_type<R, std::enable_if_t<std::is_base_of_v<rotation_base<R>, R>>>
-    : std::bool_constant<std::is_same_v<std::remove_cv_t<std::remove_reference_t<decltype(std::declval<const R&>().matrix())>>,
-                                        mat3<typename R::value_type>>> {};
+    : std::bool_constant<
+          std::is_same_v<std::remove_cv_t<std::remove_reference_t<decltype(std::declval<const R&>().matrix())>>,
+                         mat3<typename R::value_type>>> {};
 template <class R>
 inline constexpr bool is_rotation_type_v = is_rotation_type<R>::value;
 

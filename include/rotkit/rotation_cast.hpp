@@ -119,8 +119,9 @@ template <class R>
 inline constexpr representation_kind kind_v = representation_traits<std::remove_cv_t<R>>::kind;
 
 template <class R>
-inline constexpr bool is_cast_target_v = kind_v<R> == representation_kind::rotation3 || kind_v<R> == representation_kind::quaternion ||
-                                         kind_v<R> == representation_kind::axis_angle || kind_v<R> == representation_kind::euler;
+inline constexpr bool is_cast_target_v =
+    kind_v<R> == representation_kind::rotation3 || kind_v<R> == representation_kind::quaternion ||
+    kind_v<R> == representation_kind::axis_angle || kind_v<R> == representation_kind::euler;
 
 // Whether a rotation of any kind holds a non-finite number (on the bits: no comparison with a
 // NaN, so no FE_INVALID). The poisoned value of every type is such a rotation, and so is every
@@ -208,10 +209,10 @@ using euler_sequences =
 /// has no member here, or when an axis or an Euler convention is missing. Tests enumerate
 /// representations and cast pairs from this list (tests/poison_test.cpp, static_tests/poison.cpp).
 template <class T, class Unit = radian>
-using rotation_types = detail::concat_t<
-    type_list<rotation3<T>, quaternion<T>, axis_angle<T, Unit>, axis_rotation<axis::x, T>, axis_rotation<axis::y, T>,
-              axis_rotation<axis::z, T>>,
-    detail::concat_t<euler_sequences<intrinsic, T, Unit>, euler_sequences<extrinsic, T, Unit>>>;
+using rotation_types =
+    detail::concat_t<type_list<rotation3<T>, quaternion<T>, axis_angle<T, Unit>, axis_rotation<axis::x, T>,
+                               axis_rotation<axis::y, T>, axis_rotation<axis::z, T>>,
+                     detail::concat_t<euler_sequences<intrinsic, T, Unit>, euler_sequences<extrinsic, T, Unit>>>;
 
 namespace detail {
 
@@ -227,7 +228,8 @@ constexpr unsigned long long coverage_bits() noexcept {
   if constexpr (k == representation_kind::axis_rotation) {
     return kind_bit | (1ULL << (7U + static_cast<unsigned>(R::axis_type::index)));
   } else if constexpr (k == representation_kind::euler) {
-    constexpr unsigned code = static_cast<unsigned>((R::first_axis::index * 3 + R::second_axis::index) * 3 + R::third_axis::index);
+    constexpr unsigned code =
+        static_cast<unsigned>((R::first_axis::index * 3 + R::second_axis::index) * 3 + R::third_axis::index);
     constexpr bool is_intrinsic = std::is_same_v<typename R::order, intrinsic>;
     constexpr unsigned order_offset = is_intrinsic ? 0U : 27U;
     return kind_bit | (1ULL << (10U + order_offset + code));
@@ -241,7 +243,8 @@ constexpr unsigned long long coverage_of(type_list<R...>) noexcept {
 }
 constexpr unsigned long long expected_coverage() noexcept {
   unsigned long long b = 0;
-  for (unsigned k = static_cast<unsigned>(representation_kind::rotation3); k < static_cast<unsigned>(representation_kind::end); ++k)
+  for (unsigned k = static_cast<unsigned>(representation_kind::rotation3);
+       k < static_cast<unsigned>(representation_kind::end); ++k)
     b |= 1ULL << k;
   for (unsigned a = 0; a < 3; ++a) b |= 1ULL << (7U + a);
   for (unsigned o = 0; o < 2; ++o)
@@ -269,8 +272,8 @@ constexpr rotation3<T2> value_cast(const rotation3<T>& r) noexcept {
 }
 template <class T2, class T>
 constexpr quaternion<T2> value_cast(const quaternion<T>& q) noexcept {
-  const quaternion<T2> c = access::unchecked(static_cast<T2>(q.w()), static_cast<T2>(q.x()),
-                                             static_cast<T2>(q.y()), static_cast<T2>(q.z()));
+  const quaternion<T2> c =
+      access::unchecked(static_cast<T2>(q.w()), static_cast<T2>(q.x()), static_cast<T2>(q.y()), static_cast<T2>(q.z()));
   // canonical after the rounding: a tiny w that rounds to 0 leaves the sign choice to x, y, z
   if constexpr (sizeof(T2) > sizeof(T)) {
     return c.normalized().canonical();
@@ -331,11 +334,10 @@ constexpr To convert_same_type(const From& from) noexcept {
     }
   } else {  // euler
     if constexpr (src == representation_kind::euler) {
-      constexpr bool same_convention =
-          std::is_same_v<typename To::first_axis, typename From::first_axis> &&
-          std::is_same_v<typename To::second_axis, typename From::second_axis> &&
-          std::is_same_v<typename To::third_axis, typename From::third_axis> &&
-          std::is_same_v<typename To::order, typename From::order>;
+      constexpr bool same_convention = std::is_same_v<typename To::first_axis, typename From::first_axis> &&
+                                       std::is_same_v<typename To::second_axis, typename From::second_axis> &&
+                                       std::is_same_v<typename To::third_axis, typename From::third_axis> &&
+                                       std::is_same_v<typename To::order, typename From::order>;
       if constexpr (same_convention) {
         return To{from};  // the unit conversion
       } else {

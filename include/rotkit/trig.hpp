@@ -41,7 +41,8 @@ constexpr bool tiny_double_remainder(dword<T> r) noexcept {
   }
 }
 constexpr double sin_of_tiny_double(dword<double> r) noexcept {
-  const double cube = abs(r.hi) >= 0x1p-335 ? ROTKIT_MUL(ROTKIT_MUL(ROTKIT_MUL(r.hi, r.hi), r.hi), -0x1.5555555555555p-3) : 0.0;
+  const double cube =
+      abs(r.hi) >= 0x1p-335 ? ROTKIT_MUL(ROTKIT_MUL(ROTKIT_MUL(r.hi, r.hi), r.hi), -0x1.5555555555555p-3) : 0.0;
   return r.hi + (r.lo + cube);
 }
 template <class T>
@@ -170,22 +171,26 @@ constexpr radians<T> acos(T x) noexcept {
 template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
 constexpr void sin(N) noexcept {
   static_assert(detail::dependent_false<N>::value,
-                "rotkit: sin takes an angle, not a plain number; write sin(30_deg), sin(radians<double>{x}) or math::sin(x) for radians");
+                "rotkit: sin takes an angle, not a plain number; write sin(30_deg), sin(radians<double>{x}) or "
+                "math::sin(x) for radians");
 }
 template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
 constexpr void cos(N) noexcept {
   static_assert(detail::dependent_false<N>::value,
-                "rotkit: cos takes an angle, not a plain number; write cos(30_deg), cos(radians<double>{x}) or math::cos(x) for radians");
+                "rotkit: cos takes an angle, not a plain number; write cos(30_deg), cos(radians<double>{x}) or "
+                "math::cos(x) for radians");
 }
 template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
 constexpr void sincos(N) noexcept {
-  static_assert(detail::dependent_false<N>::value,
-                "rotkit: sincos takes an angle, not a plain number; write sincos(30_deg) or math::sincos(x) for radians");
+  static_assert(
+      detail::dependent_false<N>::value,
+      "rotkit: sincos takes an angle, not a plain number; write sincos(30_deg) or math::sincos(x) for radians");
 }
 template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
 constexpr void tan(N) noexcept {
   static_assert(detail::dependent_false<N>::value,
-                "rotkit: tan takes an angle, not a plain number; write tan(30_deg), tan(radians<double>{x}) or math::tan(x) for radians");
+                "rotkit: tan takes an angle, not a plain number; write tan(30_deg), tan(radians<double>{x}) or "
+                "math::tan(x) for radians");
 }
 
 }  // namespace rotkit

@@ -18,7 +18,7 @@ constexpr auto R_WS = rotkit::frames<world, sensor>(rotkit::rot_y(90_deg));
 constexpr auto up_W = rotkit::in<world>(rotkit::vec3<double>{0, 0, 1});
 constexpr auto boresight_S = rotkit::in<sensor>(rotkit::vec3<double>{1, 0, 0});
 #ifdef ROTKIT_TWIN
-constexpr double elevation_sine = rotkit::dot(up_W, R_WS * boresight_S);
+constexpr double elevation_sine = rotkit::dot(up_W, (R_WS * boresight_S));
 #else
 constexpr double elevation_sine = rotkit::dot(up_W, boresight_S);
 #endif

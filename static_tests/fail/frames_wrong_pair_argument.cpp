@@ -13,9 +13,7 @@ struct body {};
 using namespace rotkit::literals;
 
 // The body's x axis, expressed in world coordinates: column 0 of R_WB.
-constexpr double heading_of(rotkit::framed<world, body, rotkit::rotation3<double>> R_WB) {
-  return R_WB.col(0)[1];
-}
+constexpr double heading_of(rotkit::framed<world, body, rotkit::rotation3<double>> R_WB) { return R_WB.col(0)[1]; }
 
 constexpr rotkit::framed<body, world, rotkit::rotation3<double>> R_BW =
     rotkit::frames<body, world>(rotkit::rotation3<double>(rotkit::rot_z(-90_deg)));

@@ -2,8 +2,8 @@
 // covers: REQ-REP-4
 // expect: axis_angle_error_angle_is_not_finite
 #include <limits>
-#include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
+#include <rotkit/rotkit.hpp>
 
 #ifdef ROTKIT_TWIN
 constexpr double angle_value = 0.5;

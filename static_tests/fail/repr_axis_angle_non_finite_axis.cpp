@@ -2,8 +2,8 @@
 // covers: REQ-REP-4
 // expect: axis_angle_error_axis_is_not_finite
 #include <limits>
-#include <rotkit/rotkit.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 using namespace rotkit::literals;
 #ifdef ROTKIT_TWIN

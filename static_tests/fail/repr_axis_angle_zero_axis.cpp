@@ -2,8 +2,8 @@
 // naming the problem (at run time: the poisoned value, or an empty optional from try_make).
 // covers: REQ-REP-4
 // expect: axis_angle_error_axis_is_zero
-#include <rotkit/rotkit.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 using namespace rotkit::literals;
 #ifdef ROTKIT_TWIN

@@ -6,13 +6,13 @@
 // expect: rotkit: no implicit conversion. rotation_cast<To>
 // expect-gcc: deleted function .*no_implicit_conversion_between_euler_conventions_write_rotation_cast
 // expect-gcc: rotkit: no implicit conversion. rotation_cast<To>
-#include <rotkit/rotkit.hpp>
 #include <rotkit/euler.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 using namespace rotkit::literals;
 namespace ax = rotkit::axis;
-using ypr = rotkit::yaw_pitch_roll<double, rotkit::degree>;      // intrinsic z-y-x
+using ypr = rotkit::yaw_pitch_roll<double, rotkit::degree>;  // intrinsic z-y-x
 using xyz = rotkit::euler<ax::x, ax::y, ax::z, rotkit::intrinsic, double, rotkit::degree>;
 constexpr ypr e{30_deg, 20_deg, 10_deg};
 #ifdef ROTKIT_TWIN

@@ -9,5 +9,6 @@ constexpr double angle_value = 1;
 #else
 constexpr double angle_value = std::numeric_limits<double>::infinity();
 #endif
-constexpr rotkit::yaw_pitch_roll<double> e{rotkit::radians<double>{0}, rotkit::radians<double>{angle_value}, rotkit::radians<double>{0}};
+constexpr rotkit::yaw_pitch_roll<double> e{rotkit::radians<double>{0}, rotkit::radians<double>{angle_value},
+                                           rotkit::radians<double>{0}};
 int main() { return e.matrix()(2, 2) > 0 ? 0 : 1; }

@@ -7,7 +7,7 @@
 #ifdef ROTKIT_TWIN
 constexpr auto a = rotkit::quaternion<double>{0, 0, 0, 1};
 #else
-constexpr auto a = rotkit::detail::access::poisoned<rotkit::quaternion<double>>();
+constexpr auto a = rotkit::detail::access::poisoned<rotkit::quaternion<double> >();
 #endif
 constexpr auto q = rotkit::nlerp(a, rotkit::quaternion<double>{}, 2.0);
 int main() { return q.w() > 0 ? 0 : 1; }

@@ -2,8 +2,8 @@
 // a matrix that is not a rotation is a compile error naming the defect.
 // covers: REQ-REP-7
 // expect: rotation3_from_matrix_error_matrix_is_not_orthonormal
-#include <rotkit/rotkit.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 #ifdef ROTKIT_TWIN
 constexpr rotkit::mat3<double> m{0, -1, 0, 1, 0, 0, 0, 0, 1};

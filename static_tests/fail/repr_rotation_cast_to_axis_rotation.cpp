@@ -2,8 +2,8 @@
 // axis_rotation, and says so.
 // covers: REQ-REP-7
 // expect: rotkit: rotation_cast<To>: To cannot be an axis_rotation
-#include <rotkit/rotkit.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 using namespace rotkit::literals;
 constexpr auto q = rotkit::rotation_cast<rotkit::quaternion<double>>(rotkit::rot_z(30_deg));

@@ -9,7 +9,7 @@
 #ifdef ROTKIT_TWIN
 constexpr auto b = rotkit::quaternion<double>{0, 0, 0, 1};
 #else
-constexpr auto b = rotkit::detail::access::poisoned<rotkit::quaternion<double>>();
+constexpr auto b = rotkit::detail::access::poisoned<rotkit::quaternion<double> >();
 #endif
 constexpr auto q = rotkit::slerp(rotkit::quaternion<double>{}, b, 0.5);
 int main() { return q.w() > 0 ? 0 : 1; }

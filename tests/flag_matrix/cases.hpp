@@ -27,37 +27,37 @@ namespace rotkit_flag_matrix {
 
 // ---- the families ----------------------------------------------------------------------------
 enum class family : unsigned {
-  math_f,      // math::sin, cos, sincos, tan, atan, asin, acos, sqrt, hypot, atan2 (float)
-  math_d,      // the same, double
-  units_f,     // sin, cos, tan, sincos of degrees, turns, gradians; angle_cast; angle arithmetic
+  math_f,   // math::sin, cos, sincos, tan, atan, asin, acos, sqrt, hypot, atan2 (float)
+  math_d,   // the same, double
+  units_f,  // sin, cos, tan, sincos of degrees, turns, gradians; angle_cast; angle arithmetic
   units_d,
-  linalg_f,    // dot, cross, norm, M v, M M, det, v s + w, 2 x 2 det
+  linalg_f,  // dot, cross, norm, M v, M M, det, v s + w, 2 x 2 det
   linalg_d,
-  rot2_f,      // rotation2 from radians and degrees: apply, compose, inverse
+  rot2_f,  // rotation2 from radians and degrees: apply, compose, inverse
   rot2_d,
-  axis_f,      // rot_x/y/z: apply, same-axis and mixed composition
+  axis_f,  // rot_x/y/z: apply, same-axis and mixed composition
   axis_d,
-  rot3_f,      // rotation3 composition, application, inverse, orthonormality_error
+  rot3_f,  // rotation3 composition, application, inverse, orthonormality_error
   rot3_d,
-  quat_f,      // quaternion: from_unnormalized, matrix, apply, product, slerp, nlerp, casts
+  quat_f,  // quaternion: from_unnormalized, matrix, apply, product, slerp, nlerp, casts
   quat_d,
-  axang_f,     // axis_angle: matrix, apply, cast to quaternion and back
+  axang_f,  // axis_angle: matrix, apply, cast to quaternion and back
   axang_d,
-  euler_f,     // yaw_pitch_roll / roll_pitch_yaw: matrix, apply, casts from rotation3
+  euler_f,  // yaw_pitch_roll / roll_pitch_yaw: matrix, apply, casts from rotation3
   euler_d,
-  nearest_f,   // nearest_rotation of perturbed rotation matrices
+  nearest_f,  // nearest_rotation of perturbed rotation matrices
   nearest_d,
-  frames_f,    // framed rotations and vectors
+  frames_f,  // framed rotations and vectors
   frames_d,
-  quarter_f,   // quarter turns from quaternions, axis-angles and Euler angles: exact 0 / +-1
+  quarter_f,  // quarter turns from quaternions, axis-angles and Euler angles: exact 0 / +-1
   quarter_d,
-  lut_f,       // lut look-ups (nearest, linear, cubic) on float and double tables
-  fixed_q,     // q15 / q31 from and to float/double, fixed_rotation2(angle), park
+  lut_f,    // lut look-ups (nearest, linear, cubic) on float and double tables
+  fixed_q,  // q15 / q31 from and to float/double, fixed_rotation2(angle), park
 #if defined(ROTKIT_FLAG_MATRIX_BOOST)
-  boost_d,     // the Boost.Units bridge
+  boost_d,  // the Boost.Units bridge
 #endif
 #if defined(ROTKIT_FLAG_MATRIX_CONTROL)
-  control_f,   // negative control: an unfenced copy of two kernels (must mismatch with FMA)
+  control_f,  // negative control: an unfenced copy of two kernels (must mismatch with FMA)
   control_d,
 #endif
   count_
@@ -135,7 +135,8 @@ constexpr std::uint64_t splitmix(std::uint64_t& s) noexcept {
 }
 
 constexpr input make_input(family f, std::size_t i) noexcept {
-  std::uint64_t s = 0x666c61676dull ^ (static_cast<std::uint64_t>(f) << 44) ^ (static_cast<std::uint64_t>(i) * 0x9e3779b1u);
+  std::uint64_t s =
+      0x666c61676dull ^ (static_cast<std::uint64_t>(f) << 44) ^ (static_cast<std::uint64_t>(i) * 0x9e3779b1u);
   input in{};
   for (std::uint64_t& w : in.u) w = splitmix(s);
   return in;
@@ -241,7 +242,7 @@ constexpr rotkit::degrees<T> deg_input(std::uint64_t u, std::uint64_t v) noexcep
 // ---- results -------------------------------------------------------------------------------------
 struct words {
   std::uint32_t w[max_words];
-  std::size_t n;    // words used
+  std::size_t n;        // words used
   std::size_t results;  // values stored (a float, a double, an integer)
   constexpr void put(float x) noexcept {
     w[n++] = rotkit::detail::to_bits(x);
@@ -330,8 +331,8 @@ constexpr void units_case(words& out, const input& in) noexcept {
 template <class T>
 constexpr void linalg_case(words& out, const input& in) noexcept {
   const rotkit::vec3<T> a = make_vec<T>(in, 0), b = make_vec<T>(in, 3);
-  const rotkit::mat3<T> M{coord<T>(in.u[0] * 7u), coord<T>(in.u[1] * 7u), coord<T>(in.u[2] * 7u),
-                          coord<T>(in.u[3] * 7u), coord<T>(in.u[4] * 7u), coord<T>(in.u[5] * 7u),
+  const rotkit::mat3<T> M{coord<T>(in.u[0] * 7u),  coord<T>(in.u[1] * 7u),  coord<T>(in.u[2] * 7u),
+                          coord<T>(in.u[3] * 7u),  coord<T>(in.u[4] * 7u),  coord<T>(in.u[5] * 7u),
                           coord<T>(in.u[0] * 11u), coord<T>(in.u[1] * 11u), coord<T>(in.u[2] * 11u)};
   const rotkit::mat3<T> N{coord<T>(in.u[3] * 13u), coord<T>(in.u[4] * 13u), coord<T>(in.u[5] * 13u),
                           coord<T>(in.u[0] * 17u), coord<T>(in.u[1] * 17u), coord<T>(in.u[2] * 17u),
@@ -457,9 +458,10 @@ template <class T>
 constexpr void nearest_case(words& out, const input& in) noexcept {
   const rotkit::rotation3<T> r = make_rotation<T>(in, 0);
   const int e = sizeof(T) == 4 ? -16 : -40;
-  const rotkit::mat3<T> noise{make<T>(in.u[0] * 3u, e - 8, e), make<T>(in.u[1] * 3u, e - 8, e), make<T>(in.u[2] * 3u, e - 8, e),
-                              make<T>(in.u[3] * 3u, e - 8, e), make<T>(in.u[4] * 3u, e - 8, e), make<T>(in.u[5] * 3u, e - 8, e),
-                              make<T>(in.u[0] * 5u, e - 8, e), make<T>(in.u[1] * 5u, e - 8, e), make<T>(in.u[2] * 5u, e - 8, e)};
+  const rotkit::mat3<T> noise{
+      make<T>(in.u[0] * 3u, e - 8, e), make<T>(in.u[1] * 3u, e - 8, e), make<T>(in.u[2] * 3u, e - 8, e),
+      make<T>(in.u[3] * 3u, e - 8, e), make<T>(in.u[4] * 3u, e - 8, e), make<T>(in.u[5] * 3u, e - 8, e),
+      make<T>(in.u[0] * 5u, e - 8, e), make<T>(in.u[1] * 5u, e - 8, e), make<T>(in.u[2] * 5u, e - 8, e)};
   out.put(rotkit::nearest_rotation(r.matrix() + noise).matrix());
 }
 
@@ -492,7 +494,8 @@ constexpr void quarter_case(words& out, const input& in) noexcept {
   const auto quarters = static_cast<int>(in.u[1] % 7) - 3;  // -3 .. 3 quarter turns
   const rotkit::axis_angle<T, rotkit::degree> aa{axis, rotkit::degrees<T>{static_cast<T>(90 * quarters)}};
   out.put(rotkit::rotation_cast<rotkit::rotation3<T>>(aa).matrix());
-  const auto e1 = static_cast<int>(in.u[2] % 5) - 2, e2 = static_cast<int>(in.u[3] % 3) - 1, e3 = static_cast<int>(in.u[4] % 5) - 2;
+  const auto e1 = static_cast<int>(in.u[2] % 5) - 2, e2 = static_cast<int>(in.u[3] % 3) - 1,
+             e3 = static_cast<int>(in.u[4] % 5) - 2;
   const rotkit::yaw_pitch_roll<T, rotkit::degree> e{rotkit::degrees<T>{static_cast<T>(90 * e1)},
                                                     rotkit::degrees<T>{static_cast<T>(90 * e2)},
                                                     rotkit::degrees<T>{static_cast<T>(90 * e3)}};
@@ -521,10 +524,12 @@ constexpr void fixed_case(words& out, const input& in) noexcept {
   out.put_int(b.raw());
   out.put(a.to_double());
   out.put(b.to_float());
-  const auto r = rotkit::fixed_rotation2<rotkit::q15>{rotkit::degrees<double>{periodic_input<double>(in.u[2], in.u[3], 15, 0, 12)}};
+  const auto r = rotkit::fixed_rotation2<rotkit::q15>{
+      rotkit::degrees<double>{periodic_input<double>(in.u[2], in.u[3], 15, 0, 12)}};
   out.put_int(r.cos().raw());
   out.put_int(r.sin().raw());
-  const rotkit::dq<rotkit::q15> d = rotkit::park(rotkit::clarke(a, rotkit::q15::from_double(make<double>(in.u[4], -8, -1))), r);
+  const rotkit::dq<rotkit::q15> d =
+      rotkit::park(rotkit::clarke(a, rotkit::q15::from_double(make<double>(in.u[4], -8, -1))), r);
   out.put_int(d.d.raw());
   out.put_int(d.q.raw());
 }
@@ -532,7 +537,8 @@ constexpr void fixed_case(words& out, const input& in) noexcept {
 #if defined(ROTKIT_FLAG_MATRIX_BOOST)
 constexpr void boost_case(words& out, const input& in) noexcept {
   namespace bu = boost::units;
-  const auto qd = bu::quantity<bu::degree::plane_angle, double>::from_value(periodic_input<double>(in.u[0], in.u[1], 15, 0, 20));
+  const auto qd =
+      bu::quantity<bu::degree::plane_angle, double>::from_value(periodic_input<double>(in.u[0], in.u[1], 15, 0, 20));
   const auto qr = bu::quantity<bu::si::plane_angle, double>::from_value(make<double>(in.u[2], -10, 10));
   out.put(rotkit::sin(qd));
   out.put(rotkit::cos(qr));
@@ -548,7 +554,8 @@ constexpr void boost_case(words& out, const input& in) noexcept {
 // flag-matrix run of the control build fails unless they do.
 template <class T>
 constexpr void control_case(words& out, const input& in) noexcept {
-  const T w = make<T>(in.u[0], -3, -1), x = make<T>(in.u[1], -3, -1), y = make<T>(in.u[2], -3, -1), z = make<T>(in.u[3], -3, -1);
+  const T w = make<T>(in.u[0], -3, -1), x = make<T>(in.u[1], -3, -1), y = make<T>(in.u[2], -3, -1),
+          z = make<T>(in.u[3], -3, -1);
   const T n2 = (w * w + x * x) + (y * y + z * z);
   const T s = T(2) / n2;
   const T xx = x * x, yy = y * y, zz = z * z, xy = x * y, wz = w * z;

@@ -143,8 +143,10 @@ constexpr bool all_exact_quarter_entries() noexcept {
   }
   return true;
 }
-static_assert(all_exact_quarter_entries<family::quarter_f>(), "float quarter turns must be exact in constant evaluation");
-static_assert(all_exact_quarter_entries<family::quarter_d>(), "double quarter turns must be exact in constant evaluation");
+static_assert(all_exact_quarter_entries<family::quarter_f>(),
+              "float quarter turns must be exact in constant evaluation");
+static_assert(all_exact_quarter_entries<family::quarter_d>(),
+              "double quarter turns must be exact in constant evaluation");
 
 template <std::size_t... F>
 void run_all(tally& t, std::index_sequence<F...>) noexcept {

@@ -90,8 +90,9 @@ int main() {
     std::puts("fma_determinism: this CPU has no FMA; skipped");
     return 77;
   }
-  const std::size_t bad = mismatches(t_small, range::small, "|x| < 64") + mismatches(t_medium, range::medium, "|x| < 1e5") +
-                          mismatches(t_big, range::big, "2^6 .. 2^128") + mismatches(t_bits, range::bits, "bit patterns");
+  const std::size_t bad =
+      mismatches(t_small, range::small, "|x| < 64") + mismatches(t_medium, range::medium, "|x| < 1e5") +
+      mismatches(t_big, range::big, "2^6 .. 2^128") + mismatches(t_bits, range::bits, "bit patterns");
   std::printf("fma_determinism: %zu of %zu float inputs differ between fused run time and constant evaluation\n", bad,
               4 * table_size);
   return bad == 0 ? 0 : 1;

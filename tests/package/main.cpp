@@ -18,7 +18,8 @@ bool exact_quarter_turns(T h, T ninety) {
   const rotkit::mat3<T> rz{0, -1, 0, 1, 0, 0, 0, 0, 1};
   const auto q = rotkit::quaternion<T>::from_unnormalized(h, 0, 0, h);
   const rotkit::axis_angle<T, rotkit::degree> aa{rotkit::vec3<T>{0, 0, 1}, rotkit::degrees<T>{ninety}};
-  const rotkit::yaw_pitch_roll<T, rotkit::degree> e{rotkit::degrees<T>{ninety}, rotkit::degrees<T>{0}, rotkit::degrees<T>{0}};
+  const rotkit::yaw_pitch_roll<T, rotkit::degree> e{rotkit::degrees<T>{ninety}, rotkit::degrees<T>{0},
+                                                    rotkit::degrees<T>{0}};
   return rotkit::rotation_cast<rotkit::rotation3<T>>(q).matrix() == rz &&
          rotkit::rotation_cast<rotkit::rotation3<T>>(aa).matrix() == rz &&
          rotkit::rotation_cast<rotkit::rotation3<T>>(e).matrix() == rz;

@@ -27,8 +27,8 @@ namespace {
 enum exh_group : int { grp_sincos, grp_tan, grp_asin, grp_acos, grp_atan, grp_sqrt, grp_count };
 
 struct exh_info {
-  const char* row_name;      // name in the table
-  int func_order;            // sort key of the table (the random rows' numbering)
+  const char* row_name;  // name in the table
+  int func_order;        // sort key of the table (the random rows' numbering)
   int group;
   const char* domain;        // range label suffix: the inputs measured (all others must give NaN)
   const char* slice_domain;  // the same for a slice (empty for sin/cos: their labels as before)
@@ -44,8 +44,8 @@ constexpr exh_info exh_infos[exh_count] = {
 };
 constexpr const char* grp_names[grp_count] = {"sin/cos", "tan", "asin", "acos", "atan", "sqrt"};
 constexpr const char* grp_reference[grp_count] = {"sincos", "tan", "asin", "acos", "atan", "sqrt"};
-constexpr const char* grp_outside[grp_count] = {"Inf/NaN", "Inf/NaN", "|x| > 1 or NaN", "|x| > 1 or NaN", "NaN",
-                                                "x < 0 or NaN"};
+constexpr const char* grp_outside[grp_count] = {"Inf/NaN",        "Inf/NaN", "|x| > 1 or NaN",
+                                                "|x| > 1 or NaN", "NaN",     "x < 0 or NaN"};
 // Table rows of the exhaustive mode sort after every random row of the same function and type.
 constexpr int exhaustive_range_order = 100;
 
@@ -113,13 +113,13 @@ inline double float_ulp_at(double d, bool& ambiguous) {
 
 struct exhaustive_chunk {
   acc a[exh_count];
-  std::uint64_t refined[grp_count] = {};          // inputs recomputed with MPFR
+  std::uint64_t refined[grp_count] = {};  // inputs recomputed with MPFR
   std::uint64_t spot_checks[grp_count] = {};
   std::uint64_t spot_violations[grp_count] = {};  // double reference > 1 double ULP off
   double spot_max_double_ulp[grp_count] = {};
-  std::uint64_t domain_bad[grp_count] = {};       // inputs outside the domain not giving NaN
-  std::uint64_t zero_sign_bad[grp_count] = {};    // rotkit zeros of the wrong sign
-  std::uint64_t sqrt_path_mismatch = 0;           // math::sqrt != detail::sqrt_integer (x > 0 finite)
+  std::uint64_t domain_bad[grp_count] = {};     // inputs outside the domain not giving NaN
+  std::uint64_t zero_sign_bad[grp_count] = {};  // rotkit zeros of the wrong sign
+  std::uint64_t sqrt_path_mismatch = 0;         // math::sqrt != detail::sqrt_integer (x > 0 finite)
 };
 
 struct exhaustive_worker {
@@ -251,11 +251,15 @@ struct exhaustive_worker {
     ::sincos(static_cast<double>(x), &ds, &dc);
     bool have_exact = false;
     if (sel[exh_sin])
-      measure(exh_sin, ch.a[exh_sin].rk, local_max[0], cand[0], rs, ds, x, have_exact, &ch.zero_sign_bad[grp_sincos], ch);
+      measure(exh_sin, ch.a[exh_sin].rk, local_max[0], cand[0], rs, ds, x, have_exact, &ch.zero_sign_bad[grp_sincos],
+              ch);
     if (sel[exh_cos])
-      measure(exh_cos, ch.a[exh_cos].rk, local_max[2], cand[2], rc, dc, x, have_exact, &ch.zero_sign_bad[grp_sincos], ch);
-    if (sel[exh_sin]) measure(exh_sin, ch.a[exh_sin].gl, local_max[1], cand[1], std::sin(x), ds, x, have_exact, nullptr, ch);
-    if (sel[exh_cos]) measure(exh_cos, ch.a[exh_cos].gl, local_max[3], cand[3], std::cos(x), dc, x, have_exact, nullptr, ch);
+      measure(exh_cos, ch.a[exh_cos].rk, local_max[2], cand[2], rc, dc, x, have_exact, &ch.zero_sign_bad[grp_sincos],
+              ch);
+    if (sel[exh_sin])
+      measure(exh_sin, ch.a[exh_sin].gl, local_max[1], cand[1], std::sin(x), ds, x, have_exact, nullptr, ch);
+    if (sel[exh_cos])
+      measure(exh_cos, ch.a[exh_cos].gl, local_max[3], cand[3], std::cos(x), dc, x, have_exact, nullptr, ch);
     if ((b & 0xfffu) == 0x5a5u && !strict) {  // spot check of the double reference
       ++ch.spot_checks[grp_sincos];
       compute_exact(grp_sincos, x);
@@ -277,8 +281,7 @@ struct exhaustive_worker {
     measure(f, ch.a[f].rk, local_max[k], cand[k], r, d, x, have_exact, &ch.zero_sign_bad[g], ch);
     measure(f, ch.a[f].gl, local_max[k + 1], cand[k + 1], glibc_eval(f, x), d, x, have_exact, nullptr, ch);
     // sqrt: the run-time path is the instruction; constant evaluation uses the integer algorithm.
-    if (f == exh_sqrt && x > 0.0f && std::isfinite(x) &&
-        !rotkit_test::same_bits(r, rotkit::detail::sqrt_integer(x)))
+    if (f == exh_sqrt && x > 0.0f && std::isfinite(x) && !rotkit_test::same_bits(r, rotkit::detail::sqrt_integer(x)))
       ++ch.sqrt_path_mismatch;
     if ((b & 0xfffu) == 0x5a5u && !strict && std::isfinite(x)) {
       ++ch.spot_checks[g];
@@ -309,9 +312,7 @@ bool run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0, 
   const std::uint64_t nchunks = range ? o.chunk_hi - o.chunk_lo : std::min(o.slice, all_chunks);
   const bool full = nchunks == all_chunks;
   // The first bit pattern of the k-th chunk run.
-  const auto chunk_start = [&](std::uint64_t k) {
-    return (range ? o.chunk_lo + k : k * all_chunks / nchunks) * chunk;
-  };
+  const auto chunk_start = [&](std::uint64_t k) { return (range ? o.chunk_lo + k : k * all_chunks / nchunks) * chunk; };
   std::vector<exhaustive_chunk> chunks(nchunks);
   std::atomic<std::uint64_t> next{0};
   std::atomic<std::uint64_t> done{0};
@@ -363,15 +364,16 @@ bool run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0, 
     if (!on[g]) continue;
     std::fprintf(stderr,
                  "  %s: %" PRIu64 " inputs recomputed with MPFR; %" PRIu64
-                 " spot checks of glibc's double %s reference, max %.3f double ULP, %" PRIu64
-                 " above 1 ULP; %" PRIu64 " %s inputs not giving NaN; %" PRIu64 " zeros of the wrong sign\n",
+                 " spot checks of glibc's double %s reference, max %.3f double ULP, %" PRIu64 " above 1 ULP; %" PRIu64
+                 " %s inputs not giving NaN; %" PRIu64 " zeros of the wrong sign\n",
                  grp_names[g], sum.refined[g], sum.spot_checks[g], grp_reference[g], sum.spot_max_double_ulp[g],
                  sum.spot_violations[g], sum.domain_bad[g], grp_outside[g], sum.zero_sign_bad[g]);
     violations += sum.spot_violations[g];
     special_bad += sum.domain_bad[g] + sum.zero_sign_bad[g];
   }
   if (o.exh_sel[exh_sqrt])
-    std::fprintf(stderr, "  sqrt: %" PRIu64 " inputs where math::sqrt and detail::sqrt_integer differ\n", path_mismatch);
+    std::fprintf(stderr, "  sqrt: %" PRIu64 " inputs where math::sqrt and detail::sqrt_integer differ\n",
+                 path_mismatch);
   if (violations != 0) {
     std::fprintf(stderr, "error: the double reference broke its error bound; rerun with --exhaustive-strict\n");
     std::exit(2);
@@ -380,17 +382,20 @@ bool run_exhaustive(const options& o, std::chrono::steady_clock::time_point t0, 
     if (!o.exh_sel[f]) continue;
     const exh_info& in = exh_infos[f];
     const std::string label = full ? std::string("exhaustive: all 2^32") + in.domain
-        : range ? "exhaustive chunks " + std::to_string(o.chunk_lo) + "–" + std::to_string(o.chunk_hi - 1) + " of 256" +
-                      in.slice_domain
-                : "exhaustive slice: " + std::to_string(nchunks) + "/256 of 2^32" + in.slice_domain;
+                              : range
+                                  ? "exhaustive chunks " + std::to_string(o.chunk_lo) + "–" +
+                                        std::to_string(o.chunk_hi - 1) + " of 256" + in.slice_domain
+                                  : "exhaustive slice: " + std::to_string(nchunks) + "/256 of 2^32" + in.slice_domain;
     out.rows.push_back(row{in.func_order, in.row_name, "float", exhaustive_range_order, label, false, false, sum.a[f]});
   }
   if (o.exh_sel[exh_sqrt]) {
     out.notes.push_back("Exhaustive math::sqrt: the run-time result (the square-root instruction) and " +
-                      std::string("detail::sqrt_integer (the algorithm of constant evaluation) differ on ") +
-                      std::to_string(path_mismatch) + " of the finite x > 0 inputs.");
+                        std::string("detail::sqrt_integer (the algorithm of constant evaluation) differ on ") +
+                        std::to_string(path_mismatch) + " of the finite x > 0 inputs.");
   }
-  if (special_bad != 0) std::fprintf(stderr, "error: special values violated (results outside the domain not NaN, or zeros of the wrong sign)\n");
+  if (special_bad != 0)
+    std::fprintf(stderr,
+                 "error: special values violated (results outside the domain not NaN, or zeros of the wrong sign)\n");
   return special_bad == 0 && path_mismatch == 0;
 }
 

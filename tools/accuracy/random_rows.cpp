@@ -44,10 +44,21 @@ class sample_rng {
 // ---------------------------------------------------------------------------------------------
 // Ranges.
 
-enum class range_id { eighth, half, e5, e22, all_finite, tiny, near_half_pi, to_pole, unit_interval, near_zero,
-                      near_one };
-constexpr range_id all_ranges[] = {range_id::eighth, range_id::half, range_id::e5, range_id::e22,
-                                   range_id::all_finite, range_id::tiny};
+enum class range_id {
+  eighth,
+  half,
+  e5,
+  e22,
+  all_finite,
+  tiny,
+  near_half_pi,
+  to_pole,
+  unit_interval,
+  near_zero,
+  near_one
+};
+constexpr range_id all_ranges[] = {range_id::eighth, range_id::half,       range_id::e5,
+                                   range_id::e22,    range_id::all_finite, range_id::tiny};
 
 // Bound of a range for a unit whose full turn is `period` units (2 pi for radians).
 double range_bound(range_id r, double period) {
@@ -127,12 +138,12 @@ enum class label_kind { radians, degrees, turns, gradians, plain, pair, nonneg }
 
 std::string range_label(range_id r, label_kind k, bool is_float) {
   std::string b;
-  if (r == range_id::near_half_pi)
-    return is_float ? "x ≈ kπ/2, k ≤ 2^14 (±3 ULP)" : "x ≈ kπ/2, k ≤ 2^30 (±3 ULP)";
+  if (r == range_id::near_half_pi) return is_float ? "x ≈ kπ/2, k ≤ 2^14 (±3 ULP)" : "x ≈ kπ/2, k ≤ 2^30 (±3 ULP)";
   if (r == range_id::to_pole) return is_float ? "x = ±(π/2 − d), d in 2^-20 … 1/2" : "x = ±(π/2 − d), d in 2^-40 … 1/2";
   if (r == range_id::unit_interval) return "\\|x\\| ≤ 1 (uniform)";
   if (r == range_id::near_zero) return is_float ? "near 0: \\|x\\| in 2^-20 … 1/2" : "near 0: \\|x\\| in 2^-40 … 1/2";
-  if (r == range_id::near_one) return is_float ? "near ±1: 1 − \\|x\\| in 2^-24 … 1/2" : "near ±1: 1 − \\|x\\| in 2^-53 … 1/2";
+  if (r == range_id::near_one)
+    return is_float ? "near ±1: 1 − \\|x\\| in 2^-24 … 1/2" : "near ±1: 1 − \\|x\\| in 2^-53 … 1/2";
   if (r == range_id::tiny) {
     const std::string t = is_float ? "2^-149 … 2^-120" : "2^-1074 … 2^-1000";
     if (k == label_kind::pair) return "tiny: \\|x\\|, \\|y\\| in " + t;
@@ -255,18 +266,21 @@ void run_random_rows(const options& o, std::chrono::steady_clock::time_point t0,
       rows(use<radian_trig_check<T>>{}, group_trig, params(0), {"math::sin", "math::cos", "math::sincos"}, 0,
            label_kind::radians, true, hist);
     if (on[group_degrees])
-      rows(use<periodic_trig_check<T, rotkit::degree>>{}, group_degrees, params(1), {"sin(degrees)", "cos(degrees)"}, 10,
-           label_kind::degrees, true, rn_two_pi_over<T>(360));
+      rows(use<periodic_trig_check<T, rotkit::degree>>{}, group_degrees, params(1), {"sin(degrees)", "cos(degrees)"},
+           10, label_kind::degrees, true, rn_two_pi_over<T>(360));
     if (on[group_turns])
       rows(use<periodic_trig_check<T, rotkit::turn>>{}, group_turns, params(2), {"sin(turns)", "cos(turns)"}, 12,
            label_kind::turns, true, rn_two_pi_over<T>(1));
     if (on[group_gradians])
-      rows(use<periodic_trig_check<T, rotkit::gradian>>{}, group_gradians, params(3), {"sin(gradians)", "cos(gradians)"},
-           14, label_kind::gradians, true, rn_two_pi_over<T>(400));
+      rows(use<periodic_trig_check<T, rotkit::gradian>>{}, group_gradians, params(3),
+           {"sin(gradians)", "cos(gradians)"}, 14, label_kind::gradians, true, rn_two_pi_over<T>(400));
     if (on[group_atan]) rows(use<atan_check<T>>{}, group_atan, params(4), {"math::atan"}, 20, label_kind::plain, false);
-    if (on[group_atan2]) rows(use<atan2_check<T>>{}, group_atan2, params(5), {"math::atan2"}, 21, label_kind::pair, false);
-    if (on[group_sqrt]) rows(use<sqrt_check<T>>{}, group_sqrt, params(6), {"math::sqrt"}, 22, label_kind::nonneg, false);
-    if (on[group_hypot]) rows(use<hypot_check<T>>{}, group_hypot, params(7), {"math::hypot"}, 23, label_kind::pair, false);
+    if (on[group_atan2])
+      rows(use<atan2_check<T>>{}, group_atan2, params(5), {"math::atan2"}, 21, label_kind::pair, false);
+    if (on[group_sqrt])
+      rows(use<sqrt_check<T>>{}, group_sqrt, params(6), {"math::sqrt"}, 22, label_kind::nonneg, false);
+    if (on[group_hypot])
+      rows(use<hypot_check<T>>{}, group_hypot, params(7), {"math::hypot"}, 23, label_kind::pair, false);
     if (on[group_tan]) rows(use<tan_check<T>>{}, group_tan, params(8), {"math::tan"}, 30, label_kind::radians, false);
     if (on[group_tan_units]) {
       rows(use<periodic_tan_check<T, rotkit::degree>>{}, group_tan_units, params(9), {"tan(degrees)"}, 31,

@@ -49,8 +49,9 @@ void print_tables(report& rep) {
                 fmt("%.4f", k.n ? k.sum / static_cast<double>(k.n) : 0.0).c_str(), pct(k.cr, k.n).c_str(),
                 ulps(g.max).c_str(), pct(g.cr, g.n).c_str());
   }
-  std::printf("\nmath::sincos rows count both members (2 results per input). For degrees/turns/gradians\n"
-              "the glibc columns are std::sin(x * k), k = RN(2π/period): glibc has no such functions.\n");
+  std::printf(
+      "\nmath::sincos rows count both members (2 results per input). For degrees/turns/gradians\n"
+      "the glibc columns are std::sin(x * k), k = RN(2π/period): glibc has no such functions.\n");
 
   std::printf("\n#### Worst inputs (rotkit)\n\n");
   std::printf("| function | type | range | max ULP | input | rotkit result | RN(exact) |\n");
@@ -59,10 +60,8 @@ void print_tables(report& rep) {
     const err_stat& k = r.a.rk;
     if (!k.has_worst) continue;
     char in[160];
-    if (r.two_args)
-      std::snprintf(in, sizeof in, "(%a, %a)", k.wx, k.wy);
-    else
-      std::snprintf(in, sizeof in, "%a (%.17g)", k.wx, k.wx);
+    if (r.two_args) std::snprintf(in, sizeof in, "(%a, %a)", k.wx, k.wy);
+    else std::snprintf(in, sizeof in, "%a (%.17g)", k.wx, k.wx);
     char got[64], ex[64];
     std::snprintf(got, sizeof got, "%a", k.wgot);
     std::snprintf(ex, sizeof ex, "%a", k.wexact);
@@ -81,9 +80,10 @@ void print_tables(report& rep) {
       if (r.a.mismatches != 0)
         bad += "  " + r.func + " " + r.type + " " + r.range + ": " + std::to_string(r.a.mismatches) + "\n";
     }
-    std::printf("\nsincos bit identity (math::sincos vs math::sin/cos, rotkit::sincos vs rotkit::sin/cos of "
-                "degrees/turns/gradians, every sample): %" PRIu64 " mismatches\n%s",
-                total, bad.c_str());
+    std::printf(
+        "\nsincos bit identity (math::sincos vs math::sin/cos, rotkit::sincos vs rotkit::sin/cos of "
+        "degrees/turns/gradians, every sample): %" PRIu64 " mismatches\n%s",
+        total, bad.c_str());
   }
   for (const std::string& n : rep.notes) std::printf("\n%s\n", n.c_str());
 }
@@ -104,8 +104,7 @@ void write_histogram(const std::string& file, const histogram& h) {
       out << hist_max_ulp << ",inf," << h.rk[k] << ',' << h.gl[k] << '\n';
     } else {
       out << fmt("%.2f", static_cast<double>(k) / hist_bins_per_ulp) << ','
-          << fmt("%.2f", static_cast<double>(k + 1) / hist_bins_per_ulp) << ',' << h.rk[k] << ','
-          << h.gl[k] << '\n';
+          << fmt("%.2f", static_cast<double>(k + 1) / hist_bins_per_ulp) << ',' << h.rk[k] << ',' << h.gl[k] << '\n';
     }
   }
 }

@@ -53,9 +53,9 @@ struct err_stat {
   double max = 0;
   double sum = 0;
   bool has_worst = false;
-  double wx = 0, wy = 0;   // worst input(s), widened exactly to double
-  double wgot = 0;         // result there
-  double wexact = 0;       // RN(exact) there
+  double wx = 0, wy = 0;  // worst input(s), widened exactly to double
+  double wgot = 0;        // result there
+  double wexact = 0;      // RN(exact) there
 
   void add(double err, bool is_cr, double x, double y, double got, double rn) {
     ++n;
@@ -96,8 +96,8 @@ struct err_stat {
 };
 
 struct acc {
-  err_stat rk;   // rotkit
-  err_stat gl;   // glibc
+  err_stat rk;                   // rotkit
+  err_stat gl;                   // glibc
   std::uint64_t mismatches = 0;  // sincos members that differ from sin/cos (bitwise)
   void merge(const acc& o) {
     rk.merge(o.rk);

@@ -16,11 +16,11 @@
 // Reported at N = 10, 100, ..., 10^6: the orthonormality error max |R R^T - I| (for quaternions
 // ||q|^2 - 1| too) and the deviation from the reference max |R - R_ref| (entries), in units of
 // the type's epsilon. Re-orthonormalisation: every K = 1000 steps.
-#include <rotkit/rotkit.hpp>
 #include <rotkit/axis_angle.hpp>
 #include <rotkit/nearest_rotation.hpp>
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_cast.hpp>
+#include <rotkit/rotkit.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -59,9 +59,9 @@ template <class T>
 mat3<double> raw_matrix(const quaternion<T>& q) {
   const double w = static_cast<double>(q.w()), x = static_cast<double>(q.x()), y = static_cast<double>(q.y()),
                z = static_cast<double>(q.z());
-  return {w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
-          2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
-          2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z};
+  return {w * w + x * x - y * y - z * z, 2 * (x * y - w * z),           2 * (x * z + w * y),
+          2 * (x * y + w * z),           w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+          2 * (x * z - w * y),           2 * (y * z + w * x),           w * w - x * x - y * y + z * z};
 }
 
 // Experiment C (same-axis products, double and float): axis_rotation<z> and rotation2 composed
@@ -79,7 +79,9 @@ void run_same_axis(const char* title) {
   rotkit::rotation2<T> p(rotkit::degrees<T>{T(0)}), pn = p;
   bool same = true;
   std::printf("\n%s\n\n", title);
-  std::printf("| N | c^2 + s^2 - 1 | (c, s) - ref | + normalized / 1000: c^2 + s^2 - 1 | (c, s) - ref |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| N | c^2 + s^2 - 1 | (c, s) - ref | + normalized / 1000: c^2 + s^2 - 1 | (c, s) - ref "
+      "|\n|---|---|---|---|---|\n");
   long next = 10;
   for (long n = 1; n <= steps; ++n) {
     r = r * step;
@@ -93,12 +95,17 @@ void run_same_axis(const char* title) {
     same = same && p.cos() == r.cos() && p.sin() == r.sin() && pn.cos() == rn.cos() && pn.sin() == rn.sin();
     if (n == next) {
       const auto ref = rotkit::rot_z(rotkit::degrees<T>{static_cast<T>(n) * T(0x1p-10)});
-      auto norm = [](T c, T s) { return std::fabs(static_cast<double>(c) * static_cast<double>(c) + static_cast<double>(s) * static_cast<double>(s) - 1); };
-      auto dev = [&ref](T c, T s) {
-        return std::fmax(std::fabs(static_cast<double>(c) - static_cast<double>(ref.cos())), std::fabs(static_cast<double>(s) - static_cast<double>(ref.sin())));
+      auto norm = [](T c, T s) {
+        return std::fabs(static_cast<double>(c) * static_cast<double>(c) +
+                         static_cast<double>(s) * static_cast<double>(s) - 1);
       };
-      std::printf("| 10^%d | %.3g | %.3g | %.3g | %.3g |\n", static_cast<int>(std::lround(std::log10(static_cast<double>(n)))),
-                  norm(r.cos(), r.sin()) / eps, dev(r.cos(), r.sin()) / eps, norm(rn.cos(), rn.sin()) / eps, dev(rn.cos(), rn.sin()) / eps);
+      auto dev = [&ref](T c, T s) {
+        return std::fmax(std::fabs(static_cast<double>(c) - static_cast<double>(ref.cos())),
+                         std::fabs(static_cast<double>(s) - static_cast<double>(ref.sin())));
+      };
+      std::printf("| 10^%d | %.3g | %.3g | %.3g | %.3g |\n",
+                  static_cast<int>(std::lround(std::log10(static_cast<double>(n)))), norm(r.cos(), r.sin()) / eps,
+                  dev(r.cos(), r.sin()) / eps, norm(rn.cos(), rn.sin()) / eps, dev(rn.cos(), rn.sin()) / eps);
       next *= 10;
     }
   }
@@ -111,8 +118,9 @@ struct row {
 
 void print_header(const char* title) {
   std::printf("\n%s\n\n", title);
-  std::printf("| N | rotation3: R R^T - I | rotation3: R - R_ref | + nearest_rotation / 1000: R R^T - I | R - R_ref |"
-              " quaternion: q^2 - 1 | q: M - R_ref | + normalized / 1000: q^2 - 1 | M - R_ref |\n");
+  std::printf(
+      "| N | rotation3: R R^T - I | rotation3: R - R_ref | + nearest_rotation / 1000: R R^T - I | R - R_ref |"
+      " quaternion: q^2 - 1 | q: M - R_ref | + normalized / 1000: q^2 - 1 | M - R_ref |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
 }
 
@@ -136,15 +144,17 @@ void run(const char* title, StepFn step, RefFn reference) {
     }
     if (n == next) {
       const mat3<double> ref = reference(n);
-      const row a{static_cast<double>(rotkit::orthonormality_error(R.matrix())) / eps, max_abs_diff(R.matrix(), ref) / eps, 0};
-      const row b{static_cast<double>(rotkit::orthonormality_error(Rn.matrix())) / eps, max_abs_diff(Rn.matrix(), ref) / eps, 0};
+      const row a{static_cast<double>(rotkit::orthonormality_error(R.matrix())) / eps,
+                  max_abs_diff(R.matrix(), ref) / eps, 0};
+      const row b{static_cast<double>(rotkit::orthonormality_error(Rn.matrix())) / eps,
+                  max_abs_diff(Rn.matrix(), ref) / eps, 0};
       // a quaternion chain: its norm drift, and the deviation of the rotation it represents
       // (raw_matrix: the linear map q p q*, which is scaled by |q|^2 if q drifted off unit)
       const row c{0, max_abs_diff(raw_matrix(q), ref) / eps, norm_error(q) / eps};
       const row d{0, max_abs_diff(raw_matrix(qn), ref) / eps, norm_error(qn) / eps};
       std::printf("| 10^%d | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g |\n",
-                  static_cast<int>(std::lround(std::log10(static_cast<double>(n)))), a.orth, a.dev, b.orth, b.dev, c.norm,
-                  c.dev, d.norm, d.dev);
+                  static_cast<int>(std::lround(std::log10(static_cast<double>(n)))), a.orth, a.dev, b.orth, b.dev,
+                  c.norm, c.dev, d.norm, d.dev);
       next *= 10;
     }
   }
@@ -154,17 +164,20 @@ void run(const char* title, StepFn step, RefFn reference) {
 
 int main() {
   std::printf("rotkit drift: %ld compositions of small rotations; errors in units of the type's epsilon\n", steps);
-  std::printf("(re-orthonormalised columns: every %ld steps; R_ref: the exact or double-precision reference)\n", reortho_every);
+  std::printf("(re-orthonormalised columns: every %ld steps; R_ref: the exact or double-precision reference)\n",
+              reortho_every);
 
   // A: double, the same step 2^-10 degree about (1, 2, 3)/sqrt(14); exact reference.
   {
     const vec3<double> axis{1, 2, 3};
-    const auto dq = rotation_cast<quaternion<double>>(axis_angle<double, rotkit::degree>{axis, rotkit::degrees<double>{0x1p-10}});
+    const auto dq =
+        rotation_cast<quaternion<double>>(axis_angle<double, rotkit::degree>{axis, rotkit::degrees<double>{0x1p-10}});
     run<double>(
         "A. double: 10^6 times the rotation by 2^-10 degree about (1, 2, 3)/sqrt(14) (exact reference)",
         [dq](long) { return dq; },
         [axis](long n) {
-          return axis_angle<double, rotkit::degree>{axis, rotkit::degrees<double>{static_cast<double>(n) * 0x1p-10}}.matrix();
+          return axis_angle<double, rotkit::degree>{axis, rotkit::degrees<double>{static_cast<double>(n) * 0x1p-10}}
+              .matrix();
         });
   }
 
@@ -201,7 +214,9 @@ int main() {
           return refs[k];
         });
   }
-  run_same_axis<double>("C1. double, same-axis products: axis_rotation<z> (and rotation2), 10^6 times 2^-10 degree (exact reference)");
-  run_same_axis<float>("C2. float, same-axis products: axis_rotation<z> (and rotation2), 10^6 times 2^-10 degree (exact reference)");
+  run_same_axis<double>(
+      "C1. double, same-axis products: axis_rotation<z> (and rotation2), 10^6 times 2^-10 degree (exact reference)");
+  run_same_axis<float>(
+      "C2. float, same-axis products: axis_rotation<z> (and rotation2), 10^6 times 2^-10 degree (exact reference)");
   return 0;
 }

@@ -11,9 +11,7 @@
 namespace {
 constexpr int n = 512;
 // Inputs: bit patterns spread over every binade, plus pi/4, pi/2 and Payne-Hanek-sized values.
-constexpr std::uint32_t input(int k) {
-  return static_cast<std::uint32_t>(k) * 8388617u + 0x00123457u;
-}
+constexpr std::uint32_t input(int k) { return static_cast<std::uint32_t>(k) * 8388617u + 0x00123457u; }
 struct table {
   std::uint32_t v[4][n];
 };
@@ -32,9 +30,12 @@ constexpr table make() {
 }
 constexpr table host = make<false>();
 constexpr table soft = make<true>();
-static_assert(rotkit::detail::sinf_cr<0, true>(0x1.921fb6p+0f) == 1.0f && rotkit::detail::sinf_cr<0, false>(0x1.921fb6p+0f) == 1.0f);
-static_assert(rotkit::detail::sinf_cr<1, true>(0x1.921fb6p+0f) == -0x1.777a5cp-25f && rotkit::detail::sinf_cr<1, false>(0x1.921fb6p+0f) == -0x1.777a5cp-25f);
-static_assert(rotkit::detail::sinf_cr<0, true>(0x1.7f4134p+103f) == -0x1.1e7cfap-24f && rotkit::detail::sinf_cr<0, false>(0x1.7f4134p+103f) == -0x1.1e7cfap-24f);
+static_assert(rotkit::detail::sinf_cr<0, true>(0x1.921fb6p+0f) == 1.0f &&
+              rotkit::detail::sinf_cr<0, false>(0x1.921fb6p+0f) == 1.0f);
+static_assert(rotkit::detail::sinf_cr<1, true>(0x1.921fb6p+0f) == -0x1.777a5cp-25f &&
+              rotkit::detail::sinf_cr<1, false>(0x1.921fb6p+0f) == -0x1.777a5cp-25f);
+static_assert(rotkit::detail::sinf_cr<0, true>(0x1.7f4134p+103f) == -0x1.1e7cfap-24f &&
+              rotkit::detail::sinf_cr<0, false>(0x1.7f4134p+103f) == -0x1.1e7cfap-24f);
 static_assert(__builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<0, true>(-0.0f)) == 0x80000000u);
 }  // namespace
 
@@ -50,17 +51,21 @@ int check(int salt_in) {
 #else
     constexpr bool run_soft = false;
 #endif
-    const rotkit::detail::sincosf_cr_result rh = rotkit::detail::sincosf_cr<run_soft>(x), rs = rotkit::detail::sincosf_cr<true>(x);
+    const rotkit::detail::sincosf_cr_result rh = rotkit::detail::sincosf_cr<run_soft>(x),
+                                            rs = rotkit::detail::sincosf_cr<true>(x);
     const std::uint32_t got[2][4] = {
-        {__builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<0, run_soft>(x)), __builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<1, run_soft>(x)),
+        {__builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<0, run_soft>(x)),
+         __builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<1, run_soft>(x)),
          __builtin_bit_cast(std::uint32_t, rh.sin), __builtin_bit_cast(std::uint32_t, rh.cos)},
-        {__builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<0, true>(x)), __builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<1, true>(x)),
+        {__builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<0, true>(x)),
+         __builtin_bit_cast(std::uint32_t, rotkit::detail::sinf_cr<1, true>(x)),
          __builtin_bit_cast(std::uint32_t, rs.sin), __builtin_bit_cast(std::uint32_t, rs.cos)}};
     for (int f = 0; f < 4; ++f) {
       if (got[0][f] != host.v[f][k] || got[1][f] != soft.v[f][k] || host.v[f][k] != soft.v[f][k]) {
         if (++bad < 10)
-          std::printf("mismatch at input 0x%08x, function %d: run %08x %08x, constexpr %08x %08x\n", static_cast<unsigned>(input(k)), f,
-                      static_cast<unsigned>(got[0][f]), static_cast<unsigned>(got[1][f]), static_cast<unsigned>(host.v[f][k]),
+          std::printf("mismatch at input 0x%08x, function %d: run %08x %08x, constexpr %08x %08x\n",
+                      static_cast<unsigned>(input(k)), f, static_cast<unsigned>(got[0][f]),
+                      static_cast<unsigned>(got[1][f]), static_cast<unsigned>(host.v[f][k]),
                       static_cast<unsigned>(soft.v[f][k]));
       }
     }

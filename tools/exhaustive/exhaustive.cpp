@@ -140,10 +140,8 @@ float mpfr_ref(float x, bool cos) {
   mpfr_init2(a, 160);
   mpfr_init2(r, 24);
   mpfr_set_flt(a, x, MPFR_RNDN);
-  if (cos)
-    mpfr_cos(a, a, MPFR_RNDN);
-  else
-    mpfr_sin(a, a, MPFR_RNDN);
+  if (cos) mpfr_cos(a, a, MPFR_RNDN);
+  else mpfr_sin(a, a, MPFR_RNDN);
   // Round once to 24 bits in the binary32 exponent range (subnormals: mpfr_subnormalize).
   const mpfr_exp_t emin = mpfr_get_emin(), emax = mpfr_get_emax();
   mpfr_set_emin(-148);
@@ -245,7 +243,8 @@ inline int flags_get() {
   return static_cast<int>(m & 0x3fu);
 }
 #else
-constexpr int kInvalid = FE_INVALID, kDivByZero = FE_DIVBYZERO, kOverflow = FE_OVERFLOW, kUnderflow = FE_UNDERFLOW, kInexact = FE_INEXACT;
+constexpr int kInvalid = FE_INVALID, kDivByZero = FE_DIVBYZERO, kOverflow = FE_OVERFLOW, kUnderflow = FE_UNDERFLOW,
+              kInexact = FE_INEXACT;
 inline void flags_clear() { std::feclearexcept(FE_ALL_EXCEPT); }
 inline int flags_get() { return std::fetestexcept(FE_ALL_EXCEPT); }
 #endif
@@ -346,8 +345,8 @@ int hard_scan(const options& o) {
           rotkit::detail::sinf_cr_kernel<1>(f, h1);
           if (h0) sh[0].push_back(u);
           if (h1) sh[1].push_back(u);
-          const rotkit::detail::sinf_cr_dred red =
-              ax < 0x44800000u ? rotkit::detail::sinf_cr_dreduce_small(x) : rotkit::detail::sinf_cr_dreduce_large(x, ax);
+          const rotkit::detail::sinf_cr_dred red = ax < 0x44800000u ? rotkit::detail::sinf_cr_dreduce_small(x)
+                                                                    : rotkit::detail::sinf_cr_dreduce_large(x, ax);
           const double z = red.f * red.f;
           if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpoly<0>(red.f, z, red.n))) ++dh[0];
           if (rotkit::detail::sinf_cr_dhard(rotkit::detail::sinf_cr_dpoly<1>(red.f, z, red.n))) ++dh[1];
@@ -361,15 +360,16 @@ int hard_scan(const options& o) {
     });
   for (auto& th : pool) th.join();
   for (int out = 0; out < 2; ++out) {
-    std::printf("%s: double path's test fails on %" PRIu64 " inputs; float-only path's on %zu\n", out == 0 ? "sin" : "cos",
-                dbl_hard[out].load(), soft_hard[out].size());
+    std::printf("%s: double path's test fails on %" PRIu64 " inputs; float-only path's on %zu\n",
+                out == 0 ? "sin" : "cos", dbl_hard[out].load(), soft_hard[out].size());
     for (std::uint32_t u : soft_hard[out]) {
       bool h = false;
-      const std::uint32_t guess = out == 0 ? rotkit::detail::sinf_cr_kernel<0>(rotkit::detail::sinf_cr_reduce(u & 0x7fffffffu), h)
-                                           : rotkit::detail::sinf_cr_kernel<1>(rotkit::detail::sinf_cr_reduce(u & 0x7fffffffu), h);
+      const std::uint32_t guess =
+          out == 0 ? rotkit::detail::sinf_cr_kernel<0>(rotkit::detail::sinf_cr_reduce(u & 0x7fffffffu), h)
+                   : rotkit::detail::sinf_cr_kernel<1>(rotkit::detail::sinf_cr_reduce(u & 0x7fffffffu), h);
       const float want = mpfr_ref(from_u(u & 0x7fffffffu), out == 1);
-      std::printf("  x = %a (0x%08x): kernel 0x%08x, correctly rounded %a (0x%08x)%s\n", static_cast<double>(from_u(u)), u, guess,
-                  static_cast<double>(want), to_u(want), guess == to_u(want) ? "" : "  <- differs");
+      std::printf("  x = %a (0x%08x): kernel 0x%08x, correctly rounded %a (0x%08x)%s\n", static_cast<double>(from_u(u)),
+                  u, guess, static_cast<double>(want), to_u(want), guess == to_u(want) ? "" : "  <- differs");
     }
   }
   return 0;
@@ -442,7 +442,9 @@ int main(int argc, char** argv) {
       ok = false;
     }
     if (!ok || o.from > o.to || o.to > 0xffffffffu) {
-      std::fprintf(stderr, "usage: exhaustive [--impl current,host,soft,glibc (any of them, comma-separated)] [--from HEX] [--to HEX] [--stride S] [--threads N] [--examples K] [--no-flags] [--hard-scan]\n");
+      std::fprintf(stderr,
+                   "usage: exhaustive [--impl current,host,soft,glibc (any of them, comma-separated)] [--from HEX] "
+                   "[--to HEX] [--stride S] [--threads N] [--examples K] [--no-flags] [--hard-scan]\n");
       return 1;
     }
   }
@@ -451,8 +453,8 @@ int main(int argc, char** argv) {
 #endif
   if (spot_check() != 0) return 2;
   const std::uint64_t n = (o.to - o.from) / o.stride + 1;
-  std::printf("inputs 0x%08" PRIx64 " .. 0x%08" PRIx64 " stride %" PRIu64 " (%" PRIu64 " inputs), %u threads\n", o.from, o.to,
-              o.stride, n, o.threads);
+  std::printf("inputs 0x%08" PRIx64 " .. 0x%08" PRIx64 " stride %" PRIu64 " (%" PRIu64 " inputs), %u threads\n", o.from,
+              o.to, o.stride, n, o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   // Work is handed out in blocks of 2^16 inputs.
   constexpr std::uint64_t block = 65536;
@@ -476,28 +478,34 @@ int main(int argc, char** argv) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::uint64_t bad = 0;
   for (int m = 0; m < o.nim; ++m)
-  for (int f = 0; f < kFuncs; ++f) {
-    const impl* const im = o.ims[m];
-    if (f == 0) std::printf("impl %s (MPFR calls are counted with the first implementation)\n", im->name);
-    const stats& s = totals[m][f];
-    bad += s.misrounded;
-    std::printf("%-11s checked %" PRIu64 ", misrounded %" PRIu64 ", max %.4f ULP (at %a), MPFR calls %" PRIu64 "\n", func_names[f],
-                s.checked, s.misrounded, s.max_ulp, static_cast<double>(from_u(s.max_ulp_at)), s.mpfr_calls);
-    if (o.flags) {
-      std::printf("%-11s flags: underflow %" PRIu64 " (with a normal result %" PRIu64 "), overflow %" PRIu64 ", divbyzero %" PRIu64
-                  ", invalid (non-sNaN input) %" PRIu64 ", inexact missing %" PRIu64 "\n",
-                  func_names[f], s.uf, s.uf_spurious, s.of, s.dz, s.inv, s.no_inexact);
-      if (s.has_uf_spurious) std::printf("  first spurious underflow at x = %a\n", static_cast<double>(from_u(s.first_uf_spurious)));
-      if (s.has_no_inexact) std::printf("  first missing inexact at x = %a\n", static_cast<double>(from_u(s.first_no_inexact)));
+    for (int f = 0; f < kFuncs; ++f) {
+      const impl* const im = o.ims[m];
+      if (f == 0) std::printf("impl %s (MPFR calls are counted with the first implementation)\n", im->name);
+      const stats& s = totals[m][f];
+      bad += s.misrounded;
+      std::printf("%-11s checked %" PRIu64 ", misrounded %" PRIu64 ", max %.4f ULP (at %a), MPFR calls %" PRIu64 "\n",
+                  func_names[f], s.checked, s.misrounded, s.max_ulp, static_cast<double>(from_u(s.max_ulp_at)),
+                  s.mpfr_calls);
+      if (o.flags) {
+        std::printf("%-11s flags: underflow %" PRIu64 " (with a normal result %" PRIu64 "), overflow %" PRIu64
+                    ", divbyzero %" PRIu64 ", invalid (non-sNaN input) %" PRIu64 ", inexact missing %" PRIu64 "\n",
+                    func_names[f], s.uf, s.uf_spurious, s.of, s.dz, s.inv, s.no_inexact);
+        if (s.has_uf_spurious)
+          std::printf("  first spurious underflow at x = %a\n", static_cast<double>(from_u(s.first_uf_spurious)));
+        if (s.has_no_inexact)
+          std::printf("  first missing inexact at x = %a\n", static_cast<double>(from_u(s.first_no_inexact)));
+      }
+      for (std::uint32_t u : s.examples) {
+        const float x = from_u(u);
+        const float got = (f == kSin)   ? im->sin(x)
+                          : (f == kCos) ? im->cos(x)
+                          : (f == kScS) ? im->sincos(x).s
+                                        : im->sincos(x).c;
+        const float want = std::isfinite(x) ? mpfr_ref(x, f == kCos || f == kScC) : NAN;
+        std::printf("  %s(%a) = %a, correctly rounded %a\n", func_names[f], static_cast<double>(x),
+                    static_cast<double>(got), static_cast<double>(want));
+      }
     }
-    for (std::uint32_t u : s.examples) {
-      const float x = from_u(u);
-      const float got = (f == kSin) ? im->sin(x) : (f == kCos) ? im->cos(x) : (f == kScS) ? im->sincos(x).s : im->sincos(x).c;
-      const float want = std::isfinite(x) ? mpfr_ref(x, f == kCos || f == kScC) : NAN;
-      std::printf("  %s(%a) = %a, correctly rounded %a\n", func_names[f], static_cast<double>(x), static_cast<double>(got),
-                  static_cast<double>(want));
-    }
-  }
   std::printf("time %.1f s\n", secs);
   return bad == 0 ? 0 : 3;
 }

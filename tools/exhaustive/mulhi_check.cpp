@@ -13,7 +13,9 @@
 
 namespace {
 __extension__ typedef unsigned __int128 u128;
-std::uint64_t ref(std::uint64_t a, std::uint64_t b) { return static_cast<std::uint64_t>((static_cast<u128>(a) * b) >> 64); }
+std::uint64_t ref(std::uint64_t a, std::uint64_t b) {
+  return static_cast<std::uint64_t>((static_cast<u128>(a) * b) >> 64);
+}
 std::uint64_t mix(std::uint64_t& s) {
   s += 0x9e3779b97f4a7c15u;
   std::uint64_t z = s;
@@ -25,8 +27,18 @@ std::uint64_t mix(std::uint64_t& s) {
 
 int main() {
   std::uint64_t bad = 0, n = 0, s = 1;
-  const std::uint64_t edges[] = {0u, 1u, 2u, 0xffffffffu, 0x100000000u, 0x100000001u, 0x7fffffffffffffffu, 0x8000000000000000u,
-                                 0xfffffffeffffffffu, 0xffffffff00000000u, 0xfffffffffffffffeu, 0xffffffffffffffffu};
+  const std::uint64_t edges[] = {0u,
+                                 1u,
+                                 2u,
+                                 0xffffffffu,
+                                 0x100000000u,
+                                 0x100000001u,
+                                 0x7fffffffffffffffu,
+                                 0x8000000000000000u,
+                                 0xfffffffeffffffffu,
+                                 0xffffffff00000000u,
+                                 0xfffffffffffffffeu,
+                                 0xffffffffffffffffu};
   for (std::uint64_t a : edges)
     for (std::uint64_t b : edges) bad += rotkit::detail::sinf_cr_mulhi(a, b) != ref(a, b), ++n;
   for (std::uint64_t k = 0; k < (std::uint64_t{1} << 30); ++k) {
@@ -35,6 +47,7 @@ int main() {
     if ((k & 3) == 2) b |= 0xffffffff00000000u;
     bad += rotkit::detail::sinf_cr_mulhi(a, b) != ref(a, b), ++n;
   }
-  std::printf("mulhi_check: %llu pairs, %llu differ\n", static_cast<unsigned long long>(n), static_cast<unsigned long long>(bad));
+  std::printf("mulhi_check: %llu pairs, %llu differ\n", static_cast<unsigned long long>(n),
+              static_cast<unsigned long long>(bad));
   return bad == 0 ? 0 : 1;
 }

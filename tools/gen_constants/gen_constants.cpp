@@ -4,8 +4,8 @@
 // include/rotkit/detail/sincos_table.hpp); tests/constants_test.cpp and tests/sincos_table_test.cpp
 // re-derive every value with MPFR at test time, so a wrong paste fails the test run.
 #include <mpfr.h>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 
 namespace {
@@ -13,7 +13,8 @@ constexpr mpfr_prec_t work = 2048;
 
 void print_split(const char* name, mpfr_t v) {
   // hi = RN(v), lo = RN(v - hi): an unevaluated sum good to ~2^-106 relative (double), ~2^-48 (float).
-  mpfr_t t; mpfr_init2(t, work);
+  mpfr_t t;
+  mpfr_init2(t, work);
   double hi = mpfr_get_d(v, MPFR_RNDN);
   mpfr_sub_d(t, v, hi, MPFR_RNDN);
   double lo = mpfr_get_d(t, MPFR_RNDN);
@@ -64,20 +65,39 @@ int main() {
   mpfr_inits2(work, pi, v, t, static_cast<mpfr_ptr>(nullptr));
   mpfr_const_pi(pi, MPFR_RNDN);
 
-  mpfr_div_ui(v, pi, 2, MPFR_RNDN); print_split("pi/2", v);
+  mpfr_div_ui(v, pi, 2, MPFR_RNDN);
+  print_split("pi/2", v);
   print_split("pi", pi);
-  mpfr_div_ui(v, pi, 4, MPFR_RNDN); print_split("pi/4", v);
-  mpfr_div_ui(v, pi, 180, MPFR_RNDN); print_split("pi/180", v);
-  mpfr_div_ui(v, pi, 200, MPFR_RNDN); print_split("pi/200", v);
-  mpfr_mul_ui(v, pi, 2, MPFR_RNDN); print_split("2pi", v);
-  mpfr_ui_div(v, 180, pi, MPFR_RNDN); print_split("180/pi", v);
-  mpfr_ui_div(v, 200, pi, MPFR_RNDN); print_split("200/pi", v);
-  mpfr_ui_div(v, 1, pi, MPFR_RNDN); mpfr_div_ui(v, v, 2, MPFR_RNDN); print_split("1/(2pi)", v);
-  mpfr_sqrt_ui(v, 2, MPFR_RNDN); mpfr_div_ui(v, v, 2, MPFR_RNDN); print_split("sqrt2/2", v);
-  mpfr_sqrt_ui(v, 3, MPFR_RNDN); mpfr_div_ui(v, v, 2, MPFR_RNDN); print_split("sqrt3/2", v);
-  mpfr_set_d(v, 0.5, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(1/2)", v);
-  mpfr_set_d(v, 1.0, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(1)", v);
-  mpfr_set_d(v, 1.5, MPFR_RNDN); mpfr_atan(v, v, MPFR_RNDN); print_split("atan(3/2)", v);
+  mpfr_div_ui(v, pi, 4, MPFR_RNDN);
+  print_split("pi/4", v);
+  mpfr_div_ui(v, pi, 180, MPFR_RNDN);
+  print_split("pi/180", v);
+  mpfr_div_ui(v, pi, 200, MPFR_RNDN);
+  print_split("pi/200", v);
+  mpfr_mul_ui(v, pi, 2, MPFR_RNDN);
+  print_split("2pi", v);
+  mpfr_ui_div(v, 180, pi, MPFR_RNDN);
+  print_split("180/pi", v);
+  mpfr_ui_div(v, 200, pi, MPFR_RNDN);
+  print_split("200/pi", v);
+  mpfr_ui_div(v, 1, pi, MPFR_RNDN);
+  mpfr_div_ui(v, v, 2, MPFR_RNDN);
+  print_split("1/(2pi)", v);
+  mpfr_sqrt_ui(v, 2, MPFR_RNDN);
+  mpfr_div_ui(v, v, 2, MPFR_RNDN);
+  print_split("sqrt2/2", v);
+  mpfr_sqrt_ui(v, 3, MPFR_RNDN);
+  mpfr_div_ui(v, v, 2, MPFR_RNDN);
+  print_split("sqrt3/2", v);
+  mpfr_set_d(v, 0.5, MPFR_RNDN);
+  mpfr_atan(v, v, MPFR_RNDN);
+  print_split("atan(1/2)", v);
+  mpfr_set_d(v, 1.0, MPFR_RNDN);
+  mpfr_atan(v, v, MPFR_RNDN);
+  print_split("atan(1)", v);
+  mpfr_set_d(v, 1.5, MPFR_RNDN);
+  mpfr_atan(v, v, MPFR_RNDN);
+  print_split("atan(3/2)", v);
 
   // Cody-Waite pieces of pi/2: the leading pieces hold `bits` significant bits each (truncated),
   // so k*piece is exact for |k| < 2^(digits - bits); the last one is RN of what is left.
@@ -115,7 +135,8 @@ int main() {
     mpfr_rint(grid, grid, MPFR_RNDN);
     mpfr_div_2ui(grid, grid, 24, MPFR_RNDN);
     mpfr_set(part, grid, MPFR_RNDZ);
-    std::printf("cody-waite pi/2 (float, |x| < 2^6, on the 2^-24 grid): %af", static_cast<double>(mpfr_get_flt(part, MPFR_RNDN)));
+    std::printf("cody-waite pi/2 (float, |x| < 2^6, on the 2^-24 grid): %af",
+                static_cast<double>(mpfr_get_flt(part, MPFR_RNDN)));
     mpfr_sub(d, grid, part, MPFR_RNDN);
     std::printf(" %af", static_cast<double>(mpfr_get_flt(d, MPFR_RNDN)));
     mpfr_sub(rest, half, grid, MPFR_RNDN);

@@ -42,7 +42,8 @@ int main() {
     mpfr_div_ui(a, a, 32, MPFR_RNDN);
     mpfr_sin_cos(s, c, a, MPFR_RNDN);
     const std::uint64_t sv = j == 0 ? 0 : fixed(s, 64), cv = j == 0 ? 0 : fixed(c, 64);
-    std::printf("    {0x%016llxu, 0x%016llxu},  // %d\n", static_cast<unsigned long long>(sv), static_cast<unsigned long long>(cv), j);
+    std::printf("    {0x%016llxu, 0x%016llxu},  // %d\n", static_cast<unsigned long long>(sv),
+                static_cast<unsigned long long>(cv), j);
   }
   // 1/n! in the formats of the kernel: {n, q}.
   const int coef[][2] = {{3, 66}, {5, 56}, {7, 46}, {9, 36}, {4, 68}, {6, 58}, {8, 48}};

@@ -37,12 +37,10 @@ constexpr bool same(float a, float b) {
 // LC_DOUBLE(literal, reference, plain): `plain` is the compiler's value of the same spelling
 // (the literal itself, or a cast of an integer literal; the reference again when no integer type
 // can hold it).
-#define LC_DOUBLE(lit, ref, plain)                                                         \
-  static_assert(literal_check::same(lit##_lcd, ref) && literal_check::same(lit##_lcd, plain), \
-                "literal_check: " #lit);
-#define LC_FLOAT(lit, ref, plain)                                                          \
-  static_assert(literal_check::same(lit##_lcf, ref) && literal_check::same(lit##_lcf, plain), \
-                "literal_check: " #lit);
+#define LC_DOUBLE(lit, ref, plain) \
+  static_assert(literal_check::same(lit##_lcd, ref) && literal_check::same(lit##_lcd, plain), "literal_check: " #lit);
+#define LC_FLOAT(lit, ref, plain) \
+  static_assert(literal_check::same(lit##_lcf, ref) && literal_check::same(lit##_lcf, plain), "literal_check: " #lit);
 // Only evaluates the literal: for out-of-range literals (a case file holding one of these must fail
 // to compile, with rotkit's "out of range for the type" message) and for gen.py --cost.
 #define LC_EVAL_DOUBLE(lit) inline constexpr double lc_value = lit##_lcd;

@@ -8,9 +8,9 @@
 #include <rotkit/detail/sinf_cr.hpp>
 #include <rotkit/math/sincos.hpp>
 
+#include <unistd.h>
 #include <cstdint>
 #include <cstdio>
-#include <unistd.h>
 
 namespace {
 volatile std::uint32_t* const syst_csr = reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
@@ -60,7 +60,8 @@ extern "C" int rotkit_fw_main() {
     const std::uint32_t t0 = now();
     for (int k = 0; k < 40; ++k) __asm__ volatile(".rept 1000\n\tnop\n\t.endr" ::: "memory");
     const std::uint32_t t1 = now();
-    std::snprintf(buf, sizeof buf, "validation: 40000 NOPs (+ about 120 loop instructions) = %lu ticks = %lu instructions\n",
+    std::snprintf(buf, sizeof buf,
+                  "validation: 40000 NOPs (+ about 120 loop instructions) = %lu ticks = %lu instructions\n",
                   static_cast<unsigned long>(ticks(t0, t1)), static_cast<unsigned long>(ticks(t0, t1) * 40u));
     say(buf);
   }
@@ -74,8 +75,11 @@ extern "C" int rotkit_fw_main() {
   const struct {
     const char* name;
     float (*f)(float);
-  } fs[] = {{"sinf_cr<0, soft>", cr_sin}, {"sinf_cr<1, soft>", cr_cos}, {"sincosf_cr<soft> (+ sum)", cr_sincos},
-            {"current math::sin<float>", cur_sin}, {"current math::cos<float>", cur_cos}};
+  } fs[] = {{"sinf_cr<0, soft>", cr_sin},
+            {"sinf_cr<1, soft>", cr_cos},
+            {"sincosf_cr<soft> (+ sum)", cr_sincos},
+            {"current math::sin<float>", cur_sin},
+            {"current math::cos<float>", cur_cos}};
   const float* sets[2] = {xs_pi, xs_1e4};
   const char* set_names[2] = {"[-pi, pi]", "[-1e4, 1e4]"};
   for (int r = 0; r < 2; ++r) {

@@ -18,7 +18,8 @@ bool generate_header(const options& o, std::string& out, std::string& error);
 /// IETF draft-eastlake-fnv), continued over the low `bytes` bytes of `v`, least significant first.
 /// Example: fnv1a_step(fnv1a_basis, 0x61, 1) == 0xe40c292c (FNV-1a of "a").
 constexpr std::uint32_t fnv1a_step(std::uint32_t h, std::uint64_t v, int bytes) noexcept {
-  for (int i = 0; i < bytes; ++i) h = (h ^ static_cast<std::uint32_t>((v >> (8 * i)) & 0xffu)) * std::uint32_t{16777619u};
+  for (int i = 0; i < bytes; ++i)
+    h = (h ^ static_cast<std::uint32_t>((v >> (8 * i)) & 0xffu)) * std::uint32_t{16777619u};
   return h;
 }
 inline constexpr std::uint32_t fnv1a_basis = 2166136261u;

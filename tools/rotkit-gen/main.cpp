@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
   }
   std::string why;
   if (!write_file_atomically(r.opts.output, text, why)) {
-    std::fprintf(stderr, "rotkit-gen: error: cannot write '%s': %s (nothing written)\n", r.opts.output.c_str(), why.c_str());
+    std::fprintf(stderr, "rotkit-gen: error: cannot write '%s': %s (nothing written)\n", r.opts.output.c_str(),
+                 why.c_str());
     return exit_failure;
   }
   return 0;

@@ -81,7 +81,9 @@ bool parse_range(const std::string& s, table_range& out, std::string& why) {
   rational a{};
   rational b{};
   if (colon == std::string::npos || !parse_rational(s.substr(0, colon), a) || !parse_rational(s.substr(colon + 1), b)) {
-    why = "expected 'full', 'quarter' or FIRST:LAST in turns, each an integer or a fraction P/Q with Q > 0 (e.g. 1/8:3/8)";
+    why =
+        "expected 'full', 'quarter' or FIRST:LAST in turns, each an integer or a fraction P/Q with Q > 0 (e.g. "
+        "1/8:3/8)";
     return false;
   }
   // Common denominator lcm(a.den, b.den) = a.den / g * b.den.
@@ -104,6 +106,7 @@ bool parse_range(const std::string& s, table_range& out, std::string& why) {
 
 bool is_keyword(const std::string& s) {
   // C99/C11 and C++17 keywords and alternative tokens: the name is used in both languages.
+  // clang-format off
   static const char* const words[] = {
       "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
       "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
@@ -116,6 +119,7 @@ bool is_keyword(const std::string& s) {
       "reinterpret_cast", "requires", "static_assert", "static_cast", "template", "this",
       "thread_local", "throw", "true", "try", "typeid", "typename", "using", "virtual", "wchar_t",
       "xor", "xor_eq"};
+  // clang-format on
   for (const char* w : words)
     if (s == w) return true;
   return false;
@@ -178,9 +182,8 @@ struct spec {
   bool takes_value;
 };
 const spec specs[] = {
-    {"function", 'f', true}, {"type", 't', true},   {"entries", 'n', true}, {"range", 'r', true},
-    {"name", 0, true},       {"lang", 'l', true},   {"output", 'o', true},  {"help", 'h', false},
-    {"version", 0, false},
+    {"function", 'f', true}, {"type", 't', true},   {"entries", 'n', true}, {"range", 'r', true},  {"name", 0, true},
+    {"lang", 'l', true},     {"output", 'o', true}, {"help", 'h', false},   {"version", 0, false},
 };
 constexpr std::size_t spec_count = sizeof specs / sizeof specs[0];
 
@@ -206,7 +209,8 @@ const char* type_name(value_type t) noexcept {
 }
 
 std::string default_name(const options& o) {
-  std::string n = std::string("rotkit_") + function_name(o.fn) + "_" + type_name(o.type) + "_" + std::to_string(o.entries);
+  std::string n =
+      std::string("rotkit_") + function_name(o.fn) + "_" + type_name(o.type) + "_" + std::to_string(o.entries);
   if (o.range.k == table_range::kind::quarter) {
     n += "_quarter";
   } else if (o.range.k == table_range::kind::custom) {
@@ -216,7 +220,8 @@ std::string default_name(const options& o) {
     const auto append_part = [&n](std::int64_t v) {
       n += '_';
       if (v < 0) n += 'm';
-      const std::uint64_t magnitude = v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+      const std::uint64_t magnitude =
+          v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
       n += std::to_string(magnitude);
     };
     append_part(o.range.first);
@@ -278,7 +283,8 @@ parse_result parse_options(int argc, const char* const* argv) {
         if (s.short_name != 0 && arg[1] == s.short_name) sp = &s;
     }
     if (sp == nullptr) {
-      if (arg.empty() || arg[0] != '-' || arg == "-") return fail("unexpected argument " + quoted(arg) + " (rotkit-gen takes options only)");
+      if (arg.empty() || arg[0] != '-' || arg == "-")
+        return fail("unexpected argument " + quoted(arg) + " (rotkit-gen takes options only)");
       return fail("unknown option " + quoted(arg));
     }
     const std::string opt_name = std::string("--") + sp->long_name;
@@ -332,13 +338,15 @@ parse_result parse_options(int argc, const char* const* argv) {
   if (r.act != action::generate) return r;
   const table_range& g = r.opts.range;
   if (!rotkit::lut::is_valid_range(rotkit::lut::turn_range{g.first, g.last, g.den}, r.opts.entries))
-    return fail("the range and the number of entries exceed rotkit's limits: with the range as "
-                "FIRST/DEN:LAST/DEN (common denominator DEN), |FIRST|, |LAST| < 2^20 DEN, DEN N < 2^48 "
-                "and |FIRST| N, |LAST| N < 2^60 are required");
+    return fail(
+        "the range and the number of entries exceed rotkit's limits: with the range as "
+        "FIRST/DEN:LAST/DEN (common denominator DEN), |FIRST|, |LAST| < 2^20 DEN, DEN N < 2^48 "
+        "and |FIRST| N, |LAST| N < 2^60 are required");
   if (r.opts.name.empty()) {
     r.opts.name = default_name(r.opts);
     std::string why;
-    if (!check_name(r.opts.name, why)) return fail("the default name " + quoted(r.opts.name) + " is not usable (" + why + "): give --name");
+    if (!check_name(r.opts.name, why))
+      return fail("the default name " + quoted(r.opts.name) + " is not usable (" + why + "): give --name");
   }
   return r;
 }

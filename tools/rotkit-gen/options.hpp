@@ -37,14 +37,14 @@ struct table_range {
 inline constexpr std::size_t max_entries = std::size_t{1} << 20;
 
 struct options {
-  function fn = function::sincos;   // default: a sine/cosine table for motor control ...
+  function fn = function::sincos;     // default: a sine/cosine table for motor control ...
   value_type type = value_type::q15;  // ... in Q15 ...
-  std::size_t entries = 256;        // ... of 256 entries ...
-  table_range range{};              // ... over a full turn
-  std::string name;                 // C identifier; empty: default_name(*this)
+  std::size_t entries = 256;          // ... of 256 entries ...
+  table_range range{};                // ... over a full turn
+  std::string name;                   // C identifier; empty: default_name(*this)
   language lang = language::c99;
-  std::string output;               // empty or "-": standard output
-  std::vector<std::string> args;    // argv[1..], for the metadata's command line
+  std::string output;             // empty or "-": standard output
+  std::vector<std::string> args;  // argv[1..], for the metadata's command line
 };
 
 struct parse_result {

@@ -63,7 +63,8 @@ constexpr dword<T> two_prod(T a, T b) noexcept {
   const T p = ROTKIT_MUL(a, b);
   const dword<T> as = split(a);
   const dword<T> bs = split(b);
-  const T e = ((ROTKIT_MUL(as.hi, bs.hi) - p) + ROTKIT_MUL(as.hi, bs.lo) + ROTKIT_MUL(as.lo, bs.hi)) + ROTKIT_MUL(as.lo, bs.lo);
+  const T e =
+      ((ROTKIT_MUL(as.hi, bs.hi) - p) + ROTKIT_MUL(as.hi, bs.lo) + ROTKIT_MUL(as.lo, bs.hi)) + ROTKIT_MUL(as.lo, bs.lo);
   return {p, e};
 }
 

@@ -56,25 +56,25 @@ inline T fence_at_run_time(T x) noexcept {
     return x;
   } else {
 #if defined(__x86_64__) || defined(__i386__)
-  __asm__("" : "+x"(x));  // NOLINT(hicpp-no-assembler): an empty asm, see the header comment
+    __asm__("" : "+x"(x));  // NOLINT(hicpp-no-assembler): an empty asm, see the header comment
 #elif defined(__aarch64__)
-  __asm__("" : "+w"(x));  // NOLINT(hicpp-no-assembler)
+    __asm__("" : "+w"(x));  // NOLINT(hicpp-no-assembler)
 #elif defined(__arm__)
-  if constexpr (sizeof(T) == 4) {
+    if constexpr (sizeof(T) == 4) {
 #if defined(__ARM_FP) && (__ARM_FP & 4)
-    __asm__("" : "+t"(x));  // NOLINT(hicpp-no-assembler): single-precision VFP register
+      __asm__("" : "+t"(x));  // NOLINT(hicpp-no-assembler): single-precision VFP register
 #endif
-  } else {
+    } else {
 #if defined(__ARM_FP) && (__ARM_FP & 8)
-    __asm__("" : "+w"(x));  // NOLINT(hicpp-no-assembler): double-precision VFP register
+      __asm__("" : "+w"(x));  // NOLINT(hicpp-no-assembler): double-precision VFP register
 #endif
-  }
+    }
 #elif defined(__riscv) && defined(__riscv_flen)
-  if constexpr (sizeof(T) * 8 <= __riscv_flen) {
-    __asm__("" : "+f"(x));  // NOLINT(hicpp-no-assembler)
-  }
+    if constexpr (sizeof(T) * 8 <= __riscv_flen) {
+      __asm__("" : "+f"(x));  // NOLINT(hicpp-no-assembler)
+    }
 #else
-  __asm__("" : "+m"(x));  // NOLINT(hicpp-no-assembler): any target, through memory
+    __asm__("" : "+m"(x));  // NOLINT(hicpp-no-assembler): any target, through memory
 #endif
     return x;
   }

@@ -21,7 +21,7 @@ struct float_format;  // defined for float and double only
 template <>
 struct float_format<float> {
   using bits_type = std::uint32_t;
-  static constexpr int digits = 24;       // significand bits, hidden bit included
+  static constexpr int digits = 24;  // significand bits, hidden bit included
   static constexpr int exponent_bias = 127;
   static constexpr int max_exponent = 127;  // of the leading bit, for normal numbers
   static constexpr int min_exponent = -126;
@@ -64,10 +64,10 @@ inline constexpr bits_t<T> abs_mask = static_cast<bits_t<T>>(~sign_mask<T>);
 
 template <class T>
 inline constexpr bits_t<T> exponent_mask =
-    static_cast<bits_t<T>>(~sign_mask<T> & ~((bits_t<T>{1} << fraction_bits<T>) - 1));
+    static_cast<bits_t<T>>(~sign_mask<T> & ~((bits_t<T>{1} << fraction_bits<T>)-1));
 
 template <class T>
-inline constexpr bits_t<T> fraction_mask = (bits_t<T>{1} << fraction_bits<T>) - 1;
+inline constexpr bits_t<T> fraction_mask = (bits_t<T>{1} << fraction_bits<T>)-1;
 
 template <class T>
 constexpr bool is_nan(T x) noexcept {
@@ -113,8 +113,7 @@ constexpr T abs(T x) noexcept {
 
 template <class T>
 constexpr T copysign(T magnitude, T sign) noexcept {
-  return from_bits<T>(static_cast<bits_t<T>>((to_bits(magnitude) & ~sign_mask<T>) |
-                                             (to_bits(sign) & sign_mask<T>)));
+  return from_bits<T>(static_cast<bits_t<T>>((to_bits(magnitude) & ~sign_mask<T>) | (to_bits(sign) & sign_mask<T>)));
 }
 
 // A quiet NaN made from bits, so that producing it raises no floating-point exception.
@@ -133,8 +132,8 @@ constexpr T infinity() noexcept {
 // 2^e as T, for e in the normal range [min_exponent, max_exponent]. Exact.
 template <class T>
 constexpr T pow2(int e) noexcept {
-  return from_bits<T>(static_cast<bits_t<T>>(static_cast<bits_t<T>>(e + float_format<T>::exponent_bias)
-                                             << fraction_bits<T>));
+  return from_bits<T>(
+      static_cast<bits_t<T>>(static_cast<bits_t<T>>(e + float_format<T>::exponent_bias) << fraction_bits<T>));
 }
 
 // x * 2^e for any int e. Exact when the result is a normal number (the only way rotkit uses it);

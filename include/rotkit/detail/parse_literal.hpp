@@ -60,11 +60,11 @@ constexpr result fail(status s) noexcept {
 
 // A binary floating format: values are M * 2^q, 0 < M < 2^p, qmin <= q <= qmax.
 struct format {
-  int p = 0;               // significand bits, hidden bit included (24, 53)
-  std::int64_t qmin = 0;   // q of the subnormals (-149, -1074)
-  std::int64_t qmax = 0;   // q of the top binade (104, 971)
-  std::int64_t lmin = 0;   // a decimal literal d.ddd * 10^L with L < lmin surely rounds to 0,
-  std::int64_t lmax = 0;   // one with L > lmax surely overflows
+  int p = 0;              // significand bits, hidden bit included (24, 53)
+  std::int64_t qmin = 0;  // q of the subnormals (-149, -1074)
+  std::int64_t qmax = 0;  // q of the top binade (104, 971)
+  std::int64_t lmin = 0;  // a decimal literal d.ddd * 10^L with L < lmin surely rounds to 0,
+  std::int64_t lmax = 0;  // one with L > lmax surely overflows
 };
 
 template <class T>
@@ -469,19 +469,18 @@ inline constexpr bool is_supported =
 
 template <class T, char... Cs>
 struct parse {
-  static_assert(is_supported<T>,
-                "rotkit: literal_value<T, ...>: T must be float or double (IEEE binary32/binary64)");
+  static_assert(is_supported<T>, "rotkit: literal_value<T, ...>: T must be float or double (IEEE binary32/binary64)");
   static constexpr char chars[sizeof...(Cs) + 1] = {Cs..., '\0'};
   static constexpr result r =
-      is_supported<T> ? convert(format_of<T>(), static_cast<const char*>(chars), static_cast<int>(sizeof...(Cs))) : result{};
+      is_supported<T> ? convert(format_of<T>(), static_cast<const char*>(chars), static_cast<int>(sizeof...(Cs)))
+                      : result{};
   static_assert(r.st != status::overflow,
                 "rotkit: angle literal is out of range for the type: too large (it would overflow)");
   static_assert(r.st != status::underflow,
                 "rotkit: angle literal is out of range for the type: too small (a nonzero literal "
                 "would round to zero)");
   static_assert(r.st != status::malformed, "rotkit: malformed numeric literal");
-  static_assert(r.st != status::capacity,
-                "rotkit: literal exceeds the capacity of the literal parser's big integer");
+  static_assert(r.st != status::capacity, "rotkit: literal exceeds the capacity of the literal parser's big integer");
   static constexpr T value = from_bits<T>(r.bits);
 };
 

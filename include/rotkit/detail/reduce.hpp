@@ -147,8 +147,9 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
   static_assert(n == 4 || n == 5, "cody_waite sums 3 (double) or 4 (float) pieces, then the last one");
   // k rounds x*2/pi to the nearest integer (adding and subtracting 1.5 * 2^(digits-1));
   // x - k*piece0 is exact (Sterbenz), each k*piece is exact.
-  const T k = (ROTKIT_MUL(x, c::two_over_pi) + round_shifter<T>) - round_shifter<T>,
-          h0 = x - ROTKIT_MUL(k, c::cody_waite_pi_2[0]), m1 = ROTKIT_MUL(k, -c::cody_waite_pi_2[1]);  // = -(k p1) bit for bit (symmetric rounding)
+  const T k = (ROTKIT_MUL(x, c::two_over_pi) + round_shifter<T>)-round_shifter<T>,
+          h0 = x - ROTKIT_MUL(k, c::cody_waite_pi_2[0]),
+          m1 = ROTKIT_MUL(k, -c::cody_waite_pi_2[1]);  // = -(k p1) bit for bit (symmetric rounding)
   if constexpr (n == 4) {
     // Double, 2^6 <= |x| < 2^20: the three sums are FastTwoSum (error b - (s - a)), which is exact
     // for each, so the results equal Knuth's TwoSum bit for bit (TwoSum's extra term
@@ -166,7 +167,8 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
     const T s1 = h0 + m1, b1 = s1 - h0, m2 = -ROTKIT_MUL(k, c::cody_waite_pi_2[2]), s2 = s1 + m2, b2 = s2 - s1,
             e12 = ((h0 - (s1 - b1)) + (m1 - b1)) + ((s1 - (s2 - b2)) + (m2 - b2));
     const T m3 = -ROTKIT_MUL(k, c::cody_waite_pi_2[3]), s3 = s2 + m3, b3 = s3 - s2,
-            l = (e12 + ((s2 - (s3 - b3)) + (m3 - b3))) - ROTKIT_MUL(k, c::cody_waite_pi_2[n - 1]), s = s3 + l, b = s - s3;
+            l = (e12 + ((s2 - (s3 - b3)) + (m3 - b3))) - ROTKIT_MUL(k, c::cody_waite_pi_2[n - 1]), s = s3 + l,
+            b = s - s3;
     return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, (s3 - (s - b)) + (l - b)}};
   }
 }
@@ -179,8 +181,7 @@ constexpr quadrant_reduced<T> cody_waite(T x) noexcept {
 // same expressions inside their kernel (detail::sincos_core in detail/sincos_double.hpp, compared with
 // reduce_half_pi bit for bit by tests/sincos_table_test.cpp): a change here must be made there too.
 inline constexpr double cody_waite_small_limit = 0x1p6;
-inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48,
-                                                    0x1.80dc1cd129025p-95};
+inline constexpr double cody_waite_small_pi_2[3] = {0x1.921fb54442dp+0, 0x1.8469898cc514p-48, 0x1.80dc1cd129025p-95};
 // -cody_waite_small_pi_2[1]: k * (-p1) = -(k * p1) bit for bit (rounding to nearest is symmetric;
 // the product is exact anyway), one negation fewer per reduction at run time and in constant
 // evaluation.
@@ -213,8 +214,7 @@ inline constexpr std::uint64_t cody_waite_small_limit_bits = __builtin_bit_cast(
 // the minimum over every float below 2^6): r is carried to 2^-35 relative. 12 operations after
 // k, and one error-free step instead of TwoSum's six operations.
 inline constexpr float cody_waite_small_limit_float = 0x1p6f;
-inline constexpr float cody_waite_small_pi_2_float[4] = {0x1.921f8p+0f, 0x1.a8p-19f, 0x1.110bp-26f,
-                                                         0x1.184698p-44f};
+inline constexpr float cody_waite_small_pi_2_float[4] = {0x1.921f8p+0f, 0x1.a8p-19f, 0x1.110bp-26f, 0x1.184698p-44f};
 
 // Float, 2^6 <= |x| < Inf: Payne-Hanek specialised to float's 24-bit significand, in 32-bit
 // integer multiplications only (a Cortex-M4 has them in hardware; no 64-bit division, no
@@ -294,10 +294,13 @@ constexpr unsigned payne_hanek_float_into(float x, dword<float>& r) noexcept {
   constexpr const float(&P)[2] = payne_hanek_pi_2_float;
   const std::uint32_t flip = (static_cast<std::uint32_t>(above_half) ^ x_negative) << 31,
                       scale_a = (static_cast<std::uint32_t>(127 - 12 - lz) << 23) | flip,  // +-2^(-12-lz)
-                      scale_b = (static_cast<std::uint32_t>(127 - 44 - lz) << 23) | flip;  // +-2^(-44-lz)
-  const float a = ROTKIT_MUL(static_cast<float>(static_cast<std::uint32_t>(f >> 52)), __builtin_bit_cast(float, scale_a)),
-              bb = ROTKIT_MUL(static_cast<float>(static_cast<std::uint32_t>(f >> 20)), __builtin_bit_cast(float, scale_b)),
-              lo_r = ROTKIT_MUL(a, P[1]) + ROTKIT_MUL(bb, constants<float>::pi_2.hi), s_r = fma_exact_product(a, P[0], lo_r);
+      scale_b = (static_cast<std::uint32_t>(127 - 44 - lz) << 23) | flip;                  // +-2^(-44-lz)
+  const float a = ROTKIT_MUL(static_cast<float>(static_cast<std::uint32_t>(f >> 52)),
+                             __builtin_bit_cast(float, scale_a)),
+              bb = ROTKIT_MUL(static_cast<float>(static_cast<std::uint32_t>(f >> 20)),
+                              __builtin_bit_cast(float, scale_b)),
+              lo_r = ROTKIT_MUL(a, P[1]) + ROTKIT_MUL(bb, constants<float>::pi_2.hi),
+              s_r = fma_exact_product(a, P[0], lo_r);
   r = {s_r, lo_r - fma_exact_product(-a, P[0], s_r)};  // a P[0] is exact (12 x 12 bits)
   return quadrant;
 }
@@ -318,10 +321,11 @@ constexpr quadrant_reduced<float> payne_hanek_float(float x) noexcept {
 // passes that struct through the stack on x86-64 (its first eightbyte mixes an integer and a
 // float) and reloads it piecewise. The quadrant comes back in a register, r in two plain stores.
 constexpr unsigned reduce_beyond_pi_4(float x, dword<float>& r) noexcept {
-  if ((__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) < __builtin_bit_cast(std::uint32_t, cody_waite_small_limit_float)) {
+  if ((__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) <
+      __builtin_bit_cast(std::uint32_t, cody_waite_small_limit_float)) {
     constexpr const float(&p)[4] = cody_waite_small_pi_2_float;
     // The products by the first three pieces are exact (above), so each sum may be fused.
-    const float k = (ROTKIT_MUL(x, constants<float>::two_over_pi) + round_shifter<float>) - round_shifter<float>, nk = -k,
+    const float k = (ROTKIT_MUL(x, constants<float>::two_over_pi) + round_shifter<float>)-round_shifter<float>, nk = -k,
                 h1 = fma_exact_product(nk, p[1], fma_exact_product(nk, p[0], x)), s = fma_exact_product(nk, p[2], h1);
     r = {s, fma_exact_product(nk, p[2], -(s - h1)) - ROTKIT_MUL(k, p[3])};
     return static_cast<unsigned>(static_cast<std::int32_t>(k) & 3);
@@ -349,7 +353,7 @@ constexpr quadrant_reduced<T> reduce_half_pi(T x) noexcept {
       //   2^6 (none comes closer to a multiple of pi/2) while 41 p2 < 2^-89.
       // Where FastTwoSum is exact, TwoSum's extra term a - (s - (s - a)) is exactly 0, so the
       // results equal the TwoSum version bit for bit (checked on 16 M inputs, GCC and Clang).
-      const double k = (ROTKIT_MUL(x, constants<double>::two_over_pi) + round_shifter<double>) - round_shifter<double>,
+      const double k = (ROTKIT_MUL(x, constants<double>::two_over_pi) + round_shifter<double>)-round_shifter<double>,
                    h0 = x - ROTKIT_MUL(k, cody_waite_small_pi_2[0]), m1 = ROTKIT_MUL(k, cody_waite_small_neg_pi_2_1),
                    s1 = h0 + m1, l = (m1 - (s1 - h0)) - ROTKIT_MUL(k, cody_waite_small_pi_2[2]), s = s1 + l;
       return {static_cast<unsigned>(static_cast<std::int32_t>(k) & 3), {s, l - (s - s1)}};

@@ -26,9 +26,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "../math/sqrt.hpp"
 #include "double_word.hpp"
 #include "float_bits.hpp"
-#include "../math/sqrt.hpp"
 
 namespace rotkit::detail {
 
@@ -57,7 +57,7 @@ constexpr T rsqrt(T x) noexcept {
   for (int i = 0; i < P::newton_steps; ++i) y = ROTKIT_MUL(y, T(1.5) - ROTKIT_MUL(half_x * y, y));
   const T yh = from_bits<T>(static_cast<B>(to_bits(y) & ~((B{1} << P::dropped_bits) - 1u)));
   const dword<T> p = two_prod(x, ROTKIT_MUL(yh, yh));  // yh * yh is exact
-  const T e = (T(1) - p.hi) - p.lo;          // 1 - x yh^2, exact to within ulp(e)
+  const T e = (T(1) - p.hi) - p.lo;                    // 1 - x yh^2, exact to within ulp(e)
   return yh + ROTKIT_MUL(yh, ROTKIT_MUL(e, T(0.5) + ROTKIT_MUL(T(0.375), e)));
 }
 

@@ -105,7 +105,8 @@ inline constexpr std::uint64_t trig_tiny_bits = __builtin_bit_cast(std::uint64_t
 // a + trig_node_shifter rounds a to a multiple of 2^-7, d + trig_split_shifter d to one of 2^-35.
 inline constexpr double trig_node_shifter = 0x1.8p45, trig_split_shifter = 0x1.8p17;
 // bits(u) - trig_node_index_bias = bits(u) - bits(trig_node_shifter) + 101: the table index k + 101.
-inline constexpr std::uint64_t trig_node_index_bias = __builtin_bit_cast(std::uint64_t, trig_node_shifter) - (trig_node_count - 1);
+inline constexpr std::uint64_t trig_node_index_bias =
+    __builtin_bit_cast(std::uint64_t, trig_node_shifter) - (trig_node_count - 1);
 
 // What sincos_core returns: Out = 0 sin, 1 cos (a double), 2 both (a sincos_result<double>).
 template <int Out>
@@ -128,7 +129,8 @@ constexpr sincos_out_t<Out> sincos_pick(double s, double c) noexcept {
 constexpr bool same_bits_as(double literal, double named) noexcept {
   return __builtin_bit_cast(std::uint64_t, literal) == __builtin_bit_cast(std::uint64_t, named);
 }
-static_assert(same_bits_as(0x1.45f306dc9c883p-1, constants<double>::two_over_pi) && same_bits_as(0x1.8p52, round_shifter<double>) &&
+static_assert(same_bits_as(0x1.45f306dc9c883p-1, constants<double>::two_over_pi) &&
+                  same_bits_as(0x1.8p52, round_shifter<double>) &&
                   same_bits_as(0x1.921fb54442dp+0, cody_waite_small_pi_2[0]) &&
                   same_bits_as(-0x1.8469898cc514p-48, cody_waite_small_neg_pi_2_1) &&
                   same_bits_as(0x1.80dc1cd129025p-95, cody_waite_small_pi_2[2]),
@@ -142,7 +144,8 @@ static_assert(same_bits_as(-0x1.5555555555555p-3, trig_coefficients<double>::s3)
               "sincos_core: the kernel literals are trig_coefficients<double>'s and the shifters");
 static_assert(0x7fffffffffffffffu == abs_mask<double> && 0x3fe921fb54442d18u == pi_4_bits<double> &&
                   0x3e40000000000000u == (trig_tiny_bits >> 1) && 0x4050000000000000u == cody_waite_small_limit_bits &&
-                  0x42c7ffffffffff9bu == trig_node_index_bias && 203u == trig_signed_node_count && 101u == trig_node_count - 1,
+                  0x42c7ffffffffff9bu == trig_node_index_bias && 203u == trig_signed_node_count &&
+                  101u == trig_node_count - 1,
               "sincos_core: the bit-pattern and index literals are the named thresholds");
 
 template <bool Plain, int Out>
@@ -161,21 +164,24 @@ constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
       if (ax < 0x3e40000000000000u) return sincos_pick<Out>(rh, 1.0);
     } else if (ax < 0x4050000000000000u) {  // below 2^6: reduce_half_pi's branch for it, see there
       const double kq = (ROTKIT_MUL(rh, 0x1.45f306dc9c883p-1) + 0x1.8p52) - 0x1.8p52,
-                   h0 = rh - ROTKIT_MUL(kq, 0x1.921fb54442dp+0), m1 = ROTKIT_MUL(kq, -0x1.8469898cc514p-48), s1 = h0 + m1,
-                   l = (m1 - (s1 - h0)) - ROTKIT_MUL(kq, 0x1.80dc1cd129025p-95), s = s1 + l;
+                   h0 = rh - ROTKIT_MUL(kq, 0x1.921fb54442dp+0), m1 = ROTKIT_MUL(kq, -0x1.8469898cc514p-48),
+                   s1 = h0 + m1, l = (m1 - (s1 - h0)) - ROTKIT_MUL(kq, 0x1.80dc1cd129025p-95), s = s1 + l;
       q = static_cast<unsigned>(static_cast<std::int32_t>(kq) & 3), rl = l - (s - s1), rh = s;
     } else if (ax < exponent_mask<double>) {
       const quadrant_reduced<double> red = ax < cody_waite_limit_bits<double> ? cody_waite(rh) : payne_hanek(rh);
       q = red.quadrant, rl = red.r.lo, rh = red.r.hi;
     } else {  // sin and cos of NaN are that NaN, of +-Inf a quiet NaN
-      return ax > exponent_mask<double> ? sincos_pick<Out>(rh, rh) : sincos_pick<Out>(quiet_nan<double>(), quiet_nan<double>());
+      return ax > exponent_mask<double> ? sincos_pick<Out>(rh, rh)
+                                        : sincos_pick<Out>(quiet_nan<double>(), quiet_nan<double>());
     }
   } else {
     // A tiny plain argument (no low word): sin x rounds to x (x^2/6 < 2^-56.5 < half the relative
     // spacing) and cos x to 1. A tiny reduced argument keeps its low word: rh alone would be up to
     // 0.58 ULP off (the low word and r^3/6 together can cross a rounding boundary), so it takes the
     // node k = 0 below, whose terms stay normal for every |r| >= 2^-61 that reductions produce.
-    if ((__builtin_bit_cast(std::uint64_t, rh) << 1) < trig_tiny_bits && (__builtin_bit_cast(std::uint64_t, rl) << 1) == 0) return sincos_pick<Out>(rh, 1.0);
+    if ((__builtin_bit_cast(std::uint64_t, rh) << 1) < trig_tiny_bits &&
+        (__builtin_bit_cast(std::uint64_t, rl) << 1) == 0)
+      return sincos_pick<Out>(rh, 1.0);
   }
   // a + 0x1.8p45 (trig_node_shifter) rounds a to a multiple of 2^-7 (the ulp of 1.5 * 2^45; the
   // sum stays in that binade for a < 2^44); d + 0x1.8p17 (trig_split_shifter) likewise rounds d
@@ -190,17 +196,25 @@ constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
   // table. The node is copied, not referenced: GCC's constant evaluation reads the members of a
   // local object with fewer operations.
   const trig_node n = trig_signed_nodes.v[j < 203u ? j : 101u];
-  const double d = rh - (u - 0x1.8p45),
-               dh = j == 101u ? d : (d + 0x1.8p17) - 0x1.8p17, dd = d + rl, d2 = ROTKIT_MUL(dd, dd),
-               lin = (d - dh) + (rl + ROTKIT_MUL(dd * d2, -0x1.5555555555555p-3 + ROTKIT_MUL(d2, 0x1.1111111111111p-7 + ROTKIT_MUL(d2, -0x1.a01a01a01a01ap-13)))),  // dl + t + sin D - D
-               cm1 = ROTKIT_MUL(d2, (-0.375 + ROTKIT_MUL(d2, 0x1.5555555555555p-5 + ROTKIT_MUL(d2, -0x1.6c16c16c16c17p-10))) - 0.125),          // cos D - 1, c2 = -0.375 - 0.125
-               ms = ROTKIT_MUL(n.cos_hi, dh), hs = n.sin_hi + ms,
-               mc = ROTKIT_MUL(n.sin_hi, dh), hc = n.cos_hi - mc,
-               ct = (n.cos_lo + (ROTKIT_MUL(n.cos, cm1) - (ROTKIT_MUL(n.sin_lo, dh) + ROTKIT_MUL(n.sin, lin)))) - (mc + (hc - n.cos_hi));
+  const double d = rh - (u - 0x1.8p45), dh = j == 101u ? d : (d + 0x1.8p17) - 0x1.8p17, dd = d + rl,
+               d2 = ROTKIT_MUL(dd, dd),
+               lin = (d - dh) +
+                     (rl + ROTKIT_MUL(
+                               dd * d2,
+                               -0x1.5555555555555p-3 +
+                                   ROTKIT_MUL(d2, 0x1.1111111111111p-7 +
+                                                      ROTKIT_MUL(d2, -0x1.a01a01a01a01ap-13)))),  // dl + t + sin D - D
+      cm1 = ROTKIT_MUL(d2, (-0.375 + ROTKIT_MUL(d2, 0x1.5555555555555p-5 + ROTKIT_MUL(d2, -0x1.6c16c16c16c17p-10))) -
+                               0.125),  // cos D - 1, c2 = -0.375 - 0.125
+      ms = ROTKIT_MUL(n.cos_hi, dh), hs = n.sin_hi + ms, mc = ROTKIT_MUL(n.sin_hi, dh), hc = n.cos_hi - mc,
+               ct = (n.cos_lo + (ROTKIT_MUL(n.cos, cm1) - (ROTKIT_MUL(n.sin_lo, dh) + ROTKIT_MUL(n.sin, lin)))) -
+                    (mc + (hc - n.cos_hi));
   if constexpr (Out == 2) {
-    const double sn = hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (ROTKIT_MUL(n.sin, cm1) + (ROTKIT_MUL(n.cos_lo, dh) + ROTKIT_MUL(n.cos, lin))))),
+    const double sn =
+                     hs + ((ms - (hs - n.sin_hi)) +
+                           (n.sin_lo + (ROTKIT_MUL(n.sin, cm1) + (ROTKIT_MUL(n.cos_lo, dh) + ROTKIT_MUL(n.cos, lin))))),
                  cs = j == 101u ? (0.75 + ct) + 0.25 : hc + ct;  // node 0: hc = 1, ct < 0 (see above)
-    switch (q) {  // rotate_quadrant written out
+    switch (q) {                                                 // rotate_quadrant written out
       case 0: return {sn, cs};
       case 1: return {cs, -sn};
       case 2: return {-sn, -cs};
@@ -210,8 +224,11 @@ constexpr sincos_out_t<Out> sincos_core(double rh, double rl) noexcept {
     // cos(r + q pi/2) = sin(r + (q + 1) pi/2). Only the half that is returned is evaluated (the
     // same expressions as above, so the same bits as sincos).
     const unsigned p = q + Out;
-    const double v = (p & 1u) != 0 ? (j == 101u ? (0.75 + ct) + 0.25 : hc + ct)
-                                    : hs + ((ms - (hs - n.sin_hi)) + (n.sin_lo + (ROTKIT_MUL(n.sin, cm1) + (ROTKIT_MUL(n.cos_lo, dh) + ROTKIT_MUL(n.cos, lin)))));
+    const double v =
+        (p & 1u) != 0
+            ? (j == 101u ? (0.75 + ct) + 0.25 : hc + ct)
+            : hs + ((ms - (hs - n.sin_hi)) +
+                    (n.sin_lo + (ROTKIT_MUL(n.sin, cm1) + (ROTKIT_MUL(n.cos_lo, dh) + ROTKIT_MUL(n.cos, lin)))));
     return (p & 2u) != 0 ? -v : v;
   }
 }

@@ -60,8 +60,8 @@ struct trig_poly_float {
 template <bool LowWord = true>
 constexpr float sin_poly(dword<float> r) noexcept {
   using k = trig_poly_float;
-  const float z = ROTKIT_MUL(r.hi, r.hi), v = ROTKIT_MUL(z, r.hi), p = k::s2 + ROTKIT_MUL(z, k::s3 + ROTKIT_MUL(z, k::s4)),
-              t = ROTKIT_MUL(v, z * p);
+  const float z = ROTKIT_MUL(r.hi, r.hi), v = ROTKIT_MUL(z, r.hi),
+              p = k::s2 + ROTKIT_MUL(z, k::s3 + ROTKIT_MUL(z, k::s4)), t = ROTKIT_MUL(v, z * p);
   // sin(r + e) = sin r + e cos r; with cos r ~ 1 - z/2 the low word contributes e - e*z/2.
   if constexpr (LowWord) {
     return r.hi + (ROTKIT_MUL(k::s1, v) + (t + (r.lo - ROTKIT_MUL(0.5f * z, r.lo))));
@@ -83,7 +83,7 @@ constexpr float cos_poly(dword<float> r) noexcept {
               a = ROTKIT_MUL(h, h), b = ROTKIT_MUL(l, h + r.hi), z = a + b, w = fma_exact_product(-0.5f, a, 1.0f),
               p = k::c1 + ROTKIT_MUL(z, k::c2 + ROTKIT_MUL(z, k::c3 + ROTKIT_MUL(z, k::c4))),
               // (1 - w) - a/2 and its difference with b/2: products by 1/2 are exact (a and b are normal).
-              e = fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)), t = ROTKIT_MUL(z * z, p);
+      e = fma_exact_product(-0.5f, b, fma_exact_product(-0.5f, a, 1.0f - w)), t = ROTKIT_MUL(z * z, p);
   if constexpr (LowWord) {
     return w + (e + (t - ROTKIT_MUL(r.hi, r.lo)));
   } else {

@@ -129,14 +129,13 @@ inline constexpr sinf_cr_limbs_t sinf_cr_limbs = [] {
 // sin((pi/2) k/32) 2^64 rounded to nearest, k = 0 .. 31 (tools/gen_sinf_cr/run.sh, MPFR);
 // cos((pi/2) j/32) = sin((pi/2) (32 - j)/32) is entry 32 - j.
 inline constexpr std::uint64_t sinf_cr_nodes[32] = {
-    0x0000000000000000u, 0x0c8fb2f886ec09f3u, 0x1917a6bc29b42be2u, 0x259020dd1cc27445u,
-    0x31f17078d34c156du, 0x3e33f2f642be355fu, 0x4a5018bb567c16a3u, 0x563e69d6ac7f73f8u,
-    0x61f78a9abaa58b47u, 0x6d744027857300aeu, 0x78ad74e01bd8ec78u, 0x839c3cc917ff6cb5u,
-    0x8e39d9cd73464365u, 0x987fbfe70b81a708u, 0xa267992848eeb0c0u, 0xabeb49a46764fd15u,
-    0xb504f333f9de6484u, 0xbdaef913557d76f1u, 0xc5e40358a8ba05a7u, 0xcd9f023f9c3a059eu,
-    0xd4db3148750d181au, 0xdb941a28cb71ec87u, 0xe1c5978c05ed8692u, 0xe76bd7a1e63b9786u,
-    0xec835e79946a3145u, 0xf1090827b43725fdu, 0xf4fa0ab6316ed2ecu, 0xf853f7dc9186b953u,
-    0xfb14be7fbae58156u, 0xfd3aabf84528b50cu, 0xfec46d1e89292cf0u, 0xffb10f1bcb6bef1du};
+    0x0000000000000000u, 0x0c8fb2f886ec09f3u, 0x1917a6bc29b42be2u, 0x259020dd1cc27445u, 0x31f17078d34c156du,
+    0x3e33f2f642be355fu, 0x4a5018bb567c16a3u, 0x563e69d6ac7f73f8u, 0x61f78a9abaa58b47u, 0x6d744027857300aeu,
+    0x78ad74e01bd8ec78u, 0x839c3cc917ff6cb5u, 0x8e39d9cd73464365u, 0x987fbfe70b81a708u, 0xa267992848eeb0c0u,
+    0xabeb49a46764fd15u, 0xb504f333f9de6484u, 0xbdaef913557d76f1u, 0xc5e40358a8ba05a7u, 0xcd9f023f9c3a059eu,
+    0xd4db3148750d181au, 0xdb941a28cb71ec87u, 0xe1c5978c05ed8692u, 0xe76bd7a1e63b9786u, 0xec835e79946a3145u,
+    0xf1090827b43725fdu, 0xf4fa0ab6316ed2ecu, 0xf853f7dc9186b953u, 0xfb14be7fbae58156u, 0xfd3aabf84528b50cu,
+    0xfec46d1e89292cf0u, 0xffb10f1bcb6bef1du};
 // pi/2 2^63 and 1/n! 2^k, rounded to nearest (same tool): the Q formats of the polynomials below.
 inline constexpr std::uint64_t sinf_cr_pi_2_q63 = 0xc90fdaa22168c235u;
 inline constexpr std::uint64_t sinf_cr_f3_q66 = 0xaaaaaaaaaaaaaaabu, sinf_cr_f5_q56 = 0x0002222222222222u,
@@ -162,18 +161,21 @@ constexpr sinf_cr_frac sinf_cr_reduce(std::uint32_t ax) noexcept {
   };
   const std::uint64_t p3 = m * w(0), p2 = m * w(1), p1 = m * w(2), p0 = m * w(3);
   const std::uint64_t t1 = (p0 >> 32) + (p1 & 0xffffffffu), t2 = (p1 >> 32) + (p2 & 0xffffffffu) + (t1 >> 32);
-  const std::uint32_t l3 = static_cast<std::uint32_t>((p2 >> 32) + p3 + (t2 >> 32)), l2 = static_cast<std::uint32_t>(t2),
-                      l1 = static_cast<std::uint32_t>(t1), l0 = static_cast<std::uint32_t>(p0);
+  const std::uint32_t l3 = static_cast<std::uint32_t>((p2 >> 32) + p3 + (t2 >> 32)),
+                      l2 = static_cast<std::uint32_t>(t2), l1 = static_cast<std::uint32_t>(t1),
+                      l0 = static_cast<std::uint32_t>(p0);
   return {(l3 << 2) | (l2 >> 30), (l2 << 2) | (l1 >> 30), (l1 << 2) | (l0 >> 30), l3 >> 30};
 }
 
 // 1/6 - z/120 + z^2/5040 - z^3/362880 in Q66, z in Q74 (z <= 2^-10.7).
 constexpr std::uint64_t sinf_cr_sin_poly(std::uint64_t z) noexcept {
-  return sinf_cr_f3_q66 - sinf_cr_mulhi(z, sinf_cr_f5_q56 - sinf_cr_mulhi(z, sinf_cr_f7_q46 - sinf_cr_mulhi(z, sinf_cr_f9_q36)));
+  return sinf_cr_f3_q66 -
+         sinf_cr_mulhi(z, sinf_cr_f5_q56 - sinf_cr_mulhi(z, sinf_cr_f7_q46 - sinf_cr_mulhi(z, sinf_cr_f9_q36)));
 }
 // 1 - cos theta = z/2 - z^2/24 + z^3/720 - z^4/40320 in Q74, z = theta^2 in Q74.
 constexpr std::uint64_t sinf_cr_cos_m1(std::uint64_t z) noexcept {
-  const std::uint64_t g = sinf_cr_mulhi(z, sinf_cr_f4_q68 - sinf_cr_mulhi(z, sinf_cr_f6_q58 - sinf_cr_mulhi(z, sinf_cr_f8_q48)));  // Q78
+  const std::uint64_t g =
+      sinf_cr_mulhi(z, sinf_cr_f4_q68 - sinf_cr_mulhi(z, sinf_cr_f6_q58 - sinf_cr_mulhi(z, sinf_cr_f8_q48)));  // Q78
   return (z >> 1) - (sinf_cr_mulhi(z, g) >> 14);
 }
 
@@ -198,7 +200,7 @@ constexpr std::uint32_t sinf_cr_kernel(const sinf_cr_frac& r, bool& hard) noexce
   const std::uint64_t lo = (std::uint64_t{r.f1} << 32) | r.f0, alo = bneg != 0 ? 0u - lo : lo;
   const std::uint32_t a2 = bneg != 0 ? ~d2 + (lo == 0 ? 1u : 0u) : d2, a1 = static_cast<std::uint32_t>(alo >> 32),
                       a0 = static_cast<std::uint32_t>(alo);
-  if (j == 0) {  // (A): sin theta in floating form; a2 >= 4 for every float (|v| >= 2^-29.86)
+  if (j == 0) {                        // (A): sin theta in floating form; a2 >= 4 for every float (|v| >= 2^-29.86)
     const int lz = __builtin_clz(a2);  // 6 .. 29
     const std::uint64_t mm = ((((std::uint64_t{a2} << 32) | a1) << lz) | (a0 >> (32 - lz)));
     const std::uint64_t ta = sinf_cr_mulhi(mm, sinf_cr_pi_2_q63);  // theta 2^(63 + lz), in [2^62, 2^64)
@@ -212,10 +214,10 @@ constexpr std::uint32_t sinf_cr_kernel(const sinf_cr_frac& r, bool& hard) noexce
     return sign | sinf_cr_round(rr << l, static_cast<std::uint32_t>(126 - ea - l), std::uint64_t{12} << l, hard);
   }
   const std::uint64_t vn = ((((std::uint64_t{a2} << 32) | a1) << 6) | (a0 >> 26));  // |v| in Q70
-  const std::uint64_t th = sinf_cr_mulhi(vn, sinf_cr_pi_2_q63);                      // |theta| in Q69
-  const std::uint64_t z = sinf_cr_mulhi(th, th);                                      // theta^2 in Q74
-  const std::uint64_t dm = sinf_cr_cos_m1(z);                                         // 1 - cos theta, Q74
-  if (j == 32) {  // (B): cos theta
+  const std::uint64_t th = sinf_cr_mulhi(vn, sinf_cr_pi_2_q63);                     // |theta| in Q69
+  const std::uint64_t z = sinf_cr_mulhi(th, th);                                    // theta^2 in Q74
+  const std::uint64_t dm = sinf_cr_cos_m1(z);                                       // 1 - cos theta, Q74
+  if (j == 32) {                                                                    // (B): cos theta
     return sign | sinf_cr_round(0u - ((dm + 512u) >> 10), 125u, 2u, hard);
   }
   // (C)
@@ -279,7 +281,8 @@ constexpr std::uint32_t sinf_cr_soft_bits(std::uint32_t ux, bool& hard) noexcept
 struct sinf_cr_dbl {
   // 32/pi = k1 + k2 + k3: k1 on the grid 2^-25 and k2 on 2^-54, each of at most 29 bits, k3 = RN of
   // the rest; k2r = RN(32/pi - k1); RN(pi/2) (tools/gen_sinf_cr/run.sh, MPFR).
-  static constexpr double k1 = 0x1.45f306dp+3, k2 = 0x1.9391054p-26, k3 = 0x1.4fe13abe8fa9ap-55, k2r = 0x1.9391054a7f09dp-26;
+  static constexpr double k1 = 0x1.45f306dp+3, k2 = 0x1.9391054p-26, k3 = 0x1.4fe13abe8fa9ap-55,
+                          k2r = 0x1.9391054a7f09dp-26;
   static constexpr double pi_2 = 0x1.921fb54442d18p+0;
   // sin((pi/32) f) = a1 f + a3 f^3 + a5 f^5 + ...: RN((pi/32)^k / k!) with its sign (same tool);
   // the first term left out, (pi/32)^7 f^7 / 7!, is below 2^-42.7 and 2^-38.4 of sin((pi/32) f).
@@ -290,23 +293,70 @@ struct sinf_cr_dbl {
   static constexpr double n32_over_pi = 0x1.45f306dc9c883p+3;  // RN(32/pi)
 };
 // RN(sin(k pi/32)), k = 0 .. 63 (sin 0 = sin pi = 0 exactly; tools/gen_sinf_cr/run.sh, MPFR).
-inline constexpr double sinf_cr_dnodes[64] = {
-    0x0p+0, 0x1.917a6bc29b42cp-4, 0x1.8f8b83c69a60bp-3, 0x1.294062ed59f06p-2,
-    0x1.87de2a6aea963p-2, 0x1.e2b5d3806f63bp-2, 0x1.1c73b39ae68c8p-1, 0x1.44cf325091dd6p-1,
-    0x1.6a09e667f3bcdp-1, 0x1.8bc806b151741p-1, 0x1.a9b66290ea1a3p-1, 0x1.c38b2f180bdb1p-1,
-    0x1.d906bcf328d46p-1, 0x1.e9f4156c62ddap-1, 0x1.f6297cff75cbp-1, 0x1.fd88da3d12526p-1,
-    0x1p+0, 0x1.fd88da3d12526p-1, 0x1.f6297cff75cbp-1, 0x1.e9f4156c62ddap-1,
-    0x1.d906bcf328d46p-1, 0x1.c38b2f180bdb1p-1, 0x1.a9b66290ea1a3p-1, 0x1.8bc806b151741p-1,
-    0x1.6a09e667f3bcdp-1, 0x1.44cf325091dd6p-1, 0x1.1c73b39ae68c8p-1, 0x1.e2b5d3806f63bp-2,
-    0x1.87de2a6aea963p-2, 0x1.294062ed59f06p-2, 0x1.8f8b83c69a60bp-3, 0x1.917a6bc29b42cp-4,
-    0x0p+0, -0x1.917a6bc29b42cp-4, -0x1.8f8b83c69a60bp-3, -0x1.294062ed59f06p-2,
-    -0x1.87de2a6aea963p-2, -0x1.e2b5d3806f63bp-2, -0x1.1c73b39ae68c8p-1, -0x1.44cf325091dd6p-1,
-    -0x1.6a09e667f3bcdp-1, -0x1.8bc806b151741p-1, -0x1.a9b66290ea1a3p-1, -0x1.c38b2f180bdb1p-1,
-    -0x1.d906bcf328d46p-1, -0x1.e9f4156c62ddap-1, -0x1.f6297cff75cbp-1, -0x1.fd88da3d12526p-1,
-    -0x1p+0, -0x1.fd88da3d12526p-1, -0x1.f6297cff75cbp-1, -0x1.e9f4156c62ddap-1,
-    -0x1.d906bcf328d46p-1, -0x1.c38b2f180bdb1p-1, -0x1.a9b66290ea1a3p-1, -0x1.8bc806b151741p-1,
-    -0x1.6a09e667f3bcdp-1, -0x1.44cf325091dd6p-1, -0x1.1c73b39ae68c8p-1, -0x1.e2b5d3806f63bp-2,
-    -0x1.87de2a6aea963p-2, -0x1.294062ed59f06p-2, -0x1.8f8b83c69a60bp-3, -0x1.917a6bc29b42cp-4};
+inline constexpr double sinf_cr_dnodes[64] = {0x0p+0,
+                                              0x1.917a6bc29b42cp-4,
+                                              0x1.8f8b83c69a60bp-3,
+                                              0x1.294062ed59f06p-2,
+                                              0x1.87de2a6aea963p-2,
+                                              0x1.e2b5d3806f63bp-2,
+                                              0x1.1c73b39ae68c8p-1,
+                                              0x1.44cf325091dd6p-1,
+                                              0x1.6a09e667f3bcdp-1,
+                                              0x1.8bc806b151741p-1,
+                                              0x1.a9b66290ea1a3p-1,
+                                              0x1.c38b2f180bdb1p-1,
+                                              0x1.d906bcf328d46p-1,
+                                              0x1.e9f4156c62ddap-1,
+                                              0x1.f6297cff75cbp-1,
+                                              0x1.fd88da3d12526p-1,
+                                              0x1p+0,
+                                              0x1.fd88da3d12526p-1,
+                                              0x1.f6297cff75cbp-1,
+                                              0x1.e9f4156c62ddap-1,
+                                              0x1.d906bcf328d46p-1,
+                                              0x1.c38b2f180bdb1p-1,
+                                              0x1.a9b66290ea1a3p-1,
+                                              0x1.8bc806b151741p-1,
+                                              0x1.6a09e667f3bcdp-1,
+                                              0x1.44cf325091dd6p-1,
+                                              0x1.1c73b39ae68c8p-1,
+                                              0x1.e2b5d3806f63bp-2,
+                                              0x1.87de2a6aea963p-2,
+                                              0x1.294062ed59f06p-2,
+                                              0x1.8f8b83c69a60bp-3,
+                                              0x1.917a6bc29b42cp-4,
+                                              0x0p+0,
+                                              -0x1.917a6bc29b42cp-4,
+                                              -0x1.8f8b83c69a60bp-3,
+                                              -0x1.294062ed59f06p-2,
+                                              -0x1.87de2a6aea963p-2,
+                                              -0x1.e2b5d3806f63bp-2,
+                                              -0x1.1c73b39ae68c8p-1,
+                                              -0x1.44cf325091dd6p-1,
+                                              -0x1.6a09e667f3bcdp-1,
+                                              -0x1.8bc806b151741p-1,
+                                              -0x1.a9b66290ea1a3p-1,
+                                              -0x1.c38b2f180bdb1p-1,
+                                              -0x1.d906bcf328d46p-1,
+                                              -0x1.e9f4156c62ddap-1,
+                                              -0x1.f6297cff75cbp-1,
+                                              -0x1.fd88da3d12526p-1,
+                                              -0x1p+0,
+                                              -0x1.fd88da3d12526p-1,
+                                              -0x1.f6297cff75cbp-1,
+                                              -0x1.e9f4156c62ddap-1,
+                                              -0x1.d906bcf328d46p-1,
+                                              -0x1.c38b2f180bdb1p-1,
+                                              -0x1.a9b66290ea1a3p-1,
+                                              -0x1.8bc806b151741p-1,
+                                              -0x1.6a09e667f3bcdp-1,
+                                              -0x1.44cf325091dd6p-1,
+                                              -0x1.1c73b39ae68c8p-1,
+                                              -0x1.e2b5d3806f63bp-2,
+                                              -0x1.87de2a6aea963p-2,
+                                              -0x1.294062ed59f06p-2,
+                                              -0x1.8f8b83c69a60bp-3,
+                                              -0x1.917a6bc29b42cp-4};
 
 // Per node k, sin((pi/32)(k + f)) ~ S + C a1 f + S b2 f^2 + C a3 f^3 + S b4 f^4 + C a5 f^5,
 // S = sin(k pi/32), C = cos(k pi/32) = sin((k + 16) pi/32): the products, each rounded.
@@ -355,7 +405,8 @@ constexpr sinf_cr_dred sinf_cr_dreduce_large(float x, std::uint32_t ax) noexcept
   // i = round(16 fr) (fr in quarter turns); 16 fr - i as the signed 64 bits top 2^-60 plus f0 2^-92.
   const std::uint32_t i = ((fr.f2 >> 27) + 1u) >> 1;
   const std::uint64_t top = ((std::uint64_t{fr.f2} << 32) | fr.f1) - (std::uint64_t{i} << 60);
-  const double f = ROTKIT_MUL(static_cast<double>(static_cast<std::int64_t>(top)), 0x1p-60) + ROTKIT_MUL(static_cast<double>(fr.f0), 0x1p-92);
+  const double f = ROTKIT_MUL(static_cast<double>(static_cast<std::int64_t>(top)), 0x1p-60) +
+                   ROTKIT_MUL(static_cast<double>(fr.f0), 0x1p-92);
   const unsigned n = (16u * fr.q + i) & 63u;
   return x < 0 ? sinf_cr_dred{-f, (64u - n) & 63u} : sinf_cr_dred{f, n};
 }
@@ -381,7 +432,8 @@ template <int Out>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline, cold))
 #endif
-constexpr float sinf_cr_soft_slow(std::uint32_t ux) noexcept {
+constexpr float
+sinf_cr_soft_slow(std::uint32_t ux) noexcept {
   bool hard = false;
   return __builtin_bit_cast(float, sinf_cr_soft_bits<Out>(ux, hard)) + 0x1p-100f;
 }
@@ -392,7 +444,8 @@ template <int Out>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
-constexpr float sinf_cr_host_rare(float x) noexcept {
+constexpr float
+sinf_cr_host_rare(float x) noexcept {
   const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
   if (ax < 0x39800000u) return sinf_cr_tiny<Out>(x, ax);
   if (ax >= 0x7f800000u) return sinf_cr_nan(ux, ax);
@@ -438,15 +491,18 @@ constexpr float sinf_cr(float x) noexcept {
 constexpr sincosf_cr_result sincosf_cr_host_from(std::uint32_t ux, sinf_cr_dred red) noexcept {
   using k = sinf_cr_dbl;
   const double f = red.f, z = ROTKIT_MUL(f, f), sn = sinf_cr_dnodes[red.n], cn = sinf_cr_dnodes[(red.n + 16u) & 63u],
-               st = ROTKIT_MUL(f, k::a1 + ROTKIT_MUL(z, k::a3 + ROTKIT_MUL(z, k::a5))), cm = ROTKIT_MUL(z, k::b2 + ROTKIT_MUL(z, k::b4)),
-               ys = sn + (ROTKIT_MUL(sn, cm) + ROTKIT_MUL(cn, st)), yc = cn + (ROTKIT_MUL(cn, cm) - ROTKIT_MUL(sn, st));
-  return {sinf_cr_dhard(ys) ? sinf_cr_soft_slow<0>(ux) : static_cast<float>(ys), sinf_cr_dhard(yc) ? sinf_cr_soft_slow<1>(ux) : static_cast<float>(yc)};
+               st = ROTKIT_MUL(f, k::a1 + ROTKIT_MUL(z, k::a3 + ROTKIT_MUL(z, k::a5))),
+               cm = ROTKIT_MUL(z, k::b2 + ROTKIT_MUL(z, k::b4)), ys = sn + (ROTKIT_MUL(sn, cm) + ROTKIT_MUL(cn, st)),
+               yc = cn + (ROTKIT_MUL(cn, cm) - ROTKIT_MUL(sn, st));
+  return {sinf_cr_dhard(ys) ? sinf_cr_soft_slow<0>(ux) : static_cast<float>(ys),
+          sinf_cr_dhard(yc) ? sinf_cr_soft_slow<1>(ux) : static_cast<float>(yc)};
 }
 
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
-constexpr sincosf_cr_result sincosf_cr_host_rare(float x) noexcept {
+constexpr sincosf_cr_result
+sincosf_cr_host_rare(float x) noexcept {
   const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
   if (ax < 0x39800000u) return {sinf_cr_tiny<0>(x, ax), sinf_cr_tiny<1>(x, ax)};
   if (ax >= 0x7f800000u) return {sinf_cr_nan(ux, ax), sinf_cr_nan(ux, ax)};
@@ -473,10 +529,10 @@ constexpr sincosf_cr_result sincosf_cr(float x) noexcept {
 
 template <int Out>
 constexpr float sinf_cr_auto(float x) noexcept {
-  return sinf_cr<Out, ROTKIT_DETAIL_SOFT_DOUBLE != 0>(x);
+  return sinf_cr < Out, ROTKIT_DETAIL_SOFT_DOUBLE != 0 > (x);
 }
 constexpr sincosf_cr_result sincosf_cr_auto(float x) noexcept {
-  return sincosf_cr<ROTKIT_DETAIL_SOFT_DOUBLE != 0>(x);
+  return sincosf_cr < ROTKIT_DETAIL_SOFT_DOUBLE != 0 > (x);
 }
 
 }  // namespace rotkit::detail

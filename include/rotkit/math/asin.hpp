@@ -54,8 +54,7 @@ struct asin_coefficients<double> {
                                   -0x1.48228b5688f3bp-5, 0x1.9efe07501b288p-11, 0x1.23de10dfdf709p-15};
   static constexpr double q[5] = {1.0, -0x1.33a271c8a2d4bp+1, 0x1.02ae59c598ac8p+1, -0x1.6066c1b8d0159p-1,
                                   0x1.3b8c5b12e9282p-4};
-  static constexpr double d[5] = {p[1] - p[0] * q[1], p[2] - p[0] * q[2], p[3] - p[0] * q[3],
-                                  p[4] - p[0] * q[4], p[5]};
+  static constexpr double d[5] = {p[1] - p[0] * q[1], p[2] - p[0] * q[2], p[3] - p[0] * q[3], p[4] - p[0] * q[4], p[5]};
   static constexpr double tiny = 0x1p-27;  // below it asin(x) rounds to x (x^2/6 < 2^-56)
 };
 
@@ -82,9 +81,9 @@ template <class T>
 constexpr dword<T> asin_kernel(dword<T> a, dword<T> t) noexcept {
   using c = asin_coefficients<T>;
   dword<T> a3 = two_prod(a.hi, t.hi);
-  a3.lo += ROTKIT_MUL(a.hi, t.lo) + ROTKIT_MUL(a.lo, t.hi);                      // a^3
+  a3.lo += ROTKIT_MUL(a.hi, t.lo) + ROTKIT_MUL(a.lo, t.hi);  // a^3
   dword<T> m = two_prod(a3.hi, c::p[0]);
-  m.lo += ROTKIT_MUL(a3.lo, c::p[0]);                                 // p0 a^3 (p0 ~ 1/6 is a T: exact)
+  m.lo += ROTKIT_MUL(a3.lo, c::p[0]);  // p0 a^3 (p0 ~ 1/6 is a T: exact)
   const T tail = ROTKIT_MUL(a3.hi * t.hi, asin_poly(c::d, t.hi) / asin_poly(c::q, t.hi));  // a^5 D/Q
   const dword<T> s = two_sum(a.hi, m.hi);
   const T lo = ((m.lo + tail) + a.lo) + s.lo;
@@ -96,7 +95,7 @@ template <class T>
 constexpr dword<T> twice_asin_sqrt_half(T ax) noexcept {
   const T z = ROTKIT_MUL(T(1) - ax, T(0.5));  // exact: Sterbenz, then a halving of a normal number
   if (exactly_equal(z, T(0))) return {T(0), T(0)};
-  const T s = math::sqrt(z);          // correctly rounded
+  const T s = math::sqrt(z);  // correctly rounded
   const dword<T> s2 = two_prod(s, s);
   const T ds = ((z - s2.hi) - s2.lo) / (T(2) * s);  // sqrt z = s + ds to ~u^2 (z - s2.hi exact)
   const dword<T> k = asin_kernel(fast_two_sum(s, ds), dword<T>{z, T(0)});
@@ -116,7 +115,7 @@ constexpr T asin(T x) noexcept {
   using c = detail::constants<T>;
   if (detail::is_nan(x)) return x;
   const T ax = detail::abs(x);
-  if (ax > T(1)) return detail::quiet_nan<T>();  // also +-Inf
+  if (ax > T(1)) return detail::quiet_nan<T>();           // also +-Inf
   if (ax < detail::asin_coefficients<T>::tiny) return x;  // +-0 and subnormals included
   T r = T(0);
   if (ax <= T(0.5)) {
@@ -140,14 +139,14 @@ constexpr T acos(T x) noexcept {
   if (detail::is_nan(x)) return x;
   const T ax = detail::abs(x);
   if (ax > T(1)) return detail::quiet_nan<T>();
-  if (ax <= T(0.5)) {  // pi/2 - asin x, at least pi/3: no cancellation
+  if (ax <= T(0.5)) {             // pi/2 - asin x, at least pi/3: no cancellation
     detail::dword<T> k{x, T(0)};  // asin x = x below tiny (no arithmetic on a subnormal x)
     if (ax >= detail::asin_coefficients<T>::tiny) k = detail::asin_kernel(k, detail::two_prod(x, x));
     const detail::dword<T> d = detail::two_sum(c::pi_2.hi, -k.hi);
     return d.hi + ((d.lo + c::pi_2.lo) - k.lo);
   }
   const detail::dword<T> k = detail::twice_asin_sqrt_half(ax);
-  if (!detail::sign_bit(x)) return k.hi + k.lo;  // 2 asin(s); acos(1) = +0
+  if (!detail::sign_bit(x)) return k.hi + k.lo;                 // 2 asin(s); acos(1) = +0
   const detail::dword<T> d = detail::two_sum(c::pi.hi, -k.hi);  // pi - 2 asin(s) >= 2 pi/3
   return d.hi + ((d.lo + c::pi.lo) - k.lo);
 }

@@ -24,18 +24,18 @@ struct atan_coefficients;
 
 template <>
 struct atan_coefficients<double> {
-  static constexpr double c[11] = {
-      0x1.555555555550dp-2,  -0x1.999999998ebc4p-3, 0x1.24924920083ffp-3,  -0x1.c71c6fe231671p-4,
-      0x1.745cdc54c206ep-4,  -0x1.3b0f2af749a6dp-4, 0x1.10d66a0d03d51p-4,  -0x1.dde2d52defd9ap-5,
-      0x1.97b4b24760debp-5,  -0x1.2b4442c6a6c2fp-5, 0x1.0ad3ae322da11p-6};
+  static constexpr double c[11] = {0x1.555555555550dp-2,  -0x1.999999998ebc4p-3, 0x1.24924920083ffp-3,
+                                   -0x1.c71c6fe231671p-4, 0x1.745cdc54c206ep-4,  -0x1.3b0f2af749a6dp-4,
+                                   0x1.10d66a0d03d51p-4,  -0x1.dde2d52defd9ap-5, 0x1.97b4b24760debp-5,
+                                   -0x1.2b4442c6a6c2fp-5, 0x1.0ad3ae322da11p-6};
   static constexpr double tiny = 0x1p-27;  // atan(t) rounds to t below it
   static constexpr double huge = 0x1p66;   // atan(t) rounds to pi/2 above it
 };
 
 template <>
 struct atan_coefficients<float> {
-  static constexpr float c[5] = {3.3333328366e-01f, -1.9999158382e-01f, 1.4253635705e-01f,
-                                 -1.0648017377e-01f, 6.1687607318e-02f};
+  static constexpr float c[5] = {3.3333328366e-01f, -1.9999158382e-01f, 1.4253635705e-01f, -1.0648017377e-01f,
+                                 6.1687607318e-02f};
   static constexpr float tiny = 0x1p-12f;
   static constexpr float huge = 0x1p26f;
 };

@@ -6,8 +6,8 @@
 // rounded too, the run-time path uses the instruction where the target has one (SSE2 sqrtsd/sqrtss,
 // ARM VFP vsqrt), through inline assembly rather than __builtin_sqrt, which would keep a call to
 // libm's sqrt for errno. Same bits either way; tests/trig_accuracy_test.cpp checks the run-time
-// path against MPFR and static_tests/trig.cpp the compile-time one. hypot scales by a power of two (no spurious overflow or underflow)
-// and sums the squares in double-word arithmetic, so its error stays below 1 ULP.
+// path against MPFR and static_tests/trig.cpp the compile-time one. hypot scales by a power of two (no spurious
+// overflow or underflow) and sums the squares in double-word arithmetic, so its error stays below 1 ULP.
 #ifndef ROTKIT_MATH_SQRT_HPP
 #define ROTKIT_MATH_SQRT_HPP
 

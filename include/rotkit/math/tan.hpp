@@ -74,27 +74,24 @@ template <>
 struct tan_constants<double> {
   // Sun fdlibm 5.3, k_sin.c S1..S6 and k_cos.c C1..C6 (as hexadecimal literals; the decimal and
   // bit-pattern spellings in fdlibm's source agree with these): minimax on [-pi/4, pi/4].
-  static constexpr double sin[6] = {-0x1.5555555555549p-3, 0x1.111111110f8a6p-7,
-                                    -0x1.a01a019c161d5p-13, 0x1.71de357b1fe7dp-19,
-                                    -0x1.ae5e68a2b9cebp-26, 0x1.5d93a5acfd57cp-33};
-  static constexpr double cos[6] = {0x1.555555555554cp-5, -0x1.6c16c16c15177p-10,
-                                    0x1.a01a019cb1590p-16, -0x1.27e4f809c52adp-22,
-                                    0x1.1ee9ebdb4b1c4p-29, -0x1.8fae9be8838d4p-37};
+  static constexpr double sin[6] = {-0x1.5555555555549p-3, 0x1.111111110f8a6p-7,   -0x1.a01a019c161d5p-13,
+                                    0x1.71de357b1fe7dp-19, -0x1.ae5e68a2b9cebp-26, 0x1.5d93a5acfd57cp-33};
+  static constexpr double cos[6] = {0x1.555555555554cp-5,   -0x1.6c16c16c15177p-10, 0x1.a01a019cb1590p-16,
+                                    -0x1.27e4f809c52adp-22, 0x1.1ee9ebdb4b1c4p-29,  -0x1.8fae9be8838d4p-37};
   // sin's cubic coefficient as a double-word: fdlibm's S1 is a double, used exactly.
   static constexpr dword<double> s1{sin[0], 0.0};
-  static constexpr double tiny_floor = 0x1p-80;               // below it r^3/3 is below u^2 |r|
-  static constexpr double sqrt3 = 0x1.bb67ae8584caap+0;       // RN(sqrt 3), MPFR (checked by the tests)
-  static constexpr double inv_sqrt3 = 0x1.279a74590331cp-1;   // RN(1/sqrt 3), MPFR (checked by the tests)
+  static constexpr double tiny_floor = 0x1p-80;              // below it r^3/3 is below u^2 |r|
+  static constexpr double sqrt3 = 0x1.bb67ae8584caap+0;      // RN(sqrt 3), MPFR (checked by the tests)
+  static constexpr double inv_sqrt3 = 0x1.279a74590331cp-1;  // RN(1/sqrt 3), MPFR (checked by the tests)
 };
 
 template <>
 struct tan_constants<float> {
   // Taylor: sin r = r - r^3/3! + ..., cos r = 1 - r^2/2! + r^4/4! - ...; every n! here is exact in
   // float, so each coefficient is correctly rounded.
-  static constexpr float sin[5] = {-1.0f / 6.0f, 1.0f / 120.0f, -1.0f / 5040.0f, 1.0f / 362880.0f,
-                                   -1.0f / 39916800.0f};
-  static constexpr float cos[5] = {1.0f / 24.0f, -1.0f / 720.0f, 1.0f / 40320.0f,
-                                   -1.0f / 3628800.0f, 1.0f / 479001600.0f};
+  static constexpr float sin[5] = {-1.0f / 6.0f, 1.0f / 120.0f, -1.0f / 5040.0f, 1.0f / 362880.0f, -1.0f / 39916800.0f};
+  static constexpr float cos[5] = {1.0f / 24.0f, -1.0f / 720.0f, 1.0f / 40320.0f, -1.0f / 3628800.0f,
+                                   1.0f / 479001600.0f};
   // -1/6 = hi + lo exactly to 2^-50 (hi = RN(-1/6), lo = RN(-1/6 - hi); checked by the tests):
   // float's Taylor coefficient -1/6 rounded to float would cost up to 0.08 ULP here.
   static constexpr dword<float> s1{-0x1.555556p-3f, 0x1.555556p-28f};
@@ -117,9 +114,9 @@ constexpr dword<T> sin_dword(dword<T> r) noexcept {
   using k = tan_constants<T>;
   const dword<T> z = two_prod(r.hi, r.hi);  // r.hi^2 exactly
   dword<T> r3 = two_prod(z.hi, r.hi);
-  r3.lo += ROTKIT_MUL(z.lo, r.hi) + ROTKIT_MUL(T(3) * z.hi, r.lo);  // r^3 = r.hi^3 + 3 r.hi^2 r.lo + O(r.lo^2)
-  const dword<T> m = mul(r3, tan_constants<T>::s1);          // s1 r^3
-  const T tail = ROTKIT_MUL(r3.hi, z.hi * horner(k::sin, 1, z.hi));   // r^5 P(r^2): <= 0.0025 |r|
+  r3.lo += ROTKIT_MUL(z.lo, r.hi) + ROTKIT_MUL(T(3) * z.hi, r.lo);   // r^3 = r.hi^3 + 3 r.hi^2 r.lo + O(r.lo^2)
+  const dword<T> m = mul(r3, tan_constants<T>::s1);                  // s1 r^3
+  const T tail = ROTKIT_MUL(r3.hi, z.hi * horner(k::sin, 1, z.hi));  // r^5 P(r^2): <= 0.0025 |r|
   const dword<T> s = two_sum(r.hi, m.hi);
   const T lo = ((m.lo + tail) + r.lo) + s.lo;
   return fast_two_sum(s.hi, lo);
@@ -134,7 +131,8 @@ constexpr dword<T> cos_dword(dword<T> r) noexcept {
   const T hz = ROTKIT_MUL(T(0.5), z.hi);
   const T w = T(1) - hz;
   // (1 - w) - hz is the exact rounding error of w (Sterbenz: w >= 1/2).
-  const T tail = (((T(1) - w) - hz) - ROTKIT_MUL(T(0.5), z.lo)) + (ROTKIT_MUL(z.hi * z.hi, horner(k::cos, 0, z.hi)) - ROTKIT_MUL(r.hi, r.lo));
+  const T tail = (((T(1) - w) - hz) - ROTKIT_MUL(T(0.5), z.lo)) +
+                 (ROTKIT_MUL(z.hi * z.hi, horner(k::cos, 0, z.hi)) - ROTKIT_MUL(r.hi, r.lo));
   return fast_two_sum(w, tail);
 }
 
@@ -163,7 +161,8 @@ constexpr T tan_kernel(dword<T> r, bool odd) noexcept {
     }
     // -cot r = -(1/r - r/3 - ...): the reciprocal of r.hi + r.lo as q + q*e. Near a pole in
     // radians |r| >= 2^-61 (double) / 2^-30 (float), so 1/r cannot overflow.
-    if (exactly_equal(r.hi, T(0))) return sign_bit(r.hi) ? infinity<T>() : -infinity<T>();  // unreachable from math::tan
+    if (exactly_equal(r.hi, T(0)))
+      return sign_bit(r.hi) ? infinity<T>() : -infinity<T>();  // unreachable from math::tan
     const T q = T(1) / r.hi;
     const dword<T> p = two_prod(q, r.hi);
     const T e = ((T(1) - p.hi) - p.lo) - ROTKIT_MUL(q, r.lo);  // 1 - q r, to ~u^2

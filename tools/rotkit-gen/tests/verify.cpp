@@ -14,30 +14,30 @@
 
 #include <rotkit/lut.hpp>
 
-#include "default.h"
-#include "sin_q15_1000.h"
-#include "cos_q15_6_quarter.h"
-#include "sincos_q15_4096.h"
-#include "sin_q31_1.h"
-#include "cos_q31_360.h"
-#include "sincos_q31_1024.h"
-#include "sin_float_256_quarter.h"
-#include "cos_float_100_range.h"
-#include "sincos_float_64.h"
-#include "sin_double_2048.h"
 #include "cos_double_37_range.h"
+#include "cos_float_100_range.h"
+#include "cos_q15_6_quarter.h"
+#include "cos_q31_360.h"
+#include "default.h"
+#include "sin_double_2048.h"
+#include "sin_float_256_quarter.h"
+#include "sin_q15_1000.h"
+#include "sin_q31_1.h"
 #include "sincos_double_12_quarter.h"
+#include "sincos_float_64.h"
+#include "sincos_q15_4096.h"
+#include "sincos_q31_1024.h"
 
-#include "sin_q15_1000_cxx.hpp"
+#include "cos_double_37_range_cxx.hpp"
+#include "cos_float_100_range_cxx.hpp"
 #include "cos_q15_6_quarter_cxx.hpp"
-#include "sincos_q15_4096_cxx.hpp"
-#include "sin_q31_1_cxx.hpp"
 #include "cos_q31_360_cxx.hpp"
 #include "sin_float_256_quarter_cxx.hpp"
-#include "cos_float_100_range_cxx.hpp"
-#include "sincos_float_64_cxx.hpp"
-#include "cos_double_37_range_cxx.hpp"
+#include "sin_q15_1000_cxx.hpp"
+#include "sin_q31_1_cxx.hpp"
 #include "sincos_double_12_quarter_cxx.hpp"
+#include "sincos_float_64_cxx.hpp"
+#include "sincos_q15_4096_cxx.hpp"
 
 int plain_cxx_check();  // cxx_plain.cpp
 
@@ -104,7 +104,8 @@ static_assert(all_same(r_sincos_double_12_quarter, gen_sincos_double_12_quarter_
 // The run-time-N entry functions the generator uses, at compile time.
 static_assert(lut::try_sin_entry<q15>(lut::full_turn, 1000, 123)->raw() == r_sin_q15_1000[123].raw());
 static_assert(*lut::try_cos_entry<double>(sevenths_range, 37, 36) == r_cos_double_37_range[36]);
-static_assert(!lut::try_sin_entry<float>(lut::full_turn, 0, 0) && !lut::try_cos_entry<q31>(lut::turn_range{1, 1, 4}, 8, 0));
+static_assert(!lut::try_sin_entry<float>(lut::full_turn, 0, 0) &&
+              !lut::try_cos_entry<q31>(lut::turn_range{1, 1, 4}, 8, 0));
 
 // ---- run time: the C headers, bit for bit ----
 template <class T>
