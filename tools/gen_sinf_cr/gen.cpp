@@ -42,7 +42,8 @@ int main() {
     mpfr_div_ui(a, a, 32, MPFR_RNDN);
     mpfr_sin_cos(s, c, a, MPFR_RNDN);
     const std::uint64_t sv = j == 0 ? 0 : fixed(s, 64), cv = j == 0 ? 0 : fixed(c, 64);
-    std::printf("    {0x%016llxu, 0x%016llxu},  // %d\n", static_cast<unsigned long long>(sv), static_cast<unsigned long long>(cv), j);
+    std::printf("    {0x%016llxu, 0x%016llxu},  // %d\n", static_cast<unsigned long long>(sv),
+                static_cast<unsigned long long>(cv), j);
   }
   // 1/n! in the formats of the kernel: {n, q}.
   const int coef[][2] = {{3, 66}, {5, 56}, {7, 46}, {9, 36}, {4, 68}, {6, 58}, {8, 48}};
@@ -137,8 +138,8 @@ int main() {
     mpfr_sub_d(fh, fh, static_cast<double>(a2), MPFR_RNDN);
     const float a3 = mpfr_get_flt(fh, MPFR_RNDN);
     mpfr_sub_d(fh, fh, static_cast<double>(a3), MPFR_RNDN);
-    std::printf("A1 %a A2 %a A3 %a (rest %a)\n", static_cast<double>(a1), static_cast<double>(a2), static_cast<double>(a3),
-                mpfr_get_d(fh, MPFR_RNDN));
+    std::printf("A1 %a A2 %a A3 %a (rest %a)\n", static_cast<double>(a1), static_cast<double>(a2),
+                static_cast<double>(a3), mpfr_get_d(fh, MPFR_RNDN));
     mpfr_ui_div(fh, 1, pq, MPFR_RNDN);
     std::printf("RN_float(128/pi) %a\n", static_cast<double>(mpfr_get_flt(fh, MPFR_RNDN)));
     const float ph = mpfr_get_flt(pi2, MPFR_RNDN);

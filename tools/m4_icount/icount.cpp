@@ -1,17 +1,17 @@
 // tools/m4_icount/icount.cpp — instructions per call of the float-only path of
 // detail/sinf_cr.hpp (what math::sin, cos and sincos of a float run on the Cortex-M4F) and of
 // newlib's sinf and cosf, counted under QEMU with -icount shift=0 (one instruction per virtual
-// nanosecond) by SysTick on the 25 MHz system clock (one tick per 40 instructions). The counter is validated first on 40,000 NOPs (expected 1,000 ticks plus the
-// loop's own instructions). Per function and input range: 1024 inputs, the time of the loop of
-// calls minus that of the same loop calling an empty out-of-line function, divided by 1024.
+// nanosecond) by SysTick on the 25 MHz system clock (one tick per 40 instructions). The counter is validated first on
+// 40,000 NOPs (expected 1,000 ticks plus the loop's own instructions). Per function and input range: 1024 inputs, the
+// time of the loop of calls minus that of the same loop calling an empty out-of-line function, divided by 1024.
 //   tools/m4_icount/run.sh
 #include <rotkit/detail/sinf_cr.hpp>
 #include <rotkit/math/sincos.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <unistd.h>
 
 namespace {
 volatile std::uint32_t* const syst_csr = reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
@@ -62,7 +62,8 @@ extern "C" int rotkit_fw_main() {
     const std::uint32_t t0 = now();
     for (int k = 0; k < 40; ++k) __asm__ volatile(".rept 1000\n\tnop\n\t.endr" ::: "memory");
     const std::uint32_t t1 = now();
-    std::snprintf(buf, sizeof buf, "validation: 40000 NOPs (+ about 120 loop instructions) = %lu ticks = %lu instructions\n",
+    std::snprintf(buf, sizeof buf,
+                  "validation: 40000 NOPs (+ about 120 loop instructions) = %lu ticks = %lu instructions\n",
                   static_cast<unsigned long>(ticks(t0, t1)), static_cast<unsigned long>(ticks(t0, t1) * 40u));
     say(buf);
   }
@@ -76,8 +77,8 @@ extern "C" int rotkit_fw_main() {
   const struct {
     const char* name;
     float (*f)(float);
-  } fs[] = {{"sinf_cr<0, soft>", cr_sin}, {"sinf_cr<1, soft>", cr_cos}, {"sincosf_cr<soft> (+ sum)", cr_sincos},
-            {"math::sin<float>", math_sin}, {"newlib sinf", newlib_sin}, {"newlib cosf", newlib_cos}};
+  } fs[] = {{"sinf_cr<0, soft>", cr_sin},   {"sinf_cr<1, soft>", cr_cos}, {"sincosf_cr<soft> (+ sum)", cr_sincos},
+            {"math::sin<float>", math_sin}, {"newlib sinf", newlib_sin},  {"newlib cosf", newlib_cos}};
   const float* sets[2] = {xs_pi, xs_1e4};
   const char* set_names[2] = {"[-pi, pi]", "[-1e4, 1e4]"};
   for (int r = 0; r < 2; ++r) {

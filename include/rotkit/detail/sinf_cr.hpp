@@ -184,14 +184,13 @@ inline constexpr sinf_cr_limbs_t sinf_cr_limbs = [] {
 // sin((pi/2) k/32) 2^64 rounded to nearest, k = 0 .. 31 (tools/gen_sinf_cr/run.sh, MPFR);
 // cos((pi/2) j/32) = sin((pi/2) (32 - j)/32) is entry 32 - j.
 inline constexpr std::uint64_t sinf_cr_nodes[32] = {
-    0x0000000000000000u, 0x0c8fb2f886ec09f3u, 0x1917a6bc29b42be2u, 0x259020dd1cc27445u,
-    0x31f17078d34c156du, 0x3e33f2f642be355fu, 0x4a5018bb567c16a3u, 0x563e69d6ac7f73f8u,
-    0x61f78a9abaa58b47u, 0x6d744027857300aeu, 0x78ad74e01bd8ec78u, 0x839c3cc917ff6cb5u,
-    0x8e39d9cd73464365u, 0x987fbfe70b81a708u, 0xa267992848eeb0c0u, 0xabeb49a46764fd15u,
-    0xb504f333f9de6484u, 0xbdaef913557d76f1u, 0xc5e40358a8ba05a7u, 0xcd9f023f9c3a059eu,
-    0xd4db3148750d181au, 0xdb941a28cb71ec87u, 0xe1c5978c05ed8692u, 0xe76bd7a1e63b9786u,
-    0xec835e79946a3145u, 0xf1090827b43725fdu, 0xf4fa0ab6316ed2ecu, 0xf853f7dc9186b953u,
-    0xfb14be7fbae58156u, 0xfd3aabf84528b50cu, 0xfec46d1e89292cf0u, 0xffb10f1bcb6bef1du};
+    0x0000000000000000u, 0x0c8fb2f886ec09f3u, 0x1917a6bc29b42be2u, 0x259020dd1cc27445u, 0x31f17078d34c156du,
+    0x3e33f2f642be355fu, 0x4a5018bb567c16a3u, 0x563e69d6ac7f73f8u, 0x61f78a9abaa58b47u, 0x6d744027857300aeu,
+    0x78ad74e01bd8ec78u, 0x839c3cc917ff6cb5u, 0x8e39d9cd73464365u, 0x987fbfe70b81a708u, 0xa267992848eeb0c0u,
+    0xabeb49a46764fd15u, 0xb504f333f9de6484u, 0xbdaef913557d76f1u, 0xc5e40358a8ba05a7u, 0xcd9f023f9c3a059eu,
+    0xd4db3148750d181au, 0xdb941a28cb71ec87u, 0xe1c5978c05ed8692u, 0xe76bd7a1e63b9786u, 0xec835e79946a3145u,
+    0xf1090827b43725fdu, 0xf4fa0ab6316ed2ecu, 0xf853f7dc9186b953u, 0xfb14be7fbae58156u, 0xfd3aabf84528b50cu,
+    0xfec46d1e89292cf0u, 0xffb10f1bcb6bef1du};
 // pi/2 2^63 and 1/n! 2^k, rounded to nearest (same tool): the Q formats of the polynomials below.
 inline constexpr std::uint64_t sinf_cr_pi_2_q63 = 0xc90fdaa22168c235u;
 inline constexpr std::uint64_t sinf_cr_f3_q66 = 0xaaaaaaaaaaaaaaabu, sinf_cr_f5_q56 = 0x0002222222222222u,
@@ -219,18 +218,21 @@ constexpr sinf_cr_frac sinf_cr_reduce(std::uint32_t ax) noexcept {
                       w2 = (v2 << sh) | ((v3 >> 1) >> (31u - sh)), w3 = (v3 << sh) | ((v4 >> 1) >> (31u - sh));
   const std::uint64_t p3 = m * w0, p2 = m * w1, p1 = m * w2, p0 = m * w3;
   const std::uint64_t t1 = (p0 >> 32) + (p1 & 0xffffffffu), t2 = (p1 >> 32) + (p2 & 0xffffffffu) + (t1 >> 32);
-  const std::uint32_t l3 = static_cast<std::uint32_t>((p2 >> 32) + p3 + (t2 >> 32)), l2 = static_cast<std::uint32_t>(t2),
-                      l1 = static_cast<std::uint32_t>(t1), l0 = static_cast<std::uint32_t>(p0);
+  const std::uint32_t l3 = static_cast<std::uint32_t>((p2 >> 32) + p3 + (t2 >> 32)),
+                      l2 = static_cast<std::uint32_t>(t2), l1 = static_cast<std::uint32_t>(t1),
+                      l0 = static_cast<std::uint32_t>(p0);
   return {(l3 << 2) | (l2 >> 30), (l2 << 2) | (l1 >> 30), (l1 << 2) | (l0 >> 30), l3 >> 30};
 }
 
 // 1/6 - z/120 + z^2/5040 - z^3/362880 in Q66, z in Q74 (z <= 2^-10.7).
 constexpr std::uint64_t sinf_cr_sin_poly(std::uint64_t z) noexcept {
-  return sinf_cr_f3_q66 - sinf_cr_mulhi(z, sinf_cr_f5_q56 - sinf_cr_mulhi(z, sinf_cr_f7_q46 - sinf_cr_mulhi(z, sinf_cr_f9_q36)));
+  return sinf_cr_f3_q66 -
+         sinf_cr_mulhi(z, sinf_cr_f5_q56 - sinf_cr_mulhi(z, sinf_cr_f7_q46 - sinf_cr_mulhi(z, sinf_cr_f9_q36)));
 }
 // 1 - cos theta = z/2 - z^2/24 + z^3/720 - z^4/40320 in Q74, z = theta^2 in Q74.
 constexpr std::uint64_t sinf_cr_cos_m1(std::uint64_t z) noexcept {
-  const std::uint64_t g = sinf_cr_mulhi(z, sinf_cr_f4_q68 - sinf_cr_mulhi(z, sinf_cr_f6_q58 - sinf_cr_mulhi(z, sinf_cr_f8_q48)));  // Q78
+  const std::uint64_t g =
+      sinf_cr_mulhi(z, sinf_cr_f4_q68 - sinf_cr_mulhi(z, sinf_cr_f6_q58 - sinf_cr_mulhi(z, sinf_cr_f8_q48)));  // Q78
   return (z >> 1) - (sinf_cr_mulhi(z, g) >> 14);
 }
 
@@ -255,7 +257,7 @@ constexpr std::uint32_t sinf_cr_kernel(const sinf_cr_frac& r, bool& hard) noexce
   const std::uint64_t lo = (std::uint64_t{r.f1} << 32) | r.f0, alo = bneg != 0 ? 0u - lo : lo;
   const std::uint32_t a2 = bneg != 0 ? ~d2 + (lo == 0 ? 1u : 0u) : d2, a1 = static_cast<std::uint32_t>(alo >> 32),
                       a0 = static_cast<std::uint32_t>(alo);
-  if (j == 0) {  // (A): sin theta in floating form; a2 >= 4 for every float (|v| >= 2^-29.86)
+  if (j == 0) {                        // (A): sin theta in floating form; a2 >= 4 for every float (|v| >= 2^-29.86)
     const int lz = __builtin_clz(a2);  // 6 .. 29
     const std::uint64_t mm = ((((std::uint64_t{a2} << 32) | a1) << lz) | (a0 >> (32 - lz)));
     const std::uint64_t ta = sinf_cr_mulhi(mm, sinf_cr_pi_2_q63);  // theta 2^(63 + lz), in [2^62, 2^64)
@@ -269,10 +271,10 @@ constexpr std::uint32_t sinf_cr_kernel(const sinf_cr_frac& r, bool& hard) noexce
     return sign | sinf_cr_round(rr << l, static_cast<std::uint32_t>(126 - ea - l), std::uint64_t{12} << l, hard);
   }
   const std::uint64_t vn = ((((std::uint64_t{a2} << 32) | a1) << 6) | (a0 >> 26));  // |v| in Q70
-  const std::uint64_t th = sinf_cr_mulhi(vn, sinf_cr_pi_2_q63);                      // |theta| in Q69
-  const std::uint64_t z = sinf_cr_mulhi(th, th);                                      // theta^2 in Q74
-  const std::uint64_t dm = sinf_cr_cos_m1(z);                                         // 1 - cos theta, Q74
-  if (j == 32) {  // (B): cos theta
+  const std::uint64_t th = sinf_cr_mulhi(vn, sinf_cr_pi_2_q63);                     // |theta| in Q69
+  const std::uint64_t z = sinf_cr_mulhi(th, th);                                    // theta^2 in Q74
+  const std::uint64_t dm = sinf_cr_cos_m1(z);                                       // 1 - cos theta, Q74
+  if (j == 32) {                                                                    // (B): cos theta
     return sign | sinf_cr_round(0u - ((dm + 512u) >> 10), 125u, 2u, hard);
   }
   // (C)
@@ -336,7 +338,8 @@ constexpr std::uint32_t sinf_cr_soft_bits(std::uint32_t ux, bool& hard) noexcept
 struct sinf_cr_dbl {
   // 32/pi = k1 + k2 + k3: k1 on the grid 2^-25 and k2 on 2^-54, each of at most 29 bits, k3 = RN of
   // the rest; k2r = RN(32/pi - k1); RN(pi/2) (tools/gen_sinf_cr/run.sh, MPFR).
-  static constexpr double k1 = 0x1.45f306dp+3, k2 = 0x1.9391054p-26, k3 = 0x1.4fe13abe8fa9ap-55, k2r = 0x1.9391054a7f09dp-26;
+  static constexpr double k1 = 0x1.45f306dp+3, k2 = 0x1.9391054p-26, k3 = 0x1.4fe13abe8fa9ap-55,
+                          k2r = 0x1.9391054a7f09dp-26;
   static constexpr double pi_2 = 0x1.921fb54442d18p+0;
   // sin((pi/32) f) = a1 f + a3 f^3 + a5 f^5 + ...: RN((pi/32)^k / k!) with its sign (same tool);
   // the first term left out, (pi/32)^7 f^7 / 7!, is below 2^-42.7 and 2^-38.4 of sin((pi/32) f).
@@ -347,23 +350,70 @@ struct sinf_cr_dbl {
   static constexpr double n32_over_pi = 0x1.45f306dc9c883p+3;  // RN(32/pi)
 };
 // RN(sin(k pi/32)), k = 0 .. 63 (sin 0 = sin pi = 0 exactly; tools/gen_sinf_cr/run.sh, MPFR).
-inline constexpr double sinf_cr_dnodes[64] = {
-    0x0p+0, 0x1.917a6bc29b42cp-4, 0x1.8f8b83c69a60bp-3, 0x1.294062ed59f06p-2,
-    0x1.87de2a6aea963p-2, 0x1.e2b5d3806f63bp-2, 0x1.1c73b39ae68c8p-1, 0x1.44cf325091dd6p-1,
-    0x1.6a09e667f3bcdp-1, 0x1.8bc806b151741p-1, 0x1.a9b66290ea1a3p-1, 0x1.c38b2f180bdb1p-1,
-    0x1.d906bcf328d46p-1, 0x1.e9f4156c62ddap-1, 0x1.f6297cff75cbp-1, 0x1.fd88da3d12526p-1,
-    0x1p+0, 0x1.fd88da3d12526p-1, 0x1.f6297cff75cbp-1, 0x1.e9f4156c62ddap-1,
-    0x1.d906bcf328d46p-1, 0x1.c38b2f180bdb1p-1, 0x1.a9b66290ea1a3p-1, 0x1.8bc806b151741p-1,
-    0x1.6a09e667f3bcdp-1, 0x1.44cf325091dd6p-1, 0x1.1c73b39ae68c8p-1, 0x1.e2b5d3806f63bp-2,
-    0x1.87de2a6aea963p-2, 0x1.294062ed59f06p-2, 0x1.8f8b83c69a60bp-3, 0x1.917a6bc29b42cp-4,
-    0x0p+0, -0x1.917a6bc29b42cp-4, -0x1.8f8b83c69a60bp-3, -0x1.294062ed59f06p-2,
-    -0x1.87de2a6aea963p-2, -0x1.e2b5d3806f63bp-2, -0x1.1c73b39ae68c8p-1, -0x1.44cf325091dd6p-1,
-    -0x1.6a09e667f3bcdp-1, -0x1.8bc806b151741p-1, -0x1.a9b66290ea1a3p-1, -0x1.c38b2f180bdb1p-1,
-    -0x1.d906bcf328d46p-1, -0x1.e9f4156c62ddap-1, -0x1.f6297cff75cbp-1, -0x1.fd88da3d12526p-1,
-    -0x1p+0, -0x1.fd88da3d12526p-1, -0x1.f6297cff75cbp-1, -0x1.e9f4156c62ddap-1,
-    -0x1.d906bcf328d46p-1, -0x1.c38b2f180bdb1p-1, -0x1.a9b66290ea1a3p-1, -0x1.8bc806b151741p-1,
-    -0x1.6a09e667f3bcdp-1, -0x1.44cf325091dd6p-1, -0x1.1c73b39ae68c8p-1, -0x1.e2b5d3806f63bp-2,
-    -0x1.87de2a6aea963p-2, -0x1.294062ed59f06p-2, -0x1.8f8b83c69a60bp-3, -0x1.917a6bc29b42cp-4};
+inline constexpr double sinf_cr_dnodes[64] = {0x0p+0,
+                                              0x1.917a6bc29b42cp-4,
+                                              0x1.8f8b83c69a60bp-3,
+                                              0x1.294062ed59f06p-2,
+                                              0x1.87de2a6aea963p-2,
+                                              0x1.e2b5d3806f63bp-2,
+                                              0x1.1c73b39ae68c8p-1,
+                                              0x1.44cf325091dd6p-1,
+                                              0x1.6a09e667f3bcdp-1,
+                                              0x1.8bc806b151741p-1,
+                                              0x1.a9b66290ea1a3p-1,
+                                              0x1.c38b2f180bdb1p-1,
+                                              0x1.d906bcf328d46p-1,
+                                              0x1.e9f4156c62ddap-1,
+                                              0x1.f6297cff75cbp-1,
+                                              0x1.fd88da3d12526p-1,
+                                              0x1p+0,
+                                              0x1.fd88da3d12526p-1,
+                                              0x1.f6297cff75cbp-1,
+                                              0x1.e9f4156c62ddap-1,
+                                              0x1.d906bcf328d46p-1,
+                                              0x1.c38b2f180bdb1p-1,
+                                              0x1.a9b66290ea1a3p-1,
+                                              0x1.8bc806b151741p-1,
+                                              0x1.6a09e667f3bcdp-1,
+                                              0x1.44cf325091dd6p-1,
+                                              0x1.1c73b39ae68c8p-1,
+                                              0x1.e2b5d3806f63bp-2,
+                                              0x1.87de2a6aea963p-2,
+                                              0x1.294062ed59f06p-2,
+                                              0x1.8f8b83c69a60bp-3,
+                                              0x1.917a6bc29b42cp-4,
+                                              0x0p+0,
+                                              -0x1.917a6bc29b42cp-4,
+                                              -0x1.8f8b83c69a60bp-3,
+                                              -0x1.294062ed59f06p-2,
+                                              -0x1.87de2a6aea963p-2,
+                                              -0x1.e2b5d3806f63bp-2,
+                                              -0x1.1c73b39ae68c8p-1,
+                                              -0x1.44cf325091dd6p-1,
+                                              -0x1.6a09e667f3bcdp-1,
+                                              -0x1.8bc806b151741p-1,
+                                              -0x1.a9b66290ea1a3p-1,
+                                              -0x1.c38b2f180bdb1p-1,
+                                              -0x1.d906bcf328d46p-1,
+                                              -0x1.e9f4156c62ddap-1,
+                                              -0x1.f6297cff75cbp-1,
+                                              -0x1.fd88da3d12526p-1,
+                                              -0x1p+0,
+                                              -0x1.fd88da3d12526p-1,
+                                              -0x1.f6297cff75cbp-1,
+                                              -0x1.e9f4156c62ddap-1,
+                                              -0x1.d906bcf328d46p-1,
+                                              -0x1.c38b2f180bdb1p-1,
+                                              -0x1.a9b66290ea1a3p-1,
+                                              -0x1.8bc806b151741p-1,
+                                              -0x1.6a09e667f3bcdp-1,
+                                              -0x1.44cf325091dd6p-1,
+                                              -0x1.1c73b39ae68c8p-1,
+                                              -0x1.e2b5d3806f63bp-2,
+                                              -0x1.87de2a6aea963p-2,
+                                              -0x1.294062ed59f06p-2,
+                                              -0x1.8f8b83c69a60bp-3,
+                                              -0x1.917a6bc29b42cp-4};
 
 // Per node k, sin((pi/32)(k + f)) ~ S + C a1 f + S b2 f^2 + C a3 f^3 + S b4 f^4 + C a5 f^5,
 // S = sin(k pi/32), C = cos(k pi/32) = sin((k + 16) pi/32): the products, each rounded.
@@ -412,7 +462,8 @@ constexpr sinf_cr_dred sinf_cr_dreduce_large(float x, std::uint32_t ax) noexcept
   // i = round(16 fr) (fr in quarter turns); 16 fr - i as the signed 64 bits top 2^-60 plus f0 2^-92.
   const std::uint32_t i = ((fr.f2 >> 27) + 1u) >> 1;
   const std::uint64_t top = ((std::uint64_t{fr.f2} << 32) | fr.f1) - (std::uint64_t{i} << 60);
-  const double f = ROTKIT_MUL(static_cast<double>(static_cast<std::int64_t>(top)), 0x1p-60) + ROTKIT_MUL(static_cast<double>(fr.f0), 0x1p-92);
+  const double f = ROTKIT_MUL(static_cast<double>(static_cast<std::int64_t>(top)), 0x1p-60) +
+                   ROTKIT_MUL(static_cast<double>(fr.f0), 0x1p-92);
   const unsigned n = (16u * fr.q + i) & 63u;
   return x < 0 ? sinf_cr_dred{-f, (64u - n) & 63u} : sinf_cr_dred{f, n};
 }
@@ -438,7 +489,8 @@ template <int Out>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline, cold))
 #endif
-constexpr float sinf_cr_soft_slow(std::uint32_t ux) noexcept {
+constexpr float
+sinf_cr_soft_slow(std::uint32_t ux) noexcept {
   bool hard = false;
   return __builtin_bit_cast(float, sinf_cr_soft_bits<Out>(ux, hard)) + 0x1p-100f;
 }
@@ -449,7 +501,8 @@ template <int Out>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
-constexpr float sinf_cr_host_rare(float x) noexcept {
+constexpr float
+sinf_cr_host_rare(float x) noexcept {
   const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
   if (ax < 0x39800000u) return sinf_cr_tiny<Out>(x, ax);
   if (ax >= 0x7f800000u) return sinf_cr_nan(ux, ax);
@@ -512,29 +565,71 @@ struct sinf_cr_flt {
 struct sinf_cr_fnode {
   float hi, lo;
 };
-inline constexpr sinf_cr_fnode sinf_cr_fnodes[65] = {
-    {0x0p+0f, 0x0p+0f}, {0x1.92156p-6f, -0x1.0b933p-31f}, {0x1.91f66p-5f, -0x1.de44fep-30f}, {0x1.2d520ap-4f, -0x1.a63cc2p-29f},
-    {0x1.917a6cp-4f, -0x1.eb25eap-31f}, {0x1.f564e6p-4f, -0x1.2ad19ep-29f}, {0x1.2c8106p-3f, 0x1.d1cc28p-28f},
-    {0x1.5e2144p-3f, 0x1.22cff2p-29f}, {0x1.8f8b84p-3f, -0x1.cb2cfap-30f}, {0x1.c0b826p-3f, 0x1.4fc9ecp-28f},
-    {0x1.f19f98p-3f, -0x1.37a83ap-29f}, {0x1.111d26p-2f, 0x1.58fb3cp-29f}, {0x1.294062p-2f, 0x1.dab3ep-27f},
-    {0x1.4135cap-2f, -0x1.7d134p-27f}, {0x1.58f9a8p-2f, -0x1.4a9c04p-27f}, {0x1.708854p-2f, -0x1.e0b74cp-27f},
-    {0x1.87de2ap-2f, 0x1.abaa58p-28f}, {0x1.9ef794p-2f, 0x1.d476c6p-29f}, {0x1.b5d1p-2f, 0x1.3c2b98p-27f},
-    {0x1.cc66eap-2f, -0x1.b38ee8p-28f}, {0x1.e2b5d4p-2f, -0x1.fe4272p-28f}, {0x1.f8ba4ep-2f, -0x1.01d952p-28f},
-    {0x1.07387ap-1f, -0x1.b74004p-27f}, {0x1.11eb36p-1f, -0x1.7c969cp-26f}, {0x1.1c73b4p-1f, -0x1.9465cep-27f},
-    {0x1.26d054p-1f, 0x1.9ba25cp-26f}, {0x1.30ff8p-1f, -0x1.8f47e6p-28f}, {0x1.3affa2p-1f, 0x1.240a18p-26f},
-    {0x1.44cf32p-1f, 0x1.424776p-27f}, {0x1.4e6cacp-1f, -0x1.070686p-27f}, {0x1.57d694p-1f, -0x1.6e626cp-26f},
-    {0x1.610b76p-1f, -0x1.5c5a64p-26f}, {0x1.6a09e6p-1f, 0x1.9fcef4p-27f}, {0x1.72d084p-1f, -0x1.02000ep-26f},
-    {0x1.7b5df2p-1f, 0x1.3557d8p-28f}, {0x1.83b0ep-1f, 0x1.7ff2eep-26f}, {0x1.8bc806p-1f, 0x1.62a2e8p-26f},
-    {0x1.93a224p-1f, 0x1.324c8p-26f}, {0x1.9b3e04p-1f, 0x1.fce1dp-27f}, {0x1.a29a7ap-1f, 0x1.189e08p-31f},
-    {0x1.a9b662p-1f, 0x1.21d434p-26f}, {0x1.b090a6p-1f, -0x1.fabf8p-27f}, {0x1.b72834p-1f, 0x1.465b9p-27f},
-    {0x1.bd7c0ap-1f, 0x1.8df2a6p-26f}, {0x1.c38b3p-1f, -0x1.cfe84ap-26f}, {0x1.c954b2p-1f, 0x1.3411f4p-29f},
-    {0x1.ced7bp-1f, -0x1.786712p-26f}, {0x1.d4134ep-1f, -0x1.d646d8p-26f}, {0x1.d906bcp-1f, 0x1.e651a8p-26f},
-    {0x1.ddb13cp-1f, -0x1.2667b8p-26f}, {0x1.e2121p-1f, 0x1.3da1bap-27f}, {0x1.e6288ep-1f, 0x1.891c22p-26f},
-    {0x1.e9f416p-1f, -0x1.273a44p-26f}, {0x1.ed740ep-1f, 0x1.da1258p-27f}, {0x1.f0a7fp-1f, -0x1.1b73cap-27f},
-    {0x1.f38f3ap-1f, 0x1.8c9cb2p-26f}, {0x1.f6297cp-1f, 0x1.feeb96p-26f}, {0x1.f8765p-1f, -0x1.63ad16p-27f},
-    {0x1.fa7558p-1f, -0x1.eeb5d2p-30f}, {0x1.fc2648p-1f, -0x1.e3cc06p-26f}, {0x1.fd88dap-1f, 0x1.e89292p-28f},
-    {0x1.fe9cdap-1f, 0x1.a03108p-26f}, {0x1.ff621ep-1f, 0x1.bcb6bep-28f}, {0x1.ffd886p-1f, 0x1.099a1ap-30f},
-    {0x1p+0f, 0x0p+0f}};
+inline constexpr sinf_cr_fnode sinf_cr_fnodes[65] = {{0x0p+0f, 0x0p+0f},
+                                                     {0x1.92156p-6f, -0x1.0b933p-31f},
+                                                     {0x1.91f66p-5f, -0x1.de44fep-30f},
+                                                     {0x1.2d520ap-4f, -0x1.a63cc2p-29f},
+                                                     {0x1.917a6cp-4f, -0x1.eb25eap-31f},
+                                                     {0x1.f564e6p-4f, -0x1.2ad19ep-29f},
+                                                     {0x1.2c8106p-3f, 0x1.d1cc28p-28f},
+                                                     {0x1.5e2144p-3f, 0x1.22cff2p-29f},
+                                                     {0x1.8f8b84p-3f, -0x1.cb2cfap-30f},
+                                                     {0x1.c0b826p-3f, 0x1.4fc9ecp-28f},
+                                                     {0x1.f19f98p-3f, -0x1.37a83ap-29f},
+                                                     {0x1.111d26p-2f, 0x1.58fb3cp-29f},
+                                                     {0x1.294062p-2f, 0x1.dab3ep-27f},
+                                                     {0x1.4135cap-2f, -0x1.7d134p-27f},
+                                                     {0x1.58f9a8p-2f, -0x1.4a9c04p-27f},
+                                                     {0x1.708854p-2f, -0x1.e0b74cp-27f},
+                                                     {0x1.87de2ap-2f, 0x1.abaa58p-28f},
+                                                     {0x1.9ef794p-2f, 0x1.d476c6p-29f},
+                                                     {0x1.b5d1p-2f, 0x1.3c2b98p-27f},
+                                                     {0x1.cc66eap-2f, -0x1.b38ee8p-28f},
+                                                     {0x1.e2b5d4p-2f, -0x1.fe4272p-28f},
+                                                     {0x1.f8ba4ep-2f, -0x1.01d952p-28f},
+                                                     {0x1.07387ap-1f, -0x1.b74004p-27f},
+                                                     {0x1.11eb36p-1f, -0x1.7c969cp-26f},
+                                                     {0x1.1c73b4p-1f, -0x1.9465cep-27f},
+                                                     {0x1.26d054p-1f, 0x1.9ba25cp-26f},
+                                                     {0x1.30ff8p-1f, -0x1.8f47e6p-28f},
+                                                     {0x1.3affa2p-1f, 0x1.240a18p-26f},
+                                                     {0x1.44cf32p-1f, 0x1.424776p-27f},
+                                                     {0x1.4e6cacp-1f, -0x1.070686p-27f},
+                                                     {0x1.57d694p-1f, -0x1.6e626cp-26f},
+                                                     {0x1.610b76p-1f, -0x1.5c5a64p-26f},
+                                                     {0x1.6a09e6p-1f, 0x1.9fcef4p-27f},
+                                                     {0x1.72d084p-1f, -0x1.02000ep-26f},
+                                                     {0x1.7b5df2p-1f, 0x1.3557d8p-28f},
+                                                     {0x1.83b0ep-1f, 0x1.7ff2eep-26f},
+                                                     {0x1.8bc806p-1f, 0x1.62a2e8p-26f},
+                                                     {0x1.93a224p-1f, 0x1.324c8p-26f},
+                                                     {0x1.9b3e04p-1f, 0x1.fce1dp-27f},
+                                                     {0x1.a29a7ap-1f, 0x1.189e08p-31f},
+                                                     {0x1.a9b662p-1f, 0x1.21d434p-26f},
+                                                     {0x1.b090a6p-1f, -0x1.fabf8p-27f},
+                                                     {0x1.b72834p-1f, 0x1.465b9p-27f},
+                                                     {0x1.bd7c0ap-1f, 0x1.8df2a6p-26f},
+                                                     {0x1.c38b3p-1f, -0x1.cfe84ap-26f},
+                                                     {0x1.c954b2p-1f, 0x1.3411f4p-29f},
+                                                     {0x1.ced7bp-1f, -0x1.786712p-26f},
+                                                     {0x1.d4134ep-1f, -0x1.d646d8p-26f},
+                                                     {0x1.d906bcp-1f, 0x1.e651a8p-26f},
+                                                     {0x1.ddb13cp-1f, -0x1.2667b8p-26f},
+                                                     {0x1.e2121p-1f, 0x1.3da1bap-27f},
+                                                     {0x1.e6288ep-1f, 0x1.891c22p-26f},
+                                                     {0x1.e9f416p-1f, -0x1.273a44p-26f},
+                                                     {0x1.ed740ep-1f, 0x1.da1258p-27f},
+                                                     {0x1.f0a7fp-1f, -0x1.1b73cap-27f},
+                                                     {0x1.f38f3ap-1f, 0x1.8c9cb2p-26f},
+                                                     {0x1.f6297cp-1f, 0x1.feeb96p-26f},
+                                                     {0x1.f8765p-1f, -0x1.63ad16p-27f},
+                                                     {0x1.fa7558p-1f, -0x1.eeb5d2p-30f},
+                                                     {0x1.fc2648p-1f, -0x1.e3cc06p-26f},
+                                                     {0x1.fd88dap-1f, 0x1.e89292p-28f},
+                                                     {0x1.fe9cdap-1f, 0x1.a03108p-26f},
+                                                     {0x1.ff621ep-1f, 0x1.bcb6bep-28f},
+                                                     {0x1.ffd886p-1f, 0x1.099a1ap-30f},
+                                                     {0x1p+0f, 0x0p+0f}};
 
 // |x| = n pi/128 + t + tl (mod 2 pi), |t + tl| <= pi/256 (1 + 2^-20), n in 0 .. 255.
 struct sinf_cr_fred {
@@ -546,7 +641,8 @@ struct sinf_cr_fred {
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
-constexpr sinf_cr_fred sinf_cr_freduce_large(std::uint32_t ax) noexcept {
+constexpr sinf_cr_fred
+sinf_cr_freduce_large(std::uint32_t ax) noexcept {
   using k = sinf_cr_flt;
   const sinf_cr_frac fr = sinf_cr_reduce(ax);
   const std::uint32_t i = ((fr.f2 >> 25) + 1u) >> 1;
@@ -592,8 +688,8 @@ ROTKIT_DETAIL_SINF_CR_INLINE constexpr sinf_cr_fapprox_t sinf_cr_fapprox(const s
   // result, and without it their products could underflow).
   const float tp = (__builtin_bit_cast(std::uint32_t, t) & 0x7fffffffu) < 0x30800000u ? 0.0f : t;
   const float z = ROTKIT_MUL(tp, tp);
-  const float za = ROTKIT_MUL(z, sinf_cr_fma(z, k::s5, k::s3));  // (sin t - t) / t
-  const float v = sinf_cr_fma(tp, za, tl);                        // sin(t + tl) - t
+  const float za = ROTKIT_MUL(z, sinf_cr_fma(z, k::s5, k::s3));                        // (sin t - t) / t
+  const float v = sinf_cr_fma(tp, za, tl);                                             // sin(t + tl) - t
   const float cm = sinf_cr_fma(z, sinf_cr_fma(z, k::c4, -0.5f), ROTKIT_MUL(-tp, tl));  // cos(t + tl) - 1
   const dword<float> p = sinf_cr_two_prod(cn.hi, t);
   const dword<float> s = fast_two_sum(sn.hi, p.hi);
@@ -645,15 +741,18 @@ constexpr float sinf_cr(float x) noexcept {
 constexpr sincosf_cr_result sincosf_cr_host_from(std::uint32_t ux, sinf_cr_dred red) noexcept {
   using k = sinf_cr_dbl;
   const double f = red.f, z = ROTKIT_MUL(f, f), sn = sinf_cr_dnodes[red.n], cn = sinf_cr_dnodes[(red.n + 16u) & 63u],
-               st = ROTKIT_MUL(f, k::a1 + ROTKIT_MUL(z, k::a3 + ROTKIT_MUL(z, k::a5))), cm = ROTKIT_MUL(z, k::b2 + ROTKIT_MUL(z, k::b4)),
-               ys = sn + (ROTKIT_MUL(sn, cm) + ROTKIT_MUL(cn, st)), yc = cn + (ROTKIT_MUL(cn, cm) - ROTKIT_MUL(sn, st));
-  return {sinf_cr_dhard(ys) ? sinf_cr_soft_slow<0>(ux) : static_cast<float>(ys), sinf_cr_dhard(yc) ? sinf_cr_soft_slow<1>(ux) : static_cast<float>(yc)};
+               st = ROTKIT_MUL(f, k::a1 + ROTKIT_MUL(z, k::a3 + ROTKIT_MUL(z, k::a5))),
+               cm = ROTKIT_MUL(z, k::b2 + ROTKIT_MUL(z, k::b4)), ys = sn + (ROTKIT_MUL(sn, cm) + ROTKIT_MUL(cn, st)),
+               yc = cn + (ROTKIT_MUL(cn, cm) - ROTKIT_MUL(sn, st));
+  return {sinf_cr_dhard(ys) ? sinf_cr_soft_slow<0>(ux) : static_cast<float>(ys),
+          sinf_cr_dhard(yc) ? sinf_cr_soft_slow<1>(ux) : static_cast<float>(yc)};
 }
 
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
-constexpr sincosf_cr_result sincosf_cr_host_rare(float x) noexcept {
+constexpr sincosf_cr_result
+sincosf_cr_host_rare(float x) noexcept {
   const std::uint32_t ux = __builtin_bit_cast(std::uint32_t, x), ax = ux & 0x7fffffffu;
   if (ax < 0x39800000u) return {sinf_cr_tiny<0>(x, ax), sinf_cr_tiny<1>(x, ax)};
   if (ax >= 0x7f800000u) return {sinf_cr_nan(ux, ax), sinf_cr_nan(ux, ax)};
@@ -668,7 +767,8 @@ constexpr sincosf_cr_result sincosf_cr(float x) noexcept {
     if (ax >= 0x7f800000u) return {sinf_cr_nan(ux, ax), sinf_cr_nan(ux, ax)};
     const sinf_cr_fred r = sinf_cr_freduce(ax);
     std::uint32_t s = 0, c = 0;
-    const float fs = sinf_cr_fkernel<0>(r, s) ? __builtin_bit_cast(float, s ^ (ux & 0x80000000u)) : sinf_cr_soft_slow<0>(ux);
+    const float fs =
+        sinf_cr_fkernel<0>(r, s) ? __builtin_bit_cast(float, s ^ (ux & 0x80000000u)) : sinf_cr_soft_slow<0>(ux);
     const float fc = sinf_cr_fkernel<1>(r, c) ? __builtin_bit_cast(float, c) : sinf_cr_soft_slow<1>(ux);
     return {fs + 0x1p-100f, fc + 0x1p-100f};
   } else {
@@ -679,10 +779,10 @@ constexpr sincosf_cr_result sincosf_cr(float x) noexcept {
 
 template <int Out>
 constexpr float sinf_cr_auto(float x) noexcept {
-  return sinf_cr<Out, ROTKIT_DETAIL_SOFT_DOUBLE != 0>(x);
+  return sinf_cr < Out, ROTKIT_DETAIL_SOFT_DOUBLE != 0 > (x);
 }
 constexpr sincosf_cr_result sincosf_cr_auto(float x) noexcept {
-  return sincosf_cr<ROTKIT_DETAIL_SOFT_DOUBLE != 0>(x);
+  return sincosf_cr < ROTKIT_DETAIL_SOFT_DOUBLE != 0 > (x);
 }
 
 }  // namespace rotkit::detail
