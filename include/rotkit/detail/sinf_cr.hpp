@@ -53,12 +53,13 @@
 //      tables (2^-48), Taylor truncation (theta^6/720, theta^7/5040) ....... below 2^-46
 //    in all |h + l - result| < 2^-33.7 Y (with single roundings of the fused operations, 2^-33.9).
 //    Measured over every 101st float: 2^-35.0 (twice rounded) and 2^-35.3 (fused).
-// 3. Rounding test: h is the correctly rounded result when RN(h + l e) == h with e = 1 + 2^-8 (fused,
-//    or RN(h + RN(l e))). If it holds, |l| e (1 - u) <= d, d the distance from h to the midpoint on
-//    l's side (d >= 2^-25 |h|, also where h is a power of 2 and the spacing below is finer), so
-//    |result - h| <= |l| + 2^-33.7 Y < d (1 - 1/(e (1 - u))) + ... requires 2^-33.7 < 2^-33.006: it
-//    holds. Otherwise (about 1 - 1/e = 2^-8 of the inputs: 0.39 % of all floats, tools/exhaustive
-//    --hard-scan) the accurate step below decides.
+// 3. Rounding test: h is the correctly rounded result when RN(h + l e) == h, e = 1 + 2^-8 (fused;
+//    RN(h + RN(l e)) unfused). With d the distance from h to the float midpoint on l's side
+//    (d >= 2^-25 |h|, also where h is a power of 2 and the spacing below it is finer): if the test
+//    holds, |l| e (1 - u) <= d, so |result - h| <= d / (e (1 - u)) + 2^-33.7 Y, which is below d
+//    because 2^-33.7 Y (1 + 2^-22) < 2^-25 |h| (1 - 1/(e (1 - u))) = 2^-33.006 |h|. Otherwise
+//    (1 - 1/e, about 0.39 % of the floats with |x| >= 2^-12; tools/exhaustive --hard-scan) the
+//    accurate step below decides.
 //
 // ---- Float-only path: accurate step (also the double path's) ----
 // 1. Reduction, integer (every |x| >= 2^-12). |x| = m 2^e, m < 2^24. With b_i the bits of 2/pi
@@ -112,7 +113,7 @@
 //    there: 2^-37.8 relative in all. The roundings (f, the tabulated products, the Estrin
 //    evaluation, the two final sums) stay below 2^-49 relative. Bound: 2^-37.7 relative.
 // 3. Rounding test with 2^-36 relative (factor 3.2 above the bound): if the 29 bits of the double y
-//    below float's rounding position are within 2^17 of the midpoint 2^28, the float-only path's
+//    below float's rounding position are within 2^17 of the midpoint 2^28, the accurate step's
 //    result is returned instead (2^-11.9 of all floats: 1152142 for sin, 1147356 for cos, counted
 //    by tools/exhaustive --hard-scan). sincos evaluates the same two polynomials once, without the
 //    products by S and C tabulated (same truncation, roundings below 2^-49), and the same test.
@@ -288,7 +289,7 @@ constexpr std::uint32_t sinf_cr_kernel(const sinf_cr_frac& r, bool& hard) noexce
   return sign | sinf_cr_round(rr << lz, static_cast<std::uint32_t>(125 - lz), std::uint64_t{2} << lz, hard);
 }
 
-// Inputs where the float-only path's rounding test fails, with their correctly rounded results:
+// Inputs where the accurate step's rounding test fails, with their correctly rounded results:
 // {bits of |x|, bits of the result for |x|} (sin: odd, so the sign of x is applied after). There
 // are none (tools/exhaustive --hard-scan over every float); the entry {0, 0} (x = 0 never gets
 // here) keeps the arrays non-empty, and the lookup in place for a kernel change that needs it.
@@ -483,8 +484,9 @@ constexpr bool sinf_cr_dhard(double y) noexcept {
   return ((__builtin_bit_cast(std::uint64_t, y) + (0x20000u - 0x10000000u)) & 0x1fffffffu) <= 0x40000u;
 }
 
-// The float-only path behind the double path's rounding test (about 2^-12 of the inputs): out
-// of line at run time, so that the fast path keeps its registers.
+// The accurate step (integer) behind the rounding tests of the double path (about 2^-12 of the
+// inputs) and of the float-only fast step (about 2^-8): out of line at run time, so that the fast
+// paths keep their registers.
 template <int Out>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline, cold))
@@ -704,7 +706,7 @@ template <int Out>
 ROTKIT_DETAIL_SINF_CR_INLINE constexpr bool sinf_cr_fkernel(const sinf_cr_fred& r, std::uint32_t& bits) noexcept {
   const sinf_cr_fapprox_t a = sinf_cr_fapprox<Out>(r);
   bits = __builtin_bit_cast(std::uint32_t, a.h.hi) ^ a.sign;
-  return sinf_cr_fma(a.h.lo, sinf_cr_flt::e, a.h.hi) == a.h.hi;
+  return exactly_equal(sinf_cr_fma(a.h.lo, sinf_cr_flt::e, a.h.hi), a.h.hi);
 }
 
 template <int Out>
