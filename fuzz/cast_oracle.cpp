@@ -271,7 +271,7 @@ template <class From>
 bool kernel_underflows(const From& src) {
   using K = rotkit::detail::representation_kind;
   constexpr K k = rotkit::detail::kind_v<From>;
-  using T = typename rotkit::detail::representation_traits<From>::value_type;
+  using T = rotkit::detail::source_value_type_t<From>;
   if constexpr (!std::is_same_v<T, float>) {
     return false;
   } else if constexpr (k == K::euler) {
@@ -285,8 +285,8 @@ bool kernel_underflows(const From& src) {
 
 template <class To, class From>
 void check(const From& src, bool valid, bool matrix_source) {
-  using TF = typename rotkit::detail::representation_traits<From>::value_type;
-  using TT = typename rotkit::detail::representation_traits<To>::value_type;
+  using TF = rotkit::detail::source_value_type_t<From>;
+  using TT = rotkit::detail::source_value_type_t<To>;
   int raised = 0;
   const To r = flagged_cast<To>(src, raised);
   const std::optional<To> t = rotkit::try_rotation_cast<To>(src);
@@ -325,7 +325,7 @@ void check(const From& src, bool valid, bool matrix_source) {
   const dmat ref = oracle(src);
   const double err = distance(oracle(r), ref);
   if (!(err <= bound)) violation("valid in: the result is another rotation", err, bound);
-  if constexpr (rotkit::detail::is_cast_target_v<From>) {
+  if constexpr (rotkit::is_cast_target_v<From>) {
     const From back = rotkit::rotation_cast<From>(r);
     const double err2 = distance(oracle(back), ref);
     if (!(err2 <= 2 * bound)) violation("round trip: another rotation", err2, 2 * bound);
@@ -334,7 +334,7 @@ void check(const From& src, bool valid, bool matrix_source) {
 
 template <class From>
 void check_targets(const From& src, bool valid, bool matrix_source, unsigned target, bool to_double) {
-  using TF = typename rotkit::detail::representation_traits<From>::value_type;
+  using TF = rotkit::detail::source_value_type_t<From>;
   using zxz =
       rotkit::euler<rotkit::axis::z, rotkit::axis::x, rotkit::axis::z, rotkit::extrinsic, double, rotkit::degree>;
   using zxzf =

@@ -517,7 +517,7 @@ void cast_to(const From& from, bool valid) {
 
 template <class From>
 void cast_all(const From& from, bool valid, unsigned target) {
-  using T = typename rotkit::detail::representation_traits<From>::value_type;
+  using T = rotkit::detail::source_value_type_t<From>;
   using O = std::conditional_t<std::is_same_v<T, float>, double, float>;
   switch (target % 6) {
     case 0: cast_to<rotkit::rotation3<T>>(from, valid); break;

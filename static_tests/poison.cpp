@@ -134,7 +134,7 @@ constexpr std::size_t constructors_ok(type_list<R...>) noexcept {
 // (2) every pair: From in the first list, every cast target To in the second
 template <class From, class To>
 constexpr std::size_t pair_ok() noexcept {
-  if constexpr (detail::is_cast_target_v<To>) {
+  if constexpr (is_cast_target_v<To>) {
     return casts_constant<To, good<From>>::value && !casts_constant<To, bad_internal<From>>::value &&
                    try_casts_empty<To, bad_internal<From>>::value && !try_casts_empty<To, good<From>>::value
                ? 1U

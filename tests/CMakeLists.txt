@@ -129,7 +129,10 @@ if(CMAKE_CXX_STANDARD EQUAL 17 AND NOT ROTKIT_SANITIZE)
         ENVIRONMENT "ROTKIT_FLAG_MATRIX_DIR=${CMAKE_CURRENT_BINARY_DIR}/flag_matrix"
         PASS_REGULAR_EXPRESSION "flag-matrix: [0-9]+ results compared"
         FAIL_REGULAR_EXPRESSION "BUILD FAILED|[(]exit [1-9]"
-        LABELS flag_matrix)
+        LABELS flag_matrix
+        # Each test compiles matrix.cpp with its flags first: minutes on a loaded 2-core machine.
+        # The timeout only guards against a hang; it is not a time requirement.
+        TIMEOUT 1500)
     endforeach()
   endif()
 endif()

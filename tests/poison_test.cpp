@@ -245,7 +245,7 @@ void for_each_bad(F&& f) {
 }
 
 template <class R>
-inline constexpr bool is_target_v = rotkit::detail::is_cast_target_v<R>;
+inline constexpr bool is_target_v = rotkit::is_cast_target_v<R>;
 
 // ---- the enumerations -------------------------------------------------------------------------
 

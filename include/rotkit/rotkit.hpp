@@ -19,6 +19,7 @@
 #include "math/sqrt.hpp"
 #include "nearest_rotation.hpp"
 #include "quaternion.hpp"
+#include "representation.hpp"
 #include "rotation2.hpp"
 #include "rotation3.hpp"
 #include "rotation_cast.hpp"
