@@ -22,6 +22,7 @@
 #include "axis.hpp"
 #include "detail/float_bits.hpp"
 #include "detail/plane_product.hpp"
+#include "detail/plane_rotation_base.hpp"
 #include "detail/rsqrt.hpp"
 #include "mat.hpp"
 #include "rotation3.hpp"
@@ -36,7 +37,8 @@ inline void axis_rotation_error_angle_is_not_finite() noexcept {}
 
 /// axis_rotation<Axis, T>: rotation about the principal axis Axis (axis::x, axis::y, axis::z).
 template <class Axis, class T>
-class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
+class axis_rotation : public rotation_base<axis_rotation<Axis, T>>,
+                      public detail::plane_rotation_base<axis_rotation<Axis, T>, T> {
   static_assert(is_axis_v<Axis>, "rotkit: axis_rotation<Axis, T> needs axis::x, axis::y or axis::z");
   static_assert(detail::is_supported_float_v<T>, "rotkit: axis_rotation<Axis, T> needs float or double");
   using plane = detail::axis_plane<Axis>;
@@ -56,28 +58,7 @@ class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
     if (detail::is_nan(c_)) detail::axis_rotation_error_angle_is_not_finite();
   }
 
-  /// The run-time form of the checked constructor: empty for a non-finite angle, otherwise
-  /// axis_rotation(a).
-  template <class U>
-  [[nodiscard]] static constexpr std::optional<axis_rotation> try_make(rotkit::angle<T, U> a) noexcept {
-    const axis_rotation r{sincos(a)};
-    if (detail::is_nan(r.c_)) return std::nullopt;
-    return r;
-  }
-
-  /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos).
-  [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
-  [[nodiscard]] constexpr T cos() const noexcept { return c_; }
-  /// (c, s) / |(c, s)|: restores c^2 + s^2 = 1 to rounding (within 4 epsilon) after long chains of
-  /// same-axis products, which drift off the unit circle (about 0.36 epsilon per product for
-  /// a repeated step, docs/representations.md, "Drift"); the angle is kept to rounding. Scaled
-  /// first (detail::normalize_into): no overflow, no spurious underflow; (1, 0), (0, 1) and the
-  /// other exact quarter turns come back unchanged. A non-finite or zero pair gives (NaN, NaN).
-  [[nodiscard]] constexpr axis_rotation normalized() const noexcept {
-    const auto r = detail::plane_normalized(c_, s_);
-    return axis_rotation{detail::unchecked_t{}, r.cos, r.sin};
-  }
-  [[nodiscard]] constexpr T sin() const noexcept { return s_; }
+  // angle(), cos(), sin(), normalized(), inverse(), try_make(a): plane_rotation_base.
 
   /// The derivation's matrix for this axis; all NaN for the poisoned (NaN, NaN).
   [[nodiscard]] constexpr mat3<T> matrix() const noexcept {
@@ -94,11 +75,6 @@ class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
   }
   // row(i), col(i), transpose(), ==, !=: rotation_base.
 
-  /// The opposite rotation about Axis, (cos, -sin), exact; transpose() returns the same.
-  [[nodiscard]] constexpr axis_rotation inverse() const noexcept {
-    return axis_rotation{detail::unchecked_t{}, c_, -s_};
-  }
-
   /// p' = R p, touching only the two coordinates of the rotation's plane (i, j as in the header
   /// comment): p'_i = c p_i - s p_j, p'_j = s p_i + c p_j (each product and sum rounded once),
   /// p'_Axis = p_Axis - k with k = c - c (+0, so p'_Axis = p_Axis bit for bit, -0 included; NaN for
@@ -114,10 +90,7 @@ class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
   }
 
   /// Same-axis composition stays an axis rotation; the angles add.
-  constexpr axis_rotation operator*(const axis_rotation& b) const noexcept {
-    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);
-    return axis_rotation{detail::unchecked_t{}, r.cos, r.sin};
-  }
+  constexpr axis_rotation operator*(const axis_rotation& b) const noexcept { return this->composed(b); }
 
   /// As a general rotation (exact: the same matrix).
   constexpr operator rotation3<T>() const noexcept {  // NOLINT(google-explicit-constructor)
@@ -125,14 +98,12 @@ class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
   }
 
  private:
+  using base = detail::plane_rotation_base<axis_rotation<Axis, T>, T>;
   friend struct detail::access;
-  constexpr explicit axis_rotation(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
-  constexpr axis_rotation(detail::unchecked_t, T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
-  static constexpr axis_rotation poisoned() noexcept {
-    return axis_rotation{detail::unchecked_t{}, detail::quiet_nan<T>(), detail::quiet_nan<T>()};
-  }
-  // == (rotation_base): exact equality of the stored (cos, sin), compared as the matrices.
-  constexpr bool stored_equal(const axis_rotation& b) const noexcept { return matrix() == b.matrix(); }
+  friend base;
+  using base::base;  // (cos, sin) of an angle; (unchecked_t, c, s)
+  using base::c_;
+  using base::s_;
   // c - c: +0 for every finite c (x - x is +0 in round to nearest, IEEE 754-2019 6.3), NaN for the
   // poisoned pair. Added to the constant entries of matrix() and subtracted from the fixed
   // coordinate in operator*, it leaves their bits unchanged and carries the poison into them.
@@ -142,9 +113,6 @@ class axis_rotation : public rotation_base<axis_rotation<Axis, T>> {
   static constexpr T pick(std::size_t k, T fixed, T first, T second) noexcept {
     return k == plane::fixed ? fixed : (k == plane::first ? first : second);
   }
-
-  T c_{1};
-  T s_{0};
 };
 
 /// Rotation about x by a (y toward z), about y (z toward x), about z (x toward y): the checked

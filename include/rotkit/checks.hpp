@@ -35,9 +35,7 @@ inline constexpr T default_tolerance = T(64) * std::numeric_limits<T>::epsilon()
 /// Example: orthonormality_error(rot_z(30_deg).matrix()) <= 4 * epsilon.
 template <class T, std::size_t N>
 constexpr T orthonormality_error(const mat<T, N, N>& m) noexcept {
-  for (std::size_t i = 0; i < N; ++i)
-    for (std::size_t j = 0; j < N; ++j)
-      if (!detail::is_finite(m(i, j))) return detail::quiet_nan<T>();
+  if (!detail::all_finite(m)) return detail::quiet_nan<T>();
   T worst = T(0);
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t j = 0; j < N; ++j) {

@@ -320,12 +320,10 @@ constexpr E euler_from_matrix(const mat3<typename E::value_type>& m) noexcept {
   using T = typename E::value_type;
   using U = typename E::unit;
   constexpr std::size_t i1 = E::first_axis::index, i2 = E::second_axis::index, i3 = E::third_axis::index;
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!is_finite(m(i, j))) {
-        const angle<T, U> nan{quiet_nan<T>()};
-        return access::unchecked<E>(nan, nan, nan);
-      }
+  if (!all_finite(m)) {
+    const angle<T, U> nan{quiet_nan<T>()};
+    return access::unchecked<E>(nan, nan, nan);
+  }
   if constexpr (std::is_same_v<typename E::order, intrinsic>) {
     const angles3<T> r = intrinsic_angles_from_matrix(m, i1, i2, i3);
     return access::unchecked<E>(angle<T, U>{radians<T>{r.a}}, angle<T, U>{radians<T>{r.b}},

@@ -410,6 +410,15 @@ constexpr table_position<T> position(T t, std::size_t n) noexcept {
   return {i % n, f};
 }
 
+// The sin (w = which::sin) or the cos (which::cos) table of sin_table / cos_table.
+template <class V, std::size_t N>
+constexpr std::array<V, N> one_table(lut::turn_range rg, which w) noexcept {
+  const auto raw = make_raw<V, N>(rg, w);
+  std::array<V, N> out{};
+  for (std::size_t k = 0; k < N; ++k) out[k] = grid<V>::finish(w == which::sin ? raw.s[k] : raw.c[k]);
+  return out;
+}
+
 }  // namespace detail
 
 namespace lut {
@@ -422,10 +431,7 @@ template <class V, std::size_t N>
 [[nodiscard]] constexpr std::array<V, N> sin_table(turn_range rg = full_turn) noexcept {
   static_assert(N > 0, "rotkit: a look-up table needs at least one entry (N > 0)");
   static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
-  const auto raw = detail::make_raw<V, N>(rg, detail::which::sin);
-  std::array<V, N> out{};
-  for (std::size_t k = 0; k < N; ++k) out[k] = detail::grid<V>::finish(raw.s[k]);
-  return out;
+  return detail::one_table<V, N>(rg, detail::which::sin);
 }
 
 /// N entries cos(a + k (b - a) / N), correctly rounded (see sin_table).
@@ -433,10 +439,7 @@ template <class V, std::size_t N>
 [[nodiscard]] constexpr std::array<V, N> cos_table(turn_range rg = full_turn) noexcept {
   static_assert(N > 0, "rotkit: a look-up table needs at least one entry (N > 0)");
   static_assert(detail::is_table_value_v<V>, "rotkit: table entries are float, double, q15 or q31");
-  const auto raw = detail::make_raw<V, N>(rg, detail::which::cos);
-  std::array<V, N> out{};
-  for (std::size_t k = 0; k < N; ++k) out[k] = detail::grid<V>::finish(raw.c[k]);
-  return out;
+  return detail::one_table<V, N>(rg, detail::which::cos);
 }
 
 /// N pairs {sin, cos}, each member correctly rounded (see sin_table).

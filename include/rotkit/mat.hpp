@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <utility>
 
+#include "detail/float_bits.hpp"
 #include "vec.hpp"
 
 namespace rotkit {
@@ -117,6 +118,16 @@ constexpr T mat_vec_entry(const mat<T, R, C>& m, const vec<T, C>& v, std::size_t
 template <class T, std::size_t R, std::size_t C, std::size_t... i>
 constexpr vec<T, R> mat_vec_product(const mat<T, R, C>& m, const vec<T, C>& v, std::index_sequence<i...>) noexcept {
   return {mat_vec_entry(m, v, i, std::make_index_sequence<C>{})...};
+}
+
+/// Whether every entry of m is finite (decided on the bits: no comparison with a NaN, no
+/// FE_INVALID).
+template <class T, std::size_t R, std::size_t C>
+constexpr bool all_finite(const mat<T, R, C>& m) noexcept {
+  for (std::size_t i = 0; i < R; ++i)
+    for (std::size_t j = 0; j < C; ++j)
+      if (!is_finite(m(i, j))) return false;
+  return true;
 }
 
 }  // namespace detail

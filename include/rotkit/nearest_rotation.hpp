@@ -118,14 +118,6 @@ constexpr vec<T, 4> top_eigenvector(T (&a)[4][4]) noexcept {
   return {v[0][k], v[1][k], v[2][k], v[3][k]};
 }
 
-template <class T>
-constexpr bool all_finite(const mat3<T>& m) noexcept {
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!is_finite(m(i, j))) return false;
-  return true;
-}
-
 // Precondition: every entry of m is finite.
 template <class T>
 constexpr quaternion<T> nearest_rotation_quaternion(const mat3<T>& m_in) noexcept {

@@ -79,80 +79,69 @@ namespace detail {
 template <class R>
 using traits_of = representation_traits<std::remove_cv_t<R>>;
 
-template <class R, class = void>
-struct has_value_type : std::false_type {};
-template <class R>
-struct has_value_type<R, std::void_t<typename traits_of<R>::value_type>> : std::true_type {};
+// The detection idiom: is_detected<Op, Args...> is true_type when Op<Args...> is well-formed.
+template <class, template <class...> class Op, class... Args>
+struct detector : std::false_type {};
+template <template <class...> class Op, class... Args>
+struct detector<std::void_t<Op<Args...>>, Op, Args...> : std::true_type {};
+template <template <class...> class Op, class... Args>
+using is_detected = detector<void, Op, Args...>;
 
-template <class R, class = void>
-struct has_to_matrix : std::false_type {};
+// The members of representation_traits, one operation each.
 template <class R>
-struct has_to_matrix<R, std::void_t<decltype(traits_of<R>::to_matrix(std::declval<const R&>()))>> : std::true_type {};
-
-template <class R, class = void>
-struct has_to_quaternion : std::false_type {};
+using value_type_op = typename traits_of<R>::value_type;
 template <class R>
-struct has_to_quaternion<R, std::void_t<decltype(traits_of<R>::to_quaternion(std::declval<const R&>()))>>
-    : std::true_type {};
-
-template <class R, class = void>
-struct has_from_matrix : std::false_type {};
+using to_matrix_op = decltype(traits_of<R>::to_matrix(std::declval<const R&>()));
 template <class R>
-struct has_from_matrix<
-    R, std::void_t<decltype(traits_of<R>::from_matrix(std::declval<const mat3<typename traits_of<R>::value_type>&>()))>>
-    : std::true_type {};
-
-template <class R, class = void>
-struct has_from_quaternion : std::false_type {};
+using to_quaternion_op = decltype(traits_of<R>::to_quaternion(std::declval<const R&>()));
 template <class R>
-struct has_from_quaternion<R, std::void_t<decltype(traits_of<R>::from_quaternion(
-                                  std::declval<const quaternion<typename traits_of<R>::value_type>&>()))>>
-    : std::true_type {};
-
-template <class R, class = void>
-struct has_rebind : std::false_type {};
+using from_matrix_op = decltype(traits_of<R>::from_matrix(std::declval<const mat3<value_type_op<R>>&>()));
 template <class R>
-struct has_rebind<
-    R, std::void_t<typename traits_of<R>::template rebind<float>, typename traits_of<R>::template rebind<double>>>
-    : std::true_type {};
-
-template <class R, class = void>
-struct has_poisoned : std::false_type {};
+using from_quaternion_op = decltype(traits_of<R>::from_quaternion(std::declval<const quaternion<value_type_op<R>>&>()));
 template <class R>
-struct has_poisoned<R, std::void_t<decltype(traits_of<R>::poisoned())>> : std::true_type {};
-
-template <class R, class = void>
-struct has_non_finite_member : std::false_type {};
+using rebind_op =
+    std::void_t<typename traits_of<R>::template rebind<float>, typename traits_of<R>::template rebind<double>>;
 template <class R>
-struct has_non_finite_member<R, std::void_t<decltype(traits_of<R>::has_non_finite(std::declval<const R&>()))>>
-    : std::true_type {};
-
-template <class R, class = void>
-struct has_is_valid : std::false_type {};
+using poisoned_op = decltype(traits_of<R>::poisoned());
 template <class R>
-struct has_is_valid<R, std::void_t<decltype(traits_of<R>::is_valid(std::declval<const R&>()))>> : std::true_type {};
-
-template <class R, class = void>
-struct has_reduced : std::false_type {};
+using has_non_finite_op = decltype(traits_of<R>::has_non_finite(std::declval<const R&>()));
 template <class R>
-struct has_reduced<R, std::void_t<decltype(traits_of<R>::reduced(std::declval<const R&>()))>> : std::true_type {};
-
-template <class R, class T2, class = void>
-struct has_value_cast : std::false_type {};
+using is_valid_op = decltype(traits_of<R>::is_valid(std::declval<const R&>()));
+template <class R>
+using reduced_op = decltype(traits_of<R>::reduced(std::declval<const R&>()));
 template <class R, class T2>
-struct has_value_cast<R, T2, std::void_t<decltype(traits_of<R>::template value_cast<T2>(std::declval<const R&>()))>>
-    : std::true_type {};
-
-template <class To, class From, class = void>
-struct has_convert_from : std::false_type {};
+using value_cast_op = decltype(traits_of<R>::template value_cast<T2>(std::declval<const R&>()));
 template <class To, class From>
-struct has_convert_from<To, From, std::void_t<decltype(traits_of<To>::convert_from(std::declval<const From&>()))>>
-    : std::true_type {};
-
-template <class A, class B, class = void>
-struct declares_product : std::false_type {};
+using convert_from_op = decltype(traits_of<To>::convert_from(std::declval<const From&>()));
 template <class A, class B>
-struct declares_product<A, B, std::enable_if_t<traits_of<A>::template has_own_product<B>>> : std::true_type {};
+using own_product_op = std::enable_if_t<traits_of<A>::template has_own_product<B>>;
+
+template <class R>
+using has_value_type = is_detected<value_type_op, R>;
+template <class R>
+using has_to_matrix = is_detected<to_matrix_op, R>;
+template <class R>
+using has_to_quaternion = is_detected<to_quaternion_op, R>;
+template <class R>
+using has_from_matrix = is_detected<from_matrix_op, R>;
+template <class R>
+using has_from_quaternion = is_detected<from_quaternion_op, R>;
+template <class R>
+using has_rebind = is_detected<rebind_op, R>;
+template <class R>
+using has_poisoned = is_detected<poisoned_op, R>;
+template <class R>
+using has_non_finite_member = is_detected<has_non_finite_op, R>;
+template <class R>
+using has_is_valid = is_detected<is_valid_op, R>;
+template <class R>
+using has_reduced = is_detected<reduced_op, R>;
+template <class R, class T2>
+using has_value_cast = is_detected<value_cast_op, R, T2>;
+template <class To, class From>
+using has_convert_from = is_detected<convert_from_op, To, From>;
+template <class A, class B>
+using declares_product = is_detected<own_product_op, A, B>;
 
 }  // namespace detail
 
@@ -196,14 +185,6 @@ constexpr R from_matrix(const mat3<value_type_of_t<R>>& m) noexcept {
   }
 }
 
-template <class T>
-constexpr bool has_non_finite_entry(const mat3<T>& m) noexcept {
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!is_finite(m(i, j))) return true;
-  return false;
-}
-
 // Whether r holds a non-finite number (on the bits: no comparison with a NaN, so no FE_INVALID).
 // The poisoned value of every representation is such a value, and so is every product, inverse
 // or cast of one.
@@ -212,7 +193,7 @@ constexpr bool has_non_finite(const R& r) noexcept {
   if constexpr (has_non_finite_member<R>::value) {
     return traits_of<R>::has_non_finite(r);
   } else {
-    return has_non_finite_entry(to_matrix(r));
+    return !all_finite(to_matrix(r));
   }
 }
 
@@ -283,9 +264,7 @@ struct representation_traits<rotation3<T>> {
   static constexpr mat3<T> to_matrix(const rotation3<T>& r) noexcept { return r.matrix(); }
   static constexpr rotation3<T> from_matrix(const mat3<T>& m) noexcept { return detail::access::unchecked(m); }
   static constexpr rotation3<T> poisoned() noexcept { return detail::access::poisoned<rotation3<T>>(); }
-  static constexpr bool has_non_finite(const rotation3<T>& r) noexcept {
-    return detail::has_non_finite_entry(r.matrix());
-  }
+  static constexpr bool has_non_finite(const rotation3<T>& r) noexcept { return !detail::all_finite(r.matrix()); }
   /// A poisoned or drifted matrix is refused (is_rotation, default_tolerance).
   static constexpr bool is_valid(const rotation3<T>& r) noexcept { return is_rotation(r.matrix()); }
   template <class T2>

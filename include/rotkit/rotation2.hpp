@@ -19,6 +19,7 @@
 #include "angle.hpp"
 #include "detail/float_bits.hpp"
 #include "detail/plane_product.hpp"
+#include "detail/plane_rotation_base.hpp"
 #include "detail/rsqrt.hpp"
 #include "mat.hpp"
 #include "rotation_base.hpp"
@@ -33,7 +34,7 @@ inline void rotation2_error_angle_is_not_finite() noexcept {}
 /// rotation2<T>: a rotation of the plane. Invariant: (c, s) come from sincos of an angle, or
 /// from products of such pairs, so c^2 + s^2 = 1 to rounding.
 template <class T>
-class rotation2 : public rotation_base<rotation2<T>> {
+class rotation2 : public rotation_base<rotation2<T>>, public detail::plane_rotation_base<rotation2<T>, T> {
   static_assert(detail::is_supported_float_v<T>, "rotkit: rotation2<T> needs float or double");
 
  public:
@@ -50,37 +51,12 @@ class rotation2 : public rotation_base<rotation2<T>> {
     if (detail::is_nan(c_)) detail::rotation2_error_angle_is_not_finite();
   }
 
-  /// The run-time form of the checked constructor: empty for a non-finite angle, otherwise
-  /// rotation2(a).
-  template <class U>
-  [[nodiscard]] static constexpr std::optional<rotation2> try_make(rotkit::angle<T, U> a) noexcept {
-    const rotation2 r{sincos(a)};
-    if (detail::is_nan(r.c_)) return std::nullopt;
-    return r;
-  }
-
-  /// The rotation angle in [-RN(pi), RN(pi)], from atan2(sin, cos) (rotation2(-180_deg) gives
-  /// -RN(pi), rotation2(180_deg) +RN(pi); docs/conventions.md).
-  [[nodiscard]] constexpr radians<T> angle() const noexcept { return atan2(s_, c_); }
-  [[nodiscard]] constexpr T cos() const noexcept { return c_; }
-  /// (c, s) / |(c, s)|: restores c^2 + s^2 = 1 to rounding (within 4 epsilon) after long chains of
-  /// same-plane products, which drift off the unit circle (about 0.36 epsilon per product for
-  /// a repeated step, docs/representations.md, "Drift"); the angle is kept to rounding. Scaled
-  /// first (detail::normalize_into): no overflow, no spurious underflow; (1, 0), (0, 1) and the
-  /// other exact quarter turns come back unchanged. A non-finite or zero pair gives (NaN, NaN).
-  [[nodiscard]] constexpr rotation2 normalized() const noexcept {
-    const auto r = detail::plane_normalized(c_, s_);
-    return rotation2{detail::unchecked_t{}, r.cos, r.sin};
-  }
-  [[nodiscard]] constexpr T sin() const noexcept { return s_; }
+  // angle(), cos(), sin(), normalized(), inverse(), try_make(a): plane_rotation_base.
 
   /// [[cos, -sin], [sin, cos]].
   [[nodiscard]] constexpr mat2<T> matrix() const noexcept { return {c_, -s_, s_, c_}; }
 
   // row(i), col(i), transpose(), ==, !=: rotation_base (row 0 is x', row 1 is y').
-
-  /// The opposite rotation (cos, -sin), exact; transpose() returns the same.
-  [[nodiscard]] constexpr rotation2 inverse() const noexcept { return rotation2{detail::unchecked_t{}, c_, -s_}; }
 
   /// p' = R p: (c x - s y, s x + c y).
   constexpr vec2<T> operator*(const vec2<T>& p) const noexcept {
@@ -88,10 +64,7 @@ class rotation2 : public rotation_base<rotation2<T>> {
   }
 
   /// Composition: (A * B) p = A (B p); the angles add. Same arithmetic as the matrix product.
-  constexpr rotation2 operator*(const rotation2& b) const noexcept {
-    const auto r = detail::plane_product(c_, s_, b.c_, b.s_);
-    return rotation2{detail::unchecked_t{}, r.cos, r.sin};
-  }
+  constexpr rotation2 operator*(const rotation2& b) const noexcept { return this->composed(b); }
 
   /// A 3D vector cannot be rotated by a plane rotation: say so.
   template <class V, class = std::enable_if_t<std::is_same_v<V, vec3<T>>>>
@@ -102,17 +75,12 @@ class rotation2 : public rotation_base<rotation2<T>> {
   }
 
  private:
+  using base = detail::plane_rotation_base<rotation2<T>, T>;
   friend struct detail::access;
-  constexpr explicit rotation2(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
-  constexpr rotation2(detail::unchecked_t, T cos_value, T sin_value) noexcept : c_(cos_value), s_(sin_value) {}
-  static constexpr rotation2 poisoned() noexcept {
-    return rotation2{detail::unchecked_t{}, detail::quiet_nan<T>(), detail::quiet_nan<T>()};
-  }
-  // == (rotation_base): exact equality of the stored (cos, sin), compared as the matrices.
-  constexpr bool stored_equal(const rotation2& b) const noexcept { return matrix() == b.matrix(); }
-
-  T c_{1};
-  T s_{0};
+  friend base;
+  using base::base;  // (cos, sin) of an angle; (unchecked_t, c, s)
+  using base::c_;
+  using base::s_;
 };
 
 template <class T, class U>

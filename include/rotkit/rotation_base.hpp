@@ -14,6 +14,8 @@
 //   * private stored_equal(const D&) — exact equality of what D stores;
 //   * private static poisoned() and a private constructor taking detail::unchecked_t first,
 //     reached only through detail::access (rotkit's own constructions).
+// (rotation2 and axis_rotation, which both store a (cos, sin) pair, get inverse(), stored_equal,
+// poisoned() and those constructors from detail::plane_rotation_base.)
 // rotation_base<D> then gives row(i), col(i), transpose() and ==, != with the same meaning on
 // every type: row(i) / col(i) are matrix().row(i) / matrix().col(i) (rows: the rotated frame's
 // axes, docs/conventions.md), transpose() is inverse() (a rotation's transpose is its inverse),
