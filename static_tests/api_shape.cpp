@@ -136,4 +136,10 @@ static_assert(rotkit::is_rotation_type<quaternion<float>>::value && rotkit::is_r
               !rotkit::is_rotation_type_v<rotation2<double>> && !rotkit::is_rotation_type_v<mat3<double>>);
 static_assert(trait_pair<rotkit::is_framed, framed3, rotation3<double>>(rotkit::is_framed_v<framed3>,
                                                                         rotkit::is_framed_v<rotation3<double>>));
+static_assert(trait_pair<rotkit::is_representation, quaternion<float>, rotation2<double>>(
+    rotkit::is_representation_v<quaternion<float>>, rotkit::is_representation_v<rotation2<double>>));
+static_assert(trait_pair<rotkit::is_cast_target, ypr, rotkit::axis_rotation<axis::x, double>>(
+    rotkit::is_cast_target_v<ypr>, rotkit::is_cast_target_v<rotkit::axis_rotation<axis::x, double>>));
+static_assert(rotkit::is_representation_v<rotkit::axis_rotation<axis::z, float>> &&
+              !rotkit::is_representation_v<mat3<double>>);
 }  // namespace

@@ -148,17 +148,20 @@ using declares_product = is_detected<own_product_op, A, B>;
 /// Is R a representation: representation_traits<R> names a value_type and to_matrix or
 /// to_quaternion (a source of rotation_cast, an operand of mixed products)?
 template <class R>
-inline constexpr bool is_representation_v =
-    std::conjunction_v<detail::has_value_type<R>,
-                       std::disjunction<detail::has_to_matrix<R>, detail::has_to_quaternion<R>>>;
+struct is_representation : std::conjunction<detail::has_value_type<R>,
+                                            std::disjunction<detail::has_to_matrix<R>, detail::has_to_quaternion<R>>> {
+};
+template <class R>
+inline constexpr bool is_representation_v = is_representation<R>::value;
 
 /// Is R a target of rotation_cast: a representation with rebind, from_matrix or from_quaternion,
 /// and poisoned()?
 template <class R>
-inline constexpr bool is_cast_target_v =
-    std::conjunction_v<std::bool_constant<is_representation_v<R>>, detail::has_rebind<R>,
-                       std::disjunction<detail::has_from_matrix<R>, detail::has_from_quaternion<R>>,
-                       detail::has_poisoned<R>>;
+struct is_cast_target : std::conjunction<is_representation<R>, detail::has_rebind<R>,
+                                         std::disjunction<detail::has_from_matrix<R>, detail::has_from_quaternion<R>>,
+                                         detail::has_poisoned<R>> {};
+template <class R>
+inline constexpr bool is_cast_target_v = is_cast_target<R>::value;
 
 namespace detail {
 

@@ -52,7 +52,11 @@ class plane_rotation_base {
     return make(r.cos, r.sin);
   }
 
- protected:
+ private:
+  // Private, reached by D (a friend: its constructors, its members, its using-declarations) and by
+  // detail::access (rotkit's own unchecked constructions of D, poisoned(), stored_equal).
+  friend D;
+  friend struct access;
   constexpr plane_rotation_base() noexcept = default;
   /// (cos, sin) of an angle: the poisoned (NaN, NaN) for a non-finite one.
   constexpr explicit plane_rotation_base(sincos_result<T> sin_cos) noexcept : c_(sin_cos.cos), s_(sin_cos.sin) {}
@@ -72,7 +76,6 @@ class plane_rotation_base {
   T c_{1};
   T s_{0};
 
- private:
   static constexpr D make(T c, T s) noexcept { return D{unchecked_t{}, c, s}; }
 };
 
