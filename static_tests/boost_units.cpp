@@ -8,7 +8,10 @@
 #include <type_traits>
 #include <utility>
 
+#include "test_tools.h"
+
 namespace {
+using rotkit_test::bits_of;
 
 namespace bu = boost::units;
 using namespace rotkit::literals;
@@ -29,11 +32,6 @@ using q_arcmin = bu::quantity<u_arcmin, double>;
 using q_arcsec = bu::quantity<u_arcsec, double>;
 using q_length = bu::quantity<bu::si::length, double>;
 using q_dimensionless = bu::quantity<bu::si::dimensionless, double>;
-
-template <class T>
-constexpr auto bits(T x) noexcept {
-  return rotkit::detail::to_bits(x);
-}
 
 // ---------------------------------------------------------------------------------------------
 // Boost.Units 1.74 in constant expressions: the parts the bridge relies on
@@ -91,8 +89,8 @@ static_assert(rotkit::from_boost(1.0f * u_arcsec{}).value() == 1.0f / 3600.0f);
 static_assert(rotkit::sin(5400.0 * u_arcmin{}) == 1.0);
 
 // The sign of zero survives.
-static_assert(bits(rotkit::from_boost(-0.0 * bu::degree::degrees).value()) == bits(-0.0));
-static_assert(bits(rotkit::from_boost(-0.0 * u_arcmin{}).value()) == bits(-0.0));
+static_assert(bits_of(rotkit::from_boost(-0.0 * bu::degree::degrees).value()) == bits_of(-0.0));
+static_assert(bits_of(rotkit::from_boost(-0.0 * u_arcmin{}).value()) == bits_of(-0.0));
 
 // ---------------------------------------------------------------------------------------------
 // to_boost: the Boost quantity of the matching unit
@@ -114,7 +112,7 @@ static_assert(rotkit::to_boost(30_deg) == 30.0 * bu::degree::degrees);
 template <class A>
 constexpr bool angle_round_trip(A a) noexcept {
   const auto back = rotkit::from_boost(rotkit::to_boost(a));
-  return std::is_same_v<decltype(back), const A> && bits(back.value()) == bits(a.value());
+  return std::is_same_v<decltype(back), const A> && bits_of(back.value()) == bits_of(a.value());
 }
 static_assert(angle_round_trip(0.1_rad));
 static_assert(angle_round_trip(-1e300_rad));
@@ -130,7 +128,7 @@ static_assert(angle_round_trip(3.0_turnf));
 template <class Q>
 constexpr bool quantity_round_trip(Q q) noexcept {
   const auto back = rotkit::to_boost(rotkit::from_boost(q));
-  return std::is_same_v<decltype(back), const Q> && bits(back.value()) == bits(q.value());
+  return std::is_same_v<decltype(back), const Q> && bits_of(back.value()) == bits_of(q.value());
 }
 static_assert(quantity_round_trip(0.1 * bu::si::radians));
 static_assert(quantity_round_trip(1e17 * bu::degree::degrees));
@@ -166,10 +164,10 @@ static_assert(rotkit::cos(0.5f * bu::revolution::revolutions) == -1.0f);
 
 // The unit is kept: 180 degrees is not taken through radians (where sin(pi) is not 0).
 static_assert(rotkit::sin(180.0 * bu::degree::degrees) == 0.0);
-static_assert(bits(rotkit::sin(180.0 * bu::degree::degrees)) == bits(rotkit::sin(180_deg)));
+static_assert(bits_of(rotkit::sin(180.0 * bu::degree::degrees)) == bits_of(rotkit::sin(180_deg)));
 static_assert(rotkit::sin(radians<double>(180_deg)) != 0.0);
 static_assert(rotkit::cos(270.0 * bu::degree::degrees) == 0.0);
-static_assert(bits(rotkit::sin(-0.0 * bu::degree::degrees)) == bits(-0.0));
+static_assert(bits_of(rotkit::sin(-0.0 * bu::degree::degrees)) == bits_of(-0.0));
 
 // ---------------------------------------------------------------------------------------------
 // Rotations from Boost angles equal rotations from rotkit literals

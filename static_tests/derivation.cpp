@@ -5,29 +5,18 @@
 // covers: REQ-DET-5
 #include <rotkit/rotkit.hpp>
 
+#include "test_tools.h"
+
 namespace {
+using rotkit_test::near;
 using namespace rotkit::literals;
 using rotkit::mat2;
 using rotkit::mat3;
 using rotkit::vec2;
 using rotkit::vec3;
 
-constexpr bool near(double a, double b, double tol = 4 * std::numeric_limits<double>::epsilon()) {
-  return (a - b <= tol) && (b - a <= tol);
-}
-template <std::size_t N>
-constexpr bool near(const rotkit::vec<double, N>& a, const rotkit::vec<double, N>& b) {
-  for (std::size_t i = 0; i < N; ++i)
-    if (!near(a[i], b[i])) return false;
-  return true;
-}
-template <std::size_t R, std::size_t C>
-constexpr bool near(const rotkit::mat<double, R, C>& a, const rotkit::mat<double, R, C>& b) {
-  for (std::size_t i = 0; i < R; ++i)
-    for (std::size_t j = 0; j < C; ++j)
-      if (!near(a(i, j), b(i, j))) return false;
-  return true;
-}
+// The tolerance of every near() below: 4 epsilon, absolute.
+constexpr double tol = 4 * std::numeric_limits<double>::epsilon();
 
 // Angles that are not quarter turns, in several units: the equations hold for each.
 constexpr rotkit::degrees<double> t1 = 30_deg;
@@ -67,7 +56,8 @@ static_assert(rotkit::rotation2(t2) * p2 == vec2<double>{rotkit::dot(p2, rotkit:
 // rotating p by t = expressing p in the frame rotated by -t
 static_assert(near(rotkit::rotation2(t1) * p2,
                    vec2<double>{rotkit::dot(p2, rotkit::rotation2(-t1) * vec2<double>{1, 0}),
-                                rotkit::dot(p2, rotkit::rotation2(-t1) * vec2<double>{0, 1})}));
+                                rotkit::dot(p2, rotkit::rotation2(-t1) * vec2<double>{0, 1})},
+                   tol));
 
 // ---------------------------------------------------------------------------------------------
 // [D3] Z axis: [cos -sin 0; sin cos 0; 0 0 1]; right-hand rule: x toward y
@@ -131,21 +121,22 @@ static_assert(rotkit::rot_z(t2) * p3 == rotkit::rot_z(t2).matrix() * p3);
 // covers: REQ-DER-7
 // ---------------------------------------------------------------------------------------------
 static_assert(rotkit::is_orthonormal(G.matrix()) && rotkit::is_rotation(G.matrix()));
-static_assert(near(rotkit::dot(G.row(0), G.row(0)), 1) && near(rotkit::dot(G.row(1), G.row(1)), 1) &&
-              near(rotkit::dot(G.row(2), G.row(2)), 1));
-static_assert(near(rotkit::dot(G.row(0), G.row(1)), 0) && near(rotkit::dot(G.row(1), G.row(2)), 0) &&
-              near(rotkit::dot(G.row(0), G.row(2)), 0));
+static_assert(near(rotkit::dot(G.row(0), G.row(0)), 1, tol) && near(rotkit::dot(G.row(1), G.row(1)), 1, tol) &&
+              near(rotkit::dot(G.row(2), G.row(2)), 1, tol));
+static_assert(near(rotkit::dot(G.row(0), G.row(1)), 0, tol) && near(rotkit::dot(G.row(1), G.row(2)), 0, tol) &&
+              near(rotkit::dot(G.row(0), G.row(2)), 0, tol));
 // the rows form a right-handed frame: x' x y' = z'
-static_assert(near(rotkit::cross(G.row(0), G.row(1)), G.row(2)));
+static_assert(near(rotkit::cross(G.row(0), G.row(1)), G.row(2), tol));
 // building a rotation from a rotated frame's axes gives that frame back as rows
 static_assert(rotkit::rotation3<double>::from_rows(G.row(0), G.row(1), G.row(2)) == G);
 static_assert(rotkit::rotation3<double>::from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0, 1}).matrix() ==
               rotkit::rot_z(-90_deg).matrix());
 // the rows are the original axes carried by the inverse rotation: row i = R^T e_i
-static_assert(G.row(0) == G.inverse() * vec3<double>{1, 0, 0} || near(G.row(0), G.inverse() * vec3<double>{1, 0, 0}));
-static_assert(near(G.row(2), G.inverse() * vec3<double>{0, 0, 1}));
+static_assert(G.row(0) == G.inverse() * vec3<double>{1, 0, 0} ||
+              near(G.row(0), G.inverse() * vec3<double>{1, 0, 0}, tol));
+static_assert(near(G.row(2), G.inverse() * vec3<double>{0, 0, 1}, tol));
 // and the columns are the images of the axes: col i = R e_i
-static_assert(near(G.col(1), (G * vec3<double>{0, 1, 0})));
+static_assert(near(G.col(1), (G * vec3<double>{0, 1, 0}), tol));
 static_assert(rotkit::is_rotation(rotkit::rotation2(t2).matrix()));
 static_assert(rotkit::is_rotation(rotkit::rot_y(t3).matrix()));
 
@@ -155,8 +146,8 @@ static_assert(rotkit::is_rotation(rotkit::rot_y(t3).matrix()));
 // ---------------------------------------------------------------------------------------------
 static_assert(G.inverse().matrix() == rotkit::transpose(G.matrix()));
 static_assert(G.transpose() == G.inverse());
-static_assert(near((G * G.inverse()).matrix(), rotkit::identity<double, 3>()));
-static_assert(near((G.inverse() * G).matrix(), rotkit::identity<double, 3>()));
+static_assert(near((G * G.inverse()).matrix(), rotkit::identity<double, 3>(), tol));
+static_assert(near((G.inverse() * G).matrix(), rotkit::identity<double, 3>(), tol));
 static_assert(rotkit::rot_x(t1).inverse().matrix() == rotkit::transpose(rotkit::rot_x(t1).matrix()));
 static_assert(rotkit::rot_y(t1).inverse().matrix() == rotkit::transpose(rotkit::rot_y(t1).matrix()));
 static_assert(rotkit::rot_z(t1).inverse().matrix() == rotkit::transpose(rotkit::rot_z(t1).matrix()));

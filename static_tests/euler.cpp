@@ -11,7 +11,10 @@
 #include <limits>
 #include <type_traits>
 
+#include "test_tools.h"
+
 namespace {
+using rotkit_test::near;
 using namespace rotkit::literals;
 using rotkit::axis_angle;
 using rotkit::euler;
@@ -26,13 +29,6 @@ using deg = rotkit::degree;
 using D = rotkit::degrees<double>;
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
-constexpr bool near(double a, double b, double tol) { return a - b <= tol && b - a <= tol; }
-constexpr bool near(const mat3<double>& a, const mat3<double>& b, double tol) {
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!near(a(i, j), b(i, j), tol)) return false;
-  return true;
-}
 template <class A>
 constexpr vec3<double> unit() {
   vec3<double> v;

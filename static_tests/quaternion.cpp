@@ -8,7 +8,10 @@
 #include <limits>
 #include <type_traits>
 
+#include "test_tools.h"
+
 namespace {
+using rotkit_test::near;
 using namespace rotkit::literals;
 using rotkit::mat3;
 using rotkit::quaternion;
@@ -19,11 +22,6 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double h = 0x1.6a09e667f3bcdp-1;  // RN(sqrt(1/2))
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-constexpr bool near(double a, double b, double tol) { return a - b <= tol && b - a <= tol; }
-constexpr bool near(const vec3<double>& a, const vec3<double>& b, double tol) {
-  return near(a[0], b[0], tol) && near(a[1], b[1], tol) && near(a[2], b[2], tol);
-}
 
 // ---------------------------------------------------------------------------------------------
 // Component order: given w first, stored w first, read back by name

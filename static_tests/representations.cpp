@@ -13,7 +13,10 @@
 #include <limits>
 #include <type_traits>
 
+#include "test_tools.h"
+
 namespace {
+using rotkit_test::near;
 using namespace rotkit::literals;
 using rotkit::axis_angle;
 using rotkit::euler;
@@ -29,14 +32,6 @@ namespace ax = rotkit::axis;
 constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double h = 0x1.6a09e667f3bcdp-1;   // RN(sqrt(1/2)) = sin(45 deg) = cos(45 deg) in rotkit
 constexpr double hs = 0x1.6a09e667f3bccp-1;  // one ulp below: Shepperd's 2 RN(1/(2 RN(sqrt 2)))
-
-constexpr bool near(double a, double b, double tol) { return a - b <= tol && b - a <= tol; }
-constexpr bool near(const mat3<double>& a, const mat3<double>& b, double tol) {
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!near(a(i, j), b(i, j), tol)) return false;
-  return true;
-}
 
 // ---------------------------------------------------------------------------------------------
 // The 24 rotations that map axes to axes (the rotation group of the cube): every matrix with
@@ -279,9 +274,6 @@ constexpr quaternion<double> q1 = rotation_cast<quaternion<double>>(e1);
 constexpr axis_angle<double, rotkit::degree> a1 = rotation_cast<axis_angle<double, rotkit::degree>>(e1);
 constexpr rotation3<double> R1 = rotation_cast<rotation3<double>>(e1);
 constexpr vec3<double> p{1, -2, 0.5};
-constexpr bool near(const vec3<double>& a, const vec3<double>& b, double tol) {
-  return near(a[0], b[0], tol) && near(a[1], b[1], tol) && near(a[2], b[2], tol);
-}
 static_assert(near(q1 * p, (R1 * p), 8 * eps) && near(a1 * p, (R1 * p), 8 * eps) && near(e1 * p, (R1 * p), 8 * eps));
 static_assert(near(q1.matrix(), R1.matrix(), 4 * eps) && near(a1.matrix(), R1.matrix(), 4 * eps));
 static_assert(near(q1.inverse().matrix(), rotkit::transpose(R1.matrix()), 4 * eps));

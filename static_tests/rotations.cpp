@@ -4,7 +4,10 @@
 
 #include <type_traits>
 
+#include "test_tools.h"
+
 namespace {
+using rotkit_test::near;
 using namespace rotkit::literals;
 using rotkit::mat3;
 using rotkit::rotation3;
@@ -50,15 +53,14 @@ static_assert((rotkit::rot_z(30_deg) * rotkit::rot_x(45_deg)).matrix() ==
               rotkit::rot_z(30_deg).matrix() * rotkit::rot_x(45_deg).matrix());
 static_assert((R * rotkit::rot_y(20_deg)).matrix() == R.matrix() * rotkit::rot_y(20_deg).matrix());
 constexpr double two_ulp = 2 * std::numeric_limits<double>::epsilon();
-constexpr bool near(double a, double b) { return a - b <= two_ulp && b - a <= two_ulp; }
-static_assert(near((rotkit::rot_x(30_deg) * rotkit::rot_x(60_deg)).sin(), 1) &&
-              near((rotkit::rot_x(30_deg) * rotkit::rot_x(60_deg)).cos(), 0));
+static_assert(near((rotkit::rot_x(30_deg) * rotkit::rot_x(60_deg)).sin(), 1, two_ulp) &&
+              near((rotkit::rot_x(30_deg) * rotkit::rot_x(60_deg)).cos(), 0, two_ulp));
 // 45 + 45: cos = h*h - h*h is exactly 0, sin = 2 RN(h*h) is 1 + 1 ulp (h = RN(sqrt(1/2)))
 static_assert((rotkit::rot_z(45_deg) * rotkit::rot_z(45_deg)).cos() == 0);
 static_assert((rotkit::rot_z(45_deg) * rotkit::rot_z(45_deg)).sin() == 0x1.0000000000001p+0);
 static_assert(rotkit::rot_z(90_deg) * rotkit::rot_z(90_deg) == rotkit::rot_z(180_deg));
 static_assert(rotkit::rotation2(90_deg) * rotkit::rotation2(90_deg) == rotkit::rotation2(180_deg));
-static_assert(near((rotkit::rot_z(30_deg) * rotkit::rot_z(30_deg)).sin(), rotkit::sin(60_deg)));
+static_assert(near((rotkit::rot_z(30_deg) * rotkit::rot_z(30_deg)).sin(), rotkit::sin(60_deg), two_ulp));
 // applying a composition = applying the factors in turn (right to left)
 constexpr vec3<double> p{1, -2, 0.5};
 static_assert((rotkit::rot_x(90_deg) * rotkit::rot_y(90_deg)) * p ==

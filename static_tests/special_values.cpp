@@ -22,7 +22,10 @@
 #include <limits>
 #include <type_traits>
 
+#include "test_tools.h"
+
 namespace {
+using rotkit_test::same_bits;
 using namespace rotkit;
 using detail::is_nan;
 using detail::sign_bit;
@@ -31,25 +34,21 @@ using Lf = std::numeric_limits<float>;
 constexpr double inf = L::infinity(), nan = L::quiet_NaN(), tiny = L::denorm_min(), mn = L::min(), big = L::max();
 constexpr float inff = Lf::infinity(), nanf = Lf::quiet_NaN(), tinyf = Lf::denorm_min(), bigf = Lf::max();
 
-template <class T>
-constexpr bool same(T a, T b) {  // bit for bit: tells -0 from +0
-  return detail::to_bits(a) == detail::to_bits(b);
-}
 constexpr double pi = 0x1.921fb54442d18p+1, pi_2 = 0x1.921fb54442d18p+0, pi_4 = 0x1.921fb54442d18p-1;
 
 // =============================================================================================
 // math::sin, cos, sincos (radians): Annex F F.10.1.6, F.10.1.5
 // =============================================================================================
-static_assert(same(math::sin(0.0), 0.0) && same(math::sin(-0.0), -0.0));
+static_assert(same_bits(math::sin(0.0), 0.0) && same_bits(math::sin(-0.0), -0.0));
 static_assert(math::cos(0.0) == 1 && math::cos(-0.0) == 1);
-static_assert(same(math::sin(tiny), tiny) && same(math::sin(-tiny), -tiny));  // sin x rounds to x
-static_assert(same(math::sin(mn), mn) && same(math::sin(-mn), -mn));
+static_assert(same_bits(math::sin(tiny), tiny) && same_bits(math::sin(-tiny), -tiny));  // sin x rounds to x
+static_assert(same_bits(math::sin(mn), mn) && same_bits(math::sin(-mn), -mn));
 static_assert(math::cos(tiny) == 1 && math::cos(-mn) == 1);
 static_assert(math::sin(big) <= 1 && math::sin(big) >= -1 && math::cos(-big) <= 1 && math::cos(-big) >= -1);
 static_assert(is_nan(math::sin(inf)) && is_nan(math::sin(-inf)) && is_nan(math::sin(nan)));
 static_assert(is_nan(math::cos(inf)) && is_nan(math::cos(-inf)) && is_nan(math::cos(nan)));
 static_assert(is_nan(math::sincos(inf).sin) && is_nan(math::sincos(-inf).cos));
-static_assert(same(math::sin(tinyf), tinyf) && is_nan(math::sin(inff)) && is_nan(math::cos(nanf)));
+static_assert(same_bits(math::sin(tinyf), tinyf) && is_nan(math::sin(inff)) && is_nan(math::cos(nanf)));
 // neighbours of RN(pi/2) and RN(pi): sin next to 1 and 0 (cos(RN(pi/2)) = 6.1e-17, pi/2's error)
 static_assert(math::sin(0x1.921fb54442d19p+0) == 1 && math::sin(0x1.921fb54442d17p+0) == 1);
 static_assert(math::cos(0x1.921fb54442d19p+0) < 0 && math::cos(0x1.921fb54442d17p+0) > 0);
@@ -59,7 +58,7 @@ static_assert(math::sincos(0x1.921fb54442d19p+1).sin == math::sin(0x1.921fb54442
 // =============================================================================================
 // sin, cos of degrees, turns, gradians: exact reduction; quarter-turn neighbours
 // =============================================================================================
-static_assert(same(sin(degrees<double>{-0.0}), -0.0) && cos(degrees<double>{-0.0}) == 1);
+static_assert(same_bits(sin(degrees<double>{-0.0}), -0.0) && cos(degrees<double>{-0.0}) == 1);
 static_assert(sin(degrees<double>{tiny}) == 0 && sin(turns<double>{tiny}) == 6 * tiny);  // RN(2 pi tiny)
 static_assert(sign_bit(sin(degrees<double>{-tiny})) && cos(turns<double>{-tiny}) == 1);
 static_assert(cos(degrees<double>{tiny}) == 1 && cos(gradians<double>{-mn}) == 1);
@@ -80,73 +79,75 @@ static_assert(sin(degrees<float>{tinyf}) == 0 && is_nan(cos(turns<float>{inff}))
 // =============================================================================================
 // tan (Annex F F.10.1.7; periodic units: C23 tanpi's zeros and infinities), asin, acos (F.10.1.1-2)
 // =============================================================================================
-static_assert(same(math::tan(0.0), 0.0) && same(math::tan(-0.0), -0.0));
-static_assert(same(math::tan(tiny), tiny) && same(math::tan(-mn), -mn));  // tan x rounds to x
+static_assert(same_bits(math::tan(0.0), 0.0) && same_bits(math::tan(-0.0), -0.0));
+static_assert(same_bits(math::tan(tiny), tiny) && same_bits(math::tan(-mn), -mn));  // tan x rounds to x
 static_assert(is_nan(math::tan(inf)) && is_nan(math::tan(-inf)) && is_nan(math::tan(nan)));
 static_assert(math::tan(big) > -1 && math::tan(big) < 1 && math::tan(big) == -math::tan(-big));    // odd
 static_assert(math::tan(0x1.921fb54442d18p+0) > 1e16 && math::tan(0x1.921fb54442d19p+0) < -1e15);  // RN(pi/2) +- ulp
-static_assert(same(tan(degrees<double>{-0.0}), -0.0) && same(tan(degrees<double>{180}), -0.0));
+static_assert(same_bits(tan(degrees<double>{-0.0}), -0.0) && same_bits(tan(degrees<double>{180}), -0.0));
 static_assert(tan(degrees<double>{90}) == inf && tan(degrees<double>{-90}) == -inf && tan(turns<double>{0.75}) == -inf);
 static_assert(tan(degrees<double>{0x1.6800000000001p+6}) < -1e15 && tan(degrees<double>{0x1.67fffffffffffp+6}) > 1e15);
 static_assert(tan(turns<double>{0x1.0000000000001p-2}) < -1e15 && tan(gradians<double>{0x1.8ffffffffffffp+7}) < 0);
-static_assert(same(tan(degrees<double>{tiny}), 0.0) && sign_bit(tan(degrees<double>{-tiny})) &&
+static_assert(same_bits(tan(degrees<double>{tiny}), 0.0) && sign_bit(tan(degrees<double>{-tiny})) &&
               tan(turns<double>{tiny}) == 6 * tiny);
 static_assert(is_nan(tan(degrees<double>{inf})) && is_nan(tan(gradians<double>{nan})) &&
               is_nan(tan(turns<double>{-inf})));
 static_assert(tan(degrees<double>{big}) >= -inf && tan(degrees<double>{45}) == 1 &&
               tan(degrees<double>{-big}) == -tan(degrees<double>{big}));
-static_assert(same(math::tan(tinyf), tinyf) && is_nan(math::tan(inff)) && tan(degrees<float>{90.0f}) == inff);
-static_assert(tan(degrees<float>{0x1.680002p+6f}) < -1e6f && same(tan(turns<float>{-0.0f}), -0.0f));
-static_assert(same(math::asin(0.0), 0.0) && same(math::asin(-0.0), -0.0) && same(math::asin(-tiny), -tiny));
-static_assert(same(math::asin(mn), mn) && math::asin(1.0) == pi_2 && math::asin(-1.0) == -pi_2);
+static_assert(same_bits(math::tan(tinyf), tinyf) && is_nan(math::tan(inff)) && tan(degrees<float>{90.0f}) == inff);
+static_assert(tan(degrees<float>{0x1.680002p+6f}) < -1e6f && same_bits(tan(turns<float>{-0.0f}), -0.0f));
+static_assert(same_bits(math::asin(0.0), 0.0) && same_bits(math::asin(-0.0), -0.0) &&
+              same_bits(math::asin(-tiny), -tiny));
+static_assert(same_bits(math::asin(mn), mn) && math::asin(1.0) == pi_2 && math::asin(-1.0) == -pi_2);
 static_assert(is_nan(math::asin(0x1.0000000000001p+0)) && is_nan(math::asin(-big)) && is_nan(math::asin(inf)) &&
               is_nan(math::asin(nan)));
-static_assert(same(math::acos(1.0), 0.0) && math::acos(-1.0) == pi && math::acos(tiny) == pi_2 &&
+static_assert(same_bits(math::acos(1.0), 0.0) && math::acos(-1.0) == pi && math::acos(tiny) == pi_2 &&
               math::acos(-0.0) == pi_2);
 static_assert(is_nan(math::acos(-0x1.0000000000001p+0)) && is_nan(math::acos(big)) && is_nan(math::acos(-inf)) &&
               is_nan(math::acos(nan)));
 static_assert(math::acos(0x1.fffffffffffffp-1) > 0 && math::asin(0x1.fffffffffffffp-1) < pi_2);
 static_assert(asin(0.5).value() == math::asin(0.5) && acos(-0.5).value() == math::acos(-0.5) &&
-              same(asin(-0.0).value(), -0.0));
-static_assert(same(math::asin(tinyf), tinyf) && math::acos(1.0f) == 0 && is_nan(math::acos(nanf)) &&
+              same_bits(asin(-0.0).value(), -0.0));
+static_assert(same_bits(math::asin(tinyf), tinyf) && math::acos(1.0f) == 0 && is_nan(math::acos(nanf)) &&
               is_nan(math::asin(-bigf)));
 
 // =============================================================================================
 // atan2 (Annex F F.10.1.4), atan
 // =============================================================================================
-static_assert(same(math::atan2(0.0, 0.0), 0.0) && same(math::atan2(-0.0, 0.0), -0.0));
+static_assert(same_bits(math::atan2(0.0, 0.0), 0.0) && same_bits(math::atan2(-0.0, 0.0), -0.0));
 static_assert(math::atan2(0.0, -0.0) == pi && math::atan2(-0.0, -0.0) == -pi);
-static_assert(math::atan2(0.0, -tiny) == pi && same(math::atan2(-0.0, tiny), -0.0));
+static_assert(math::atan2(0.0, -tiny) == pi && same_bits(math::atan2(-0.0, tiny), -0.0));
 static_assert(math::atan2(tiny, 0.0) == pi_2 && math::atan2(-big, -0.0) == -pi_2);
 static_assert(math::atan2(inf, inf) == pi_4 && math::atan2(-inf, -inf) == -0x1.2d97c7f3321d2p+1);
-static_assert(math::atan2(big, -inf) == pi && same(math::atan2(-big, inf), -0.0));
+static_assert(math::atan2(big, -inf) == pi && same_bits(math::atan2(-big, inf), -0.0));
 static_assert(math::atan2(inf, -big) == pi_2 && math::atan2(-inf, tiny) == -pi_2);
 static_assert(is_nan(math::atan2(nan, 1.0)) && is_nan(math::atan2(inf, nan)) && is_nan(math::atan2(nan, nan)));
 static_assert(math::atan2(tiny, 1.0) == tiny && math::atan2(big, tiny) == pi_2 && math::atan2(tiny, big) == 0);
 static_assert(math::atan2(tiny, -big) == pi && math::atan2(mn, mn) == pi_4);
 static_assert(atan2(1.0, 0x1.0000000000001p+0).value() < pi_4 && atan2(-0.0, -1.0).value() == -pi);
-static_assert(same(math::atan(-0.0), -0.0) && math::atan(inf) == pi_2 && math::atan(-inf) == -pi_2);
-static_assert(same(math::atan(tiny), tiny) && is_nan(math::atan(nan)) && math::atan(big) == pi_2);
+static_assert(same_bits(math::atan(-0.0), -0.0) && math::atan(inf) == pi_2 && math::atan(-inf) == -pi_2);
+static_assert(same_bits(math::atan(tiny), tiny) && is_nan(math::atan(nan)) && math::atan(big) == pi_2);
 static_assert(math::atan2(tinyf, 0.0f) == 0x1.921fb6p+0f && is_nan(math::atan2(nanf, inff)));
 
 // =============================================================================================
 // sqrt (F.10.4.5), hypot (F.10.4.3)
 // =============================================================================================
-static_assert(same(math::sqrt(-0.0), -0.0) && same(math::sqrt(0.0), 0.0) && math::sqrt(inf) == inf);
+static_assert(same_bits(math::sqrt(-0.0), -0.0) && same_bits(math::sqrt(0.0), 0.0) && math::sqrt(inf) == inf);
 static_assert(is_nan(math::sqrt(-tiny)) && is_nan(math::sqrt(-inf)) && is_nan(math::sqrt(nan)));
 static_assert(math::sqrt(tiny) == 0x1p-537 && math::sqrt(mn) == 0x1p-511);  // exact square roots
 static_assert(math::sqrt(big) == 0x1.fffffffffffffp+511);                   // RN(sqrt(max)), MPFR
 static_assert(math::sqrt(tinyf) == 0x1.6a09e6p-75f && is_nan(math::sqrt(-bigf)));
 static_assert(math::hypot(inf, nan) == inf && math::hypot(nan, -inf) == inf && math::hypot(-inf, 0.0) == inf);
 static_assert(is_nan(math::hypot(nan, 1.0)) && is_nan(math::hypot(0.0, nan)));
-static_assert(same(math::hypot(-0.0, 0.0), 0.0) && math::hypot(-tiny, 0.0) == tiny && math::hypot(-big, -0.0) == big);
+static_assert(same_bits(math::hypot(-0.0, 0.0), 0.0) && math::hypot(-tiny, 0.0) == tiny &&
+              math::hypot(-big, -0.0) == big);
 static_assert(math::hypot(big, tiny) == big && math::hypot(mn, mn) == 0x1.6a09e667f3bcdp-1022);
 static_assert(math::hypot(bigf, 1.0f) == bigf && math::hypot(-inff, nanf) == inff);
 
 // =============================================================================================
 // Unit conversions, angle_cast, wrapped(), comparisons
 // =============================================================================================
-static_assert(same(radians<double>(degrees<double>{-0.0}).value(), -0.0));
+static_assert(same_bits(radians<double>(degrees<double>{-0.0}).value(), -0.0));
 static_assert(radians<double>(degrees<double>{inf}).value() == inf &&
               is_nan(degrees<double>(radians<double>{nan}).value()));
 static_assert(radians<double>(turns<double>{tiny}).value() == 6 * tiny);    // RN(2 pi tiny)
@@ -155,7 +156,8 @@ static_assert(degrees<double>(radians<double>{big / 64}).value() > big / 64);
 static_assert(angle_cast<degrees<float>>(degrees<double>{tiny}).value() == 0);
 static_assert(angle_cast<degrees<float>>(degrees<double>{-inf}).value() == -inff);
 static_assert(is_nan(degrees<double>{inf}.wrapped().value()) && is_nan(radians<double>{-inf}.wrapped().value()));
-static_assert(same(degrees<double>{-0.0}.wrapped().value(), -0.0) && degrees<double>{big}.wrapped().value() >= -180);
+static_assert(same_bits(degrees<double>{-0.0}.wrapped().value(), -0.0) &&
+              degrees<double>{big}.wrapped().value() >= -180);
 static_assert(turns<double>{0x1.0000000000001p-1}.wrapped().value() == -0x1.ffffffffffffep-2);  // exact
 static_assert(radians<double>{0x1.921fb54442d19p+1}.wrapped().value() < 0);                     // just above pi wraps
 static_assert(!(degrees<double>{nan} == degrees<double>{nan}) && degrees<double>{nan} != degrees<double>{nan});
@@ -165,7 +167,7 @@ static_assert(degrees<double>{-0.0} == degrees<double>{0.0} && !(degrees<double>
 // rotation2, axis_rotation, rotation3: construction and apply
 // =============================================================================================
 static_assert(rotation2<double>(degrees<double>{-0.0}) == rotation2<double>{});
-static_assert(same(rotation2<double>(degrees<double>{-0.0}).sin(), -0.0));
+static_assert(same_bits(rotation2<double>(degrees<double>{-0.0}).sin(), -0.0));
 // A non-finite angle is not a constant expression (rotation2_error_angle_is_not_finite,
 // axis_rotation_error_angle_is_not_finite; at run time the poisoned (NaN, NaN)); the same probe on a
 // finite angle is the control.
