@@ -15,7 +15,12 @@
 #include <type_traits>
 #include <vector>
 
+#include "test_tools.hpp"
+
 namespace {
+using rotkit_test::opaque;
+using rotkit_test::same_bits;
+using rotkit_test::same_bits_or_both_nan;
 
 namespace bu = boost::units;
 using namespace rotkit::literals;
@@ -26,17 +31,6 @@ using rotkit::turns;
 
 using u_arcmin = bu::angle::arcminute_base_unit::unit_type;
 using u_arcsec = bu::angle::arcsecond_base_unit::unit_type;
-
-template <class T>
-T opaque(T x) {
-  volatile T v = x;
-  return v;
-}
-
-template <class T>
-auto bits(T x) {
-  return rotkit::detail::to_bits(x);
-}
 
 // Finite values of every kind, and the non-finite ones, none of them known at compile time.
 template <class T>
@@ -84,8 +78,8 @@ void check_angle_round_trip(const std::vector<typename A::value_type>& values) {
     const auto q = rotkit::to_boost(a);
     const auto back = rotkit::from_boost(q);
     STATIC_REQUIRE(std::is_same_v<std::remove_const_t<decltype(back)>, A>);
-    REQUIRE(bits(q.value()) == bits(x));
-    REQUIRE(bits(back.value()) == bits(x));
+    REQUIRE(same_bits(q.value(), x));
+    REQUIRE(same_bits(back.value(), x));
   }
 }
 
@@ -96,7 +90,7 @@ void check_quantity_round_trip(const std::vector<T>& values) {
     const Q q = Q::from_value(x);
     const auto back = rotkit::to_boost(rotkit::from_boost(q));
     STATIC_REQUIRE(std::is_same_v<std::remove_const_t<decltype(back)>, Q>);
-    REQUIRE(bits(back.value()) == bits(x));
+    REQUIRE(same_bits(back.value(), x));
   }
 }
 
@@ -111,14 +105,14 @@ TEST_CASE("boost_units: from_boost keeps the unit, the value type and the number
   STATIC_REQUIRE(std::is_same_v<decltype(rotkit::from_boost(1.0 * u_arcmin{})), degrees<double>>);
 
   for (const double x : sample_values<double>()) {
-    REQUIRE(bits(rotkit::from_boost(x * bu::si::radians).value()) == bits(x));
-    REQUIRE(bits(rotkit::from_boost(x * bu::degree::degrees).value()) == bits(x));
-    REQUIRE(bits(rotkit::from_boost(x * bu::gradian::gradians).value()) == bits(x));
-    REQUIRE(bits(rotkit::from_boost(x * bu::revolution::revolutions).value()) == bits(x));
+    REQUIRE(same_bits(rotkit::from_boost(x * bu::si::radians).value(), x));
+    REQUIRE(same_bits(rotkit::from_boost(x * bu::degree::degrees).value(), x));
+    REQUIRE(same_bits(rotkit::from_boost(x * bu::gradian::gradians).value(), x));
+    REQUIRE(same_bits(rotkit::from_boost(x * bu::revolution::revolutions).value(), x));
   }
   for (const float x : sample_values<float>()) {
-    REQUIRE(bits(rotkit::from_boost(x * bu::degree::degrees).value()) == bits(x));
-    REQUIRE(bits(rotkit::from_boost(x * bu::si::radians).value()) == bits(x));
+    REQUIRE(same_bits(rotkit::from_boost(x * bu::degree::degrees).value(), x));
+    REQUIRE(same_bits(rotkit::from_boost(x * bu::si::radians).value(), x));
   }
 }
 
@@ -147,19 +141,19 @@ TEST_CASE("boost_units: arcminutes and arcseconds become degrees, divided once",
   for (const double x : sample_values<double>()) {
     if (!rotkit::detail::is_finite(x) || std::abs(x) > 1e300) continue;
     // Correctly rounded: the same as the IEEE division.
-    REQUIRE(bits(rotkit::from_boost(x * u_arcmin{}).value()) == bits(x / 60.0));
-    REQUIRE(bits(rotkit::from_boost(x * u_arcsec{}).value()) == bits(x / 3600.0));
+    REQUIRE(same_bits(rotkit::from_boost(x * u_arcmin{}).value(), x / 60.0));
+    REQUIRE(same_bits(rotkit::from_boost(x * u_arcsec{}).value(), x / 3600.0));
   }
   for (const float x : sample_values<float>()) {
     if (!rotkit::detail::is_finite(x) || std::abs(x) > 1e30f) continue;
-    REQUIRE(bits(rotkit::from_boost(x * u_arcmin{}).value()) == bits(x / 60.0f));
+    REQUIRE(same_bits(rotkit::from_boost(x * u_arcmin{}).value(), x / 60.0f));
   }
   // Whole degrees stay exact, and take the exact degree path.
   for (int k = -2000; k <= 2000; ++k) {
     const double deg = opaque(static_cast<double>(k));
     REQUIRE(rotkit::from_boost((60.0 * deg) * u_arcmin{}) == degrees<double>{deg});
     REQUIRE(rotkit::from_boost((3600.0 * deg) * u_arcsec{}) == degrees<double>{deg});
-    REQUIRE(bits(rotkit::sin((60.0 * deg) * u_arcmin{})) == bits(rotkit::sin(degrees<double>{deg})));
+    REQUIRE(same_bits(rotkit::sin((60.0 * deg) * u_arcmin{}), rotkit::sin(degrees<double>{deg})));
   }
   REQUIRE(rotkit::is_boost_angle_v<bu::quantity<u_arcmin>>);
   REQUIRE(rotkit::is_boost_angle_v<bu::quantity<u_arcsec, float>>);
@@ -186,7 +180,7 @@ TEST_CASE("boost_units: sin, cos, sincos take the exact path of the quantity's u
 
   // Bit for bit the same as the rotkit angle of the same unit and number.
   for (const double x : sample_values<double>()) {
-    const auto same = [](double a, double b) { return bits(a) == bits(b) || (a != a && b != b); };
+    const auto same = [](double a, double b) { return same_bits_or_both_nan(a, b); };
     REQUIRE(same(rotkit::sin(x * bu::degree::degrees), rotkit::sin(degrees<double>{x})));
     REQUIRE(same(rotkit::cos(x * bu::degree::degrees), rotkit::cos(degrees<double>{x})));
     REQUIRE(same(rotkit::sin(x * bu::si::radians), rotkit::sin(radians<double>{x})));
@@ -197,7 +191,7 @@ TEST_CASE("boost_units: sin, cos, sincos take the exact path of the quantity's u
     REQUIRE(same(sc.cos, expected.cos));
   }
   for (const float x : sample_values<float>()) {
-    const auto same = [](float a, float b) { return bits(a) == bits(b) || (a != a && b != b); };
+    const auto same = [](float a, float b) { return same_bits_or_both_nan(a, b); };
     REQUIRE(same(rotkit::sin(x * bu::degree::degrees), rotkit::sin(degrees<float>{x})));
     REQUIRE(same(rotkit::cos(x * bu::si::radians), rotkit::cos(radians<float>{x})));
   }
@@ -227,10 +221,10 @@ TEST_CASE("boost_units: angle_cast and explicit mixed arithmetic", "[boost_units
   for (const double x : sample_values<double>()) {
     if (!rotkit::detail::is_finite(x)) continue;
     const auto q = x * bu::degree::degrees;
-    REQUIRE(bits(rotkit::angle_cast<radians<float>>(q).value()) ==
-            bits(rotkit::angle_cast<radians<float>>(degrees<double>{x}).value()));
-    REQUIRE(bits((30_deg + rotkit::from_boost(q)).value()) == bits(30.0 + x));
-    REQUIRE(bits((rotkit::to_boost(30_deg) + q).value()) == bits(30.0 + x));
+    REQUIRE(same_bits(rotkit::angle_cast<radians<float>>(q).value(),
+                      rotkit::angle_cast<radians<float>>(degrees<double>{x}).value()));
+    REQUIRE(same_bits((30_deg + rotkit::from_boost(q)).value(), 30.0 + x));
+    REQUIRE(same_bits((rotkit::to_boost(30_deg) + q).value(), 30.0 + x));
   }
   REQUIRE(!rotkit::is_boost_angle_v<bu::quantity<bu::si::length>>);
   REQUIRE(!rotkit::is_boost_angle_v<bu::quantity<bu::degree::plane_angle, int>>);

@@ -21,22 +21,10 @@
 #include <optional>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
-
-template <class T>
-rotkit::mat3<T> opaque(const rotkit::mat3<T>& m) {
-  rotkit::mat3<T> r;
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) r(i, j) = opaque(m(i, j));
-  return r;
-}
+using rotkit_test::opaque;
 
 }  // namespace
 

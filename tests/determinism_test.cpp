@@ -8,12 +8,13 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 
 #include "catch.hpp"
 #include "mix64.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::same_bits;
 
 constexpr std::size_t table_size = 2048;
 
@@ -58,11 +59,6 @@ constexpr auto d_bits = make_table<double, range::bits>();
 constexpr auto d_deg = make_table<double, range::degrees>();
 constexpr auto f_pi = make_table<float, range::pi>();
 constexpr auto f_bits = make_table<float, range::bits>();
-
-template <class T>
-bool same_bits(T a, T b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
 
 template <class T>
 std::size_t mismatches(const std::array<rotkit::sincos_result<T>, table_size>& table, range r) {

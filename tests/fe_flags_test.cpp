@@ -34,16 +34,12 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
 
 using namespace rotkit::literals;
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
 
 template <class T>
 void sink(T v) {
@@ -174,18 +170,6 @@ rotkit::quaternion<T> random_rotation(std::mt19937_64& g, T tiny_angle) {
                                                   static_cast<T>(n(g)));
 }
 
-template <class T>
-rotkit::quaternion<T> opaque_q(const rotkit::quaternion<T>& q) {
-  return rotkit::detail::access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
-}
-template <class T>
-rotkit::mat3<T> opaque_m(const rotkit::mat3<T>& m) {
-  rotkit::mat3<T> r;
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) r(i, j) = opaque(m(i, j));
-  return r;
-}
-
 // Every operation family on one pair of rotations (a, b), one vector p and one angle.
 template <class T>
 void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::quaternion<T>& qb,
@@ -219,13 +203,13 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
             rotkit::radians<T>{opaque(ang)}});
   });
   ck("construct: rotation3(m), rotation3::try_make", [&](outputs<T>& o) {
-    o.add(R3{opaque_m(ra.matrix())});
-    const auto m = R3::try_make(opaque_m(ra.matrix()));
+    o.add(R3{opaque(ra.matrix())});
+    const auto m = R3::try_make(opaque(ra.matrix()));
     if (m) o.add(*m);
   });
-  ck("product: quaternion * quaternion", [&](outputs<T>& o) { o.add(opaque_q(qa) * opaque_q(qb)); });
+  ck("product: quaternion * quaternion", [&](outputs<T>& o) { o.add(opaque(qa) * opaque(qb)); });
   ck("product: rotation3 * rotation3",
-     [&](outputs<T>& o) { o.add(R3{opaque_m(ra.matrix())} * R3{opaque_m(rb.matrix())}); });
+     [&](outputs<T>& o) { o.add(R3{opaque(ra.matrix())} * R3{opaque(rb.matrix())}); });
   ck("product: other-axis", [&](outputs<T>& o) {
     o.add(rotkit::rot_x(rotkit::radians<T>{opaque(ang)}) * rotkit::rot_y(rotkit::radians<T>{opaque(ang)}));
   });
@@ -241,25 +225,25 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(q2.inverse() * r2);
   });
   ck("product: mixed types", [&](outputs<T>& o) {
-    o.add(opaque_q(qa) * R3{opaque_m(rb.matrix())});
-    o.add(rotkit::rot_z(rotkit::radians<T>{opaque(ang)}) * opaque_q(qb));
+    o.add(opaque(qa) * R3{opaque(rb.matrix())});
+    o.add(rotkit::rot_z(rotkit::radians<T>{opaque(ang)}) * opaque(qb));
   });
   ck("apply: quaternion * vec3",
-     [&](outputs<T>& o) { o.add(opaque_q(qa) * rotkit::vec3<T>{opaque(pv[0]), pv[1], pv[2]}); });
+     [&](outputs<T>& o) { o.add(opaque(qa) * rotkit::vec3<T>{opaque(pv[0]), pv[1], pv[2]}); });
   ck("apply: rotation3, axis_rotation, rotation2", [&](outputs<T>& o) {
     const rotkit::vec3<T> p{opaque(pv[0]), opaque(pv[1]), opaque(pv[2])};
-    o.add(R3{opaque_m(ra.matrix())} * p);
+    o.add(R3{opaque(ra.matrix())} * p);
     o.add(rotkit::rot_y(rotkit::radians<T>{opaque(ang)}) * p);
     o.add(rotkit::rotation2<T>(rotkit::radians<T>{opaque(ang)}) * rotkit::vec2<T>{p[0], p[1]});
   });
   ck("convert: quaternion -> rotation3, axis_angle, euler", [&](outputs<T>& o) {
-    const Q q = opaque_q(qa);
+    const Q q = opaque(qa);
     o.add(rotkit::rotation_cast<R3>(q));
     o.add(rotkit::rotation_cast<AA>(q));
     o.add(rotkit::rotation_cast<E>(q));
   });
   ck("convert: rotation3 -> quaternion, axis_angle, euler", [&](outputs<T>& o) {
-    const R3 r = R3{opaque_m(ra.matrix())};
+    const R3 r = R3{opaque(ra.matrix())};
     o.add(rotkit::rotation_cast<Q>(r));
     o.add(rotkit::rotation_cast<AA>(r));
     o.add(rotkit::rotation_cast<E>(r));
@@ -277,7 +261,7 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(rotkit::rotation_cast<AA>(e));
   });
   ck("matrix, inverse, canonical, normalized", [&](outputs<T>& o) {
-    const Q q = opaque_q(qa);
+    const Q q = opaque(qa);
     o.add(q.matrix());
     o.add(q.inverse());
     o.add(q.canonical());
@@ -286,15 +270,15 @@ void families(checker<T>& ck, const rotkit::quaternion<T>& qa, const rotkit::qua
     o.add(rotkit::rotation2<T>(rotkit::radians<T>{opaque(ang)}).normalized());
   });
   ck("nearest_rotation", [&](outputs<T>& o) {
-    rotkit::mat3<T> m = opaque_m(ra.matrix());
+    rotkit::mat3<T> m = opaque(ra.matrix());
     o.add(rotkit::nearest_rotation(m));
     for (std::size_t i = 0; i < 3; ++i) m(i, i) = m(i, i) * opaque(T(1.001));
     o.add(rotkit::nearest_rotation(m));
   });
   ck("slerp, nlerp", [&](outputs<T>& o) {
-    o.add(rotkit::slerp(opaque_q(qa), opaque_q(qb), opaque(t)));
-    o.add(rotkit::nlerp(opaque_q(qa), opaque_q(qb), opaque(t)));
-    o.add(rotkit::slerp(opaque_q(qa), opaque_q(qb), opaque(T(3) - t)));
+    o.add(rotkit::slerp(opaque(qa), opaque(qb), opaque(t)));
+    o.add(rotkit::nlerp(opaque(qa), opaque(qb), opaque(t)));
+    o.add(rotkit::slerp(opaque(qa), opaque(qb), opaque(T(3) - t)));
   });
   ck("angles: angle(), wrapped()", [&](outputs<T>& o) {
     o.add(rotkit::rotation2<T>(rotkit::radians<T>{opaque(ang)}).angle().value());

@@ -217,15 +217,14 @@ template <class Q>
 void park_against_angle(std::uint64_t seed) {
   const auto table = rotkit::lut::rotation_table<rotkit::fixed_rotation2<Q>, 4096>();
   lcg g{seed};
-  mp cs(256), sn(256), xm(256), t(256), u(256);
+  mp cs(256), sn(256), t(256), u(256);
   double worst_park = 0, worst_inv = 0, worst_margin = -1;
   for (int i = 0; i < 60000; ++i) {
     const auto k = static_cast<long>(g.next() % 4096);
     const Q x = Q::from_double((static_cast<double>(g.next() % 1000001) / 1000000.0 - 0.5) * 1.4);
     const Q y = Q::from_double((static_cast<double>(g.next() % 1000001) / 1000000.0 - 0.5) * 1.4);
-    mpfr_set_si(xm, k, MPFR_RNDN);
-    mpfr_cosu(cs, xm, 4096, MPFR_RNDN);
-    mpfr_sinu(sn, xm, 4096, MPFR_RNDN);
+    rotkit_test::exact_cosu(cs, k, 4096);
+    rotkit_test::exact_sinu(sn, k, 4096);
     const double X = static_cast<double>(x.raw()), Y = static_cast<double>(y.raw());
     // the table entries' own errors (<= 0.5 LSB, 1 LSB where +1 saturated to max())
     const auto& rot = table[static_cast<std::size_t>(k)];

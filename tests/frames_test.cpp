@@ -5,14 +5,16 @@
 #include <rotkit/rotkit.hpp>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <type_traits>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
+using rotkit_test::same_bits;
 using namespace rotkit::literals;
 using rotkit::framed;
 using rotkit::rotation3;
@@ -23,23 +25,6 @@ struct world {};
 struct body {};
 struct sensor {};
 struct camera {};
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
-
-// Bit-for-bit equality (unlike ==, tells -0 from +0 and compares NaNs by their bits).
-template <class T, std::size_t N>
-bool same_bits(const rotkit::vec<T, N>& a, const rotkit::vec<T, N>& b) {
-  return std::memcmp(&a[0], &b[0], N * sizeof(T)) == 0;
-}
-template <class T, std::size_t R, std::size_t C>
-bool same_bits(const rotkit::mat<T, R, C>& a, const rotkit::mat<T, R, C>& b) {
-  return std::memcmp(&a(0, 0), &b(0, 0), R * C * sizeof(T)) == 0;
-}
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 template <class T, std::size_t R, std::size_t C>
 T max_abs_diff(const rotkit::mat<T, R, C>& a, const rotkit::mat<T, R, C>& b) {

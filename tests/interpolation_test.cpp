@@ -21,22 +21,18 @@
 #include <cfenv>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
+using rotkit_test::same_bits;
 
 using rotkit::quaternion;
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
 
 template <class T>
 quaternion<T> random_rotation(std::mt19937_64& gen) {
@@ -48,14 +44,6 @@ quaternion<T> random_rotation(std::mt19937_64& gen) {
     return quaternion<T>::from_unnormalized(static_cast<T>(w / n), static_cast<T>(x / n), static_cast<T>(y / n),
                                             static_cast<T>(z / n));
   }
-}
-
-template <class T>
-bool same_bits(const quaternion<T>& a, const quaternion<T>& b) {
-  const auto p = a.wxyz(), q = b.wxyz();
-  for (std::size_t i = 0; i < 4; ++i)
-    if (std::memcmp(&p[i], &q[i], sizeof(T)) != 0) return false;
-  return true;
 }
 
 template <class T>

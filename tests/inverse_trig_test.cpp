@@ -40,6 +40,9 @@ constexpr std::uint64_t seed = 0x696e7674726967u;  // "invtrig"
 using rotkit_test::bits_to;
 using rotkit_test::describe;
 using rotkit_test::hex;
+using rotkit_test::is_neg_zero;
+using rotkit_test::is_pos_zero;
+using rotkit_test::rn_pi;
 using rotkit_test::type_name;
 using rotkit_test::worst;
 
@@ -129,15 +132,13 @@ T draw_tan(rng& g, tan_range r) {
 template <class T>
 void check_tan() {
   mp e;
-  mp xm(64);
   for (tan_range r : tan_ranges) {
     rng g(100 + 2 * static_cast<std::uint64_t>(r) + (std::is_same_v<T, float> ? 1u : 0u));
     worst w;
     int asymmetric = 0;
     for (int i = 0; i < samples_per_range; ++i) {
       const T x = draw_tan<T>(g, r);
-      rotkit_test::set_exact(xm.get(), x);
-      mpfr_tan(e, xm, MPFR_RNDN);
+      rotkit_test::exact_tan(e, x);
       const T got = rotkit::math::tan(x);
       w.update(rotkit_test::ulp_error(got, e), describe("tan", x, got, e));
       if (!rotkit_test::same_bits(rotkit::math::tan(-x), -got)) ++asymmetric;
@@ -273,19 +274,17 @@ T draw_inv(rng& g, inv_range r) {
 template <class T>
 void check_asin_acos() {
   mp e;
-  mp xm(64);
   for (inv_range r : inv_ranges) {
     rng g(5000 + 2 * static_cast<std::uint64_t>(r) + (std::is_same_v<T, float> ? 1u : 0u));
     worst ws, wc;
     int asymmetric = 0;
     for (int i = 0; i < samples_per_range; ++i) {
       const T x = draw_inv<T>(g, r);
-      rotkit_test::set_exact(xm.get(), x);
       const T s = rotkit::math::asin(x);
       const T c = rotkit::math::acos(x);
-      mpfr_asin(e, xm, MPFR_RNDN);
+      rotkit_test::exact_asin(e, x);
       ws.update(rotkit_test::ulp_error(s, e), describe("asin", x, s, e));
-      mpfr_acos(e, xm, MPFR_RNDN);
+      rotkit_test::exact_acos(e, x);
       wc.update(rotkit_test::ulp_error(c, e), describe("acos", x, c, e));
       if (!rotkit_test::same_bits(rotkit::math::asin(-x), -s)) ++asymmetric;
     }
@@ -303,25 +302,6 @@ void check_asin_acos() {
 }
 
 // ---- special values ----
-
-template <class T>
-bool is_neg_zero(T v) {
-  return v == T(0) && std::signbit(v);
-}
-template <class T>
-bool is_pos_zero(T v) {
-  return v == T(0) && !std::signbit(v);
-}
-
-// RN(k * pi / d) in T.
-template <class T>
-T rn_pi(long k, unsigned long d) {
-  mp v;
-  mpfr_const_pi(v, MPFR_RNDN);
-  mpfr_mul_si(v, v, k, MPFR_RNDN);
-  mpfr_div_ui(v, v, d, MPFR_RNDN);
-  return rotkit_test::round_to<T>(v);
-}
 
 template <class T>
 void check_specials() {
@@ -376,15 +356,13 @@ void check_specials() {
 template <class T, class U>
 void check_tan_exact_angles() {
   mp t(rotkit_test::oracle_prec);
-  mp xm(64);
   const double eighth = static_cast<double>(U::period) / 8;
   for (int n = -24; n <= 24; ++n) {
     for (double extra : {0.0, 1e15, -1e15}) {  // far multiples too (1e15 is a multiple of 8 * 400)
       const T x = static_cast<T>(n * eighth + extra * U::period);
       const T got = rotkit::tan(rotkit::angle<T, U>{x});
-      rotkit_test::set_exact(xm.get(), x);
 #if MPFR_VERSION >= MPFR_VERSION_NUM(4, 2, 0)
-      mpfr_tanu(t, xm, U::period, MPFR_RNDN);
+      rotkit_test::exact_tanu(t, x, U::period);
       INFO(type_name<T>() << " period " << U::period << ", x = " << hex(static_cast<double>(x)) << ", got "
                           << hex(static_cast<double>(got)));
       CHECK(rotkit_test::same_bits(got, rotkit_test::round_to<T>(t)));
@@ -399,9 +377,8 @@ void check_tan_exact_angles() {
     for (int n = -12; n <= 12; ++n) {
       const T x = static_cast<T>(30 * n);
       const T got = rotkit::tan(rotkit::angle<T, U>{x});
-      rotkit_test::set_exact(xm.get(), x);
 #if MPFR_VERSION >= MPFR_VERSION_NUM(4, 2, 0)
-      mpfr_tanu(t, xm, 360, MPFR_RNDN);
+      rotkit_test::exact_tanu(t, x, 360);
       INFO(type_name<T>() << " x = " << static_cast<double>(x) << " deg, got " << hex(static_cast<double>(got)));
       CHECK(rotkit_test::same_bits(got, rotkit_test::round_to<T>(t)));
 #endif
@@ -528,19 +505,14 @@ TEST_CASE("constants: tan and asin constants against MPFR",
   CHECK(rotkit::detail::tan_constants<double>::s1.hi == rotkit::detail::tan_constants<double>::sin[0]);
   CHECK(rotkit::detail::tan_constants<double>::s1.lo == 0.0);
   // the references of static_tests/tan_asin.cpp marked MPFR
-  mp xm(64);
-  mpfr_set_d(xm, 0.5, MPFR_RNDN);
-  mpfr_tan(v, xm, MPFR_RNDN);
+  rotkit_test::exact_tan(v, 0.5);
   CHECK(rotkit_test::round_to<double>(v) == 0x1.17b4f5bf3474ap-1);
-  mpfr_set_d(xm, 1.0, MPFR_RNDN);
-  mpfr_tan(v, xm, MPFR_RNDN);
+  rotkit_test::exact_tan(v, 1.0);
   CHECK(rotkit_test::round_to<double>(v) == 0x1.8eb245cbee3a6p+0);
   CHECK(rotkit_test::round_to<float>(v) == 0x1.8eb246p+0f);
-  mpfr_set_d(xm, 0x1.921fb54442d18p+0, MPFR_RNDN);
-  mpfr_tan(v, xm, MPFR_RNDN);
+  rotkit_test::exact_tan(v, 0x1.921fb54442d18p+0);
   CHECK(rotkit_test::round_to<double>(v) == 0x1.d02967c31cdb5p+53);
-  mpfr_set_d(xm, static_cast<double>(0x1.921fb6p+0f), MPFR_RNDN);
-  mpfr_tan(v, xm, MPFR_RNDN);
+  rotkit_test::exact_tan(v, 0x1.921fb6p+0f);
   CHECK(rotkit_test::round_to<float>(v) == -0x1.5d1494p+24f);
   CHECK(rn_pi<double>(1, 6) == 0x1.0c152382d7366p-1);
   CHECK(rn_pi<double>(1, 3) == 0x1.0c152382d7366p+0);

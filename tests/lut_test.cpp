@@ -31,10 +31,8 @@ namespace lut = rotkit::lut;
 template <class V>
 V reference(long m, unsigned long d, bool cosine) {
   mp r(rotkit_test::oracle_prec);
-  mp x(64);
-  mpfr_set_si(x, m, MPFR_RNDN);
-  if (cosine) mpfr_cosu(r, x, d, MPFR_RNDN);
-  else mpfr_sinu(r, x, d, MPFR_RNDN);
+  if (cosine) rotkit_test::exact_cosu(r, m, d);
+  else rotkit_test::exact_sinu(r, m, d);
   if constexpr (std::is_same_v<V, float> || std::is_same_v<V, double>) {
     return rotkit_test::round_to<V>(r);
   } else {
@@ -42,12 +40,6 @@ V reference(long m, unsigned long d, bool cosine) {
     mpfr_rint(r, r, MPFR_RNDN);  // ties to even
     return V::saturate_raw(mpfr_get_si(r, MPFR_RNDN));
   }
-}
-
-template <class V>
-bool same(V a, V b) {
-  if constexpr (std::is_same_v<V, float> || std::is_same_v<V, double>) return rotkit_test::same_bits(a, b);
-  else return a == b;
 }
 
 template <class V, std::size_t N>
@@ -62,7 +54,9 @@ void check_range(lut::turn_range rg) {
     const long m = rg.first * n + static_cast<long>(k) * (rg.last - rg.first);
     const V rs = reference<V>(m, d, false);
     const V rc = reference<V>(m, d, true);
-    if (!same(s[k], rs) || !same(c[k], rc) || !same(sc[k].sin, rs) || !same(sc[k].cos, rc)) ++bad;
+    if (!rotkit_test::same_bits(s[k], rs) || !rotkit_test::same_bits(c[k], rc) ||
+        !rotkit_test::same_bits(sc[k].sin, rs) || !rotkit_test::same_bits(sc[k].cos, rc))
+      ++bad;
   }
   INFO("N = " << N << ", range [" << rg.first << ", " << rg.last << ") / " << rg.den);
   CHECK(bad == 0);
@@ -101,7 +95,9 @@ void check_entries_at(lut::turn_range rg, std::size_t n) {
     const long m = rg.first * ln + static_cast<long>(k) * (rg.last - rg.first);
     const auto s = lut::try_sin_entry<V>(rg, n, k);
     const auto c = lut::try_cos_entry<V>(rg, n, k);
-    if (!s || !c || !same(*s, reference<V>(m, d, false)) || !same(*c, reference<V>(m, d, true))) ++bad;
+    if (!s || !c || !rotkit_test::same_bits(*s, reference<V>(m, d, false)) ||
+        !rotkit_test::same_bits(*c, reference<V>(m, d, true)))
+      ++bad;
     ++checked;
   }
   INFO("range [" << rg.first << ", " << rg.last << ") / " << rg.den << ", N = " << n << ": " << checked << " entries");

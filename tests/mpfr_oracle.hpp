@@ -1,7 +1,8 @@
 // tests/mpfr_oracle.hpp — MPFR reference values and ULP errors for rotkit's tests and tools.
 //
-// Test-only (needs <mpfr.h>, link -lmpfr -lgmp). Used by tests/trig_accuracy_test.cpp,
-// tests/constants_test.cpp and tools/accuracy/ (checks.hpp, exhaustive.cpp, random_rows.cpp).
+// Test-only (needs <mpfr.h>, link -lmpfr -lgmp). The one MPFR oracle of the run-time tests
+// (tests/*_test.cpp), the fuzzers (fuzz/) and tools/accuracy/: every correctly rounded reference
+// value they compare with comes from a function below or from round_to of an MPFR value.
 //
 // Definitions (T = float or double, p = 24 or 53 significand bits):
 //   * ulp(v) for a real v != 0 is the ULP of T in v's binade: if 2^(e-1) <= |v| < 2^e then
@@ -22,9 +23,10 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <type_traits>
+
+#include "test_tools.hpp"  // same_bits
 
 namespace rotkit_test {
 
@@ -67,16 +69,6 @@ template <class T>
 inline void set_exact(mpfr_ptr rop, T x) {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "float or double");
   mpfr_set_d(rop, static_cast<double>(x), MPFR_RNDN);
-}
-
-/// Bit pattern equality (distinguishes -0 from +0 and NaN payloads).
-template <class T>
-inline bool same_bits(T a, T b) noexcept {
-  unsigned char ba[sizeof(T)];
-  unsigned char bb[sizeof(T)];
-  std::memcpy(ba, &a, sizeof(T));
-  std::memcpy(bb, &b, sizeof(T));
-  return std::memcmp(ba, bb, sizeof(T)) == 0;
 }
 
 /// The exponent u with ulp(v) = 2^u (see the definition at the top), for finite v.
@@ -268,6 +260,73 @@ inline void exact_hypot(mpfr_ptr rop, T x, T y) {
   set_exact(xm, x);
   set_exact(ym, y);
   mpfr_hypot(rop, xm, ym, MPFR_RNDN);
+}
+
+/// rop = tan(x).
+template <class T>
+inline void exact_tan(mpfr_ptr rop, T x) {
+  mp xm(64);
+  set_exact(xm, x);
+  mpfr_tan(rop, xm, MPFR_RNDN);
+}
+
+/// rop = asin(x).
+template <class T>
+inline void exact_asin(mpfr_ptr rop, T x) {
+  mp xm(64);
+  set_exact(xm, x);
+  mpfr_asin(rop, xm, MPFR_RNDN);
+}
+
+/// rop = acos(x).
+template <class T>
+inline void exact_acos(mpfr_ptr rop, T x) {
+  mp xm(64);
+  set_exact(xm, x);
+  mpfr_acos(rop, xm, MPFR_RNDN);
+}
+
+/// rop = 1 / sqrt(x).
+template <class T>
+inline void exact_rsqrt(mpfr_ptr rop, T x) {
+  mp xm(64);
+  set_exact(xm, x);
+  mpfr_rec_sqrt(rop, xm, MPFR_RNDN);
+}
+
+#if MPFR_VERSION >= MPFR_VERSION_NUM(4, 2, 0)  // mpfr_sinu, mpfr_cosu, mpfr_tanu
+/// The unit forms, for an integer count m of 1/u turns (MPFR's sinu, cosu, tanu: sin(2 pi m / u)
+/// etc.), correctly rounded to rop's precision; exact 0 and +-1 at the multiples of a quarter turn,
+/// +-Inf at tan's poles.
+inline void exact_sinu(mpfr_ptr rop, long m, unsigned long u) {
+  mp xm(64);
+  mpfr_set_si(xm, m, MPFR_RNDN);
+  mpfr_sinu(rop, xm, u, MPFR_RNDN);
+}
+inline void exact_cosu(mpfr_ptr rop, long m, unsigned long u) {
+  mp xm(64);
+  mpfr_set_si(xm, m, MPFR_RNDN);
+  mpfr_cosu(rop, xm, u, MPFR_RNDN);
+}
+
+/// rop = tan(2 pi x / u) for an angle x of T in a unit with u per turn (MPFR's tanu).
+template <class T>
+inline void exact_tanu(mpfr_ptr rop, T x, unsigned long u) {
+  mp xm(64);
+  set_exact(xm, x);
+  mpfr_tanu(rop, xm, u, MPFR_RNDN);
+}
+
+#endif
+
+/// RN(k pi / d) in T (pi to oracle_prec bits, then rounded once).
+template <class T>
+inline T rn_pi(long k, unsigned long d) {
+  mp v;
+  mpfr_const_pi(v, MPFR_RNDN);
+  mpfr_mul_si(v, v, k, MPFR_RNDN);
+  mpfr_div_ui(v, v, d, MPFR_RNDN);
+  return round_to<T>(v);
 }
 
 }  // namespace rotkit_test

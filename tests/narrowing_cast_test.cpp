@@ -28,8 +28,10 @@
 #include <random>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
 
 using namespace rotkit::literals;
 using rotkit::axis_angle;
@@ -41,12 +43,6 @@ using rotkit::try_rotation_cast;
 using rotkit::vec3;
 
 constexpr double epsf = static_cast<double>(std::numeric_limits<float>::epsilon());
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
 
 double max_abs_diff(const mat3<double>& a, const mat3<double>& b) {
   double worst = 0;

@@ -23,16 +23,12 @@
 
 #include "catch.hpp"
 #include "euler_sequences.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
 
 using namespace rotkit::literals;
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
 
 template <class T>
 constexpr T pi_hat() {

@@ -14,14 +14,10 @@
 #include <random>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
+using rotkit_test::opaque;
 
 template <class R>
 double circle_error(const R& r) {

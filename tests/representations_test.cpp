@@ -25,8 +25,10 @@
 #include "catch.hpp"
 #include "euler_sequences.hpp"
 #include "mpfr_oracle.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
 using namespace rotkit::literals;
 using rotkit::axis_angle;
 using rotkit::euler;
@@ -41,12 +43,6 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double epsf = static_cast<double>(std::numeric_limits<float>::epsilon());
 constexpr int samples = 100000;  // per property
 constexpr double pi = 3.141592653589793;
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
 
 template <class T>
 T max_abs_diff(const mat3<T>& a, const mat3<T>& b) {
@@ -439,14 +435,12 @@ TEST_CASE("representations: internal rsqrt against MPFR", "[representations][acc
   rotkit_test::mp exact;
   for (int i = 0; i < samples; ++i) {
     const double x = std::ldexp(mant(gen), expo(gen));
-    rotkit_test::set_exact(exact, x);
-    mpfr_rec_sqrt(exact, exact, MPFR_RNDN);
+    rotkit_test::exact_rsqrt(exact, x);
     const double r = rotkit::detail::rsqrt(x);
     worst_d = std::max(worst_d, rotkit_test::ulp_error(r, exact));
     if (!rotkit_test::correctly_rounded(r, exact)) ++not_cr_d;
     const float xf = static_cast<float>(std::ldexp(mant(gen), expo(gen) / 4));
-    rotkit_test::set_exact(exact, xf);
-    mpfr_rec_sqrt(exact, exact, MPFR_RNDN);
+    rotkit_test::exact_rsqrt(exact, xf);
     worst_f = std::max(worst_f, rotkit_test::ulp_error(rotkit::detail::rsqrt(xf), exact));
   }
   INFO("rsqrt: double worst " << worst_d << " ULP (" << not_cr_d << " of " << samples

@@ -8,19 +8,15 @@
 #include <random>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
 using namespace rotkit::literals;
 using rotkit::mat3;
 using rotkit::vec3;
 
 // Run-time values the optimiser cannot fold.
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
-
 template <class T, std::size_t R, std::size_t C>
 T max_abs_diff(const rotkit::mat<T, R, C>& a, const rotkit::mat<T, R, C>& b) {
   T worst = 0;

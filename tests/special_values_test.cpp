@@ -37,23 +37,20 @@
 #include <cfenv>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "catch.hpp"
 #include "mpfr_oracle.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::opaque;
+using rotkit_test::same_bits;
 
 using rotkit_test::mp;
 
-template <class T>
-T opaque(T x) {
-  volatile T v = x;
-  return v;
-}
 template <class T>
 void keep(T x) {
   volatile T v = x;
@@ -84,15 +81,6 @@ std::string hex(T x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%a", static_cast<double>(x));
   return buf;
-}
-
-rotkit::quaternion<double> opaque_q(const rotkit::quaternion<double>& q) {
-  return rotkit::detail::access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
-}
-
-template <class T>
-bool same_bits(T a, T b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
 template <class T>
@@ -224,14 +212,13 @@ void check_tan(T quarter, const char* unit) {
     if (std::isnan(x) || std::isinf(x)) {
       CHECK(std::isnan(t));  // tan(+-Inf) = NaN, made from bits: no invalid
     } else {
-      mp e, xm(64);
-      rotkit_test::set_exact(xm.get(), x);
+      mp e;
       if constexpr (std::is_same_v<U, rotkit::radian>) {
-        mpfr_tan(e, xm, MPFR_RNDN);
+        rotkit_test::exact_tan(e, x);
         CHECK(rotkit_test::ulp_error(t, e) < 1.0);
       } else {
 #if MPFR_VERSION >= MPFR_VERSION_NUM(4, 2, 0)
-        mpfr_tanu(e, xm, U::period, MPFR_RNDN);
+        rotkit_test::exact_tanu(e, x, U::period);
         CHECK(rotkit_test::ulp_error(t, e) < 1.0);
 #endif
       }
@@ -268,10 +255,9 @@ void check_asin_acos() {
       CHECK(std::isnan(a));  // NaN outside [-1, 1], made from bits: no invalid
       CHECK(std::isnan(c));
     } else {
-      mp ea, ec, xm(64);
-      rotkit_test::set_exact(xm.get(), x);
-      mpfr_asin(ea, xm, MPFR_RNDN);
-      mpfr_acos(ec, xm, MPFR_RNDN);
+      mp ea, ec;
+      rotkit_test::exact_asin(ea, x);
+      rotkit_test::exact_acos(ec, x);
       CHECK(rotkit_test::ulp_error(a, ea.get()) < 1.0);
       CHECK(rotkit_test::ulp_error(c, ec.get()) < 1.0);
       if (x == T(0)) CHECK(same_bits(a, x));     // asin(+-0) = +-0
@@ -594,7 +580,7 @@ TEST_CASE("special values: quaternion, axis_angle and euler try_ constructors", 
     if (unit) {
       const quaternion<double> u = *quaternion<double>::try_make(1, x, 0, 0);
       quaternion<double> n;
-      CHECK(raised([&] { keep((n = opaque_q(u).normalized()).x()); }) == 0);
+      CHECK(raised([&] { keep((n = opaque(u).normalized()).x()); }) == 0);
       CHECK(n == u);
     }
     // try_from_unnormalized: any finite non-zero components; scaled first, no flags at all.

@@ -9,17 +9,15 @@
 #include <random>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
+using rotkit_test::same_bits;
 template <class T, class U>
 T from_bits(U u) {
   T x;
   std::memcpy(&x, &u, sizeof x);
   return x;
-}
-template <class T>
-bool same_bits(T a, T b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 }  // namespace
 

@@ -36,6 +36,9 @@ constexpr std::uint64_t seed = 0x726f746b6974u;  // "rotkit"
 using rotkit_test::bits_to;
 using rotkit_test::describe;
 using rotkit_test::hex;
+using rotkit_test::is_neg_zero;
+using rotkit_test::is_pos_zero;
+using rotkit_test::rn_pi;
 using rotkit_test::type_name;
 using rotkit_test::worst;
 
@@ -265,25 +268,6 @@ void check_hypot() {
 }
 
 // ---- special values ----
-
-template <class T>
-bool is_neg_zero(T v) {
-  return v == T(0) && std::signbit(v);
-}
-template <class T>
-bool is_pos_zero(T v) {
-  return v == T(0) && !std::signbit(v);
-}
-
-// RN(k * pi / d) in T.
-template <class T>
-T rn_pi(long k, unsigned long d) {
-  mp v;
-  mpfr_const_pi(v, MPFR_RNDN);
-  mpfr_mul_si(v, v, k, MPFR_RNDN);
-  mpfr_div_ui(v, v, d, MPFR_RNDN);
-  return rotkit_test::round_to<T>(v);
-}
 
 template <class T>
 void check_trig_specials() {

@@ -14,6 +14,7 @@
 #include <cstdio>
 
 #include "../mix64.hpp"
+#include "../test_tools.hpp"
 
 #if !defined(__FMA__)
 #error "fma_determinism.cpp must be compiled with FMA enabled (-mfma)"
@@ -67,15 +68,15 @@ constexpr auto t_medium = make_table<range::medium>();
 constexpr auto t_big = make_table<range::big>();
 constexpr auto t_bits = make_table<range::bits>();
 
-bool same(float a, float b) { return __builtin_bit_cast(std::uint32_t, a) == __builtin_bit_cast(std::uint32_t, b); }
+using rotkit_test::same_bits;
 
 std::size_t mismatches(const std::array<results, table_size>& table, range r, const char* name) {
   std::size_t bad = 0;
   for (std::size_t i = 0; i < table_size; ++i) {
     volatile std::size_t vi = i;  // keep the run-time path a run-time path
     const results got = evaluate(r, vi), want = table[i];
-    if (!same(got.sin, want.sin) || !same(got.cos, want.cos) || !same(got.sincos_sin, want.sincos_sin) ||
-        !same(got.sincos_cos, want.sincos_cos) || !same(got.tan, want.tan)) {
+    if (!same_bits(got.sin, want.sin) || !same_bits(got.cos, want.cos) || !same_bits(got.sincos_sin, want.sincos_sin) ||
+        !same_bits(got.sincos_cos, want.sincos_cos) || !same_bits(got.tan, want.tan)) {
       if (bad < 5) std::printf("mismatch (%s) at x = %a\n", name, static_cast<double>(input(r, i)));
       ++bad;
     }
