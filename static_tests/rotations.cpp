@@ -1,5 +1,5 @@
 // Compile-time suite: rotation2, axis_rotation, rotation3 (types, composition, checks, the checked constructor).
-// covers: REQ-API-9, REQ-API-10, REQ-API-12, REQ-DER-7, REQ-API-20
+// covers: REQ-API-9, REQ-API-10, REQ-API-12, REQ-DER-7, REQ-API-20, REQ-API-1
 #include <rotkit/rotkit.hpp>
 
 #include <type_traits>
@@ -41,7 +41,26 @@ static_assert(std::is_trivially_copyable_v<rotation3<double>> &&
               std::is_trivially_copyable_v<rotkit::rotation2<float>>);
 // no construction from plain numbers
 static_assert(!std::is_constructible_v<rotkit::rotation2<double>, double>);
+static_assert(!std::is_constructible_v<rotkit::rotation2<float>, float>);
+static_assert(!std::is_constructible_v<rotkit::rotation2<float>, int>);
+static_assert(!std::is_convertible_v<double, rotkit::rotation2<double>>);
 static_assert(!std::is_constructible_v<rotkit::axis_rotation<rotkit::axis::z, double>, double>);
+// rot_x/y/z and rotation2 (its deduction guide included) of a plain number resolve to deleted
+// overloads: a detection idiom sees the calls as invalid (the messages: static_tests/fail/)
+ROTKIT_TEST_CALLABLE(rot_x_fn, rotkit::rot_x)
+ROTKIT_TEST_CALLABLE(rot_y_fn, rotkit::rot_y)
+ROTKIT_TEST_CALLABLE(rot_z_fn, rotkit::rot_z)
+ROTKIT_TEST_CALLABLE(rotation2_fn, rotkit::rotation2)  // class template argument deduction
+template <class F>
+constexpr bool refuses_plain_numbers = !std::is_invocable_v<F, double> && !std::is_invocable_v<F, float> &&
+                                       !std::is_invocable_v<F, int> && !std::is_invocable_v<F, long double>;
+template <class F>
+constexpr bool takes_angles =
+    std::is_invocable_v<F, rotkit::radians<double>> && std::is_invocable_v<F, rotkit::degrees<float>>;
+static_assert(refuses_plain_numbers<rot_x_fn> && takes_angles<rot_x_fn>);
+static_assert(refuses_plain_numbers<rot_y_fn> && takes_angles<rot_y_fn>);
+static_assert(refuses_plain_numbers<rot_z_fn> && takes_angles<rot_z_fn>);
+static_assert(refuses_plain_numbers<rotation2_fn> && takes_angles<rotation2_fn>);
 // a mat3 only through the checked constructor, which is explicit
 static_assert(std::is_constructible_v<rotation3<double>, mat3<double>> &&
               !std::is_convertible_v<mat3<double>, rotation3<double>>);

@@ -7,6 +7,10 @@
 //   same_bits(a, b)    the same bit pattern (float or double): -0 differs from +0, a NaN equals a
 //                      NaN of the same payload. Independent of rotkit (__builtin_bit_cast).
 //   bits_of(x)         the bit pattern of a float (as uint32) or double (as uint64).
+//   ROTKIT_TEST_CALLABLE(name, fn)   defines a function object type `name` whose call with one
+//                      argument x is fn(x), with fn(x) in its return type: std::is_invocable_v<name, X>
+//                      is false, not an error, when fn(x) does not resolve or resolves to a deleted
+//                      function (the detection idiom of the plain-number checks).
 #ifndef ROTKIT_STATIC_TESTS_TEST_TOOLS_H
 #define ROTKIT_STATIC_TESTS_TEST_TOOLS_H
 
@@ -52,5 +56,13 @@ constexpr bool same_bits(T a, T b) noexcept {
 }
 
 }  // namespace rotkit_test
+
+#define ROTKIT_TEST_CALLABLE(name, fn)                                 \
+  struct name {                                                        \
+    template <class X>                                                 \
+    constexpr auto operator()(X x) const noexcept -> decltype(fn(x)) { \
+      return fn(x);                                                    \
+    }                                                                  \
+  };
 
 #endif  // ROTKIT_STATIC_TESTS_TEST_TOOLS_H

@@ -1,8 +1,11 @@
 // Compile-time suite: trigonometry of typed angles and the plain-number kernels.
-// covers: REQ-ACC-3, REQ-BAD-1, REQ-DET-5
+// covers: REQ-ACC-3, REQ-BAD-1, REQ-DET-5, REQ-API-1
 #include <rotkit/trig.hpp>
 
 #include <limits>
+#include <type_traits>
+
+#include "test_tools.h"
 
 namespace {
 using namespace rotkit::literals;
@@ -17,6 +20,28 @@ constexpr double sqrt1_2 = 0x1.6a09e667f3bcdp-1;  // RN(sqrt(2)/2), MPFR
 constexpr double sqrt3_2 = 0x1.bb67ae8584caap-1;  // RN(sqrt(3)/2), MPFR
 constexpr float sqrt1_2f = 0x1.6a09e6p-1f;
 constexpr float sqrt3_2f = 0x1.bb67aep-1f;
+
+// ---------------------------------------------------------------------------------------------
+// A plain number is not an angle: sin, cos, sincos and tan of a number resolve to deleted overloads,
+// so a detection idiom sees the call as invalid (the messages: static_tests/fail/plain_number_*.cpp)
+// ---------------------------------------------------------------------------------------------
+ROTKIT_TEST_CALLABLE(sin_fn, rotkit::sin)
+ROTKIT_TEST_CALLABLE(cos_fn, rotkit::cos)
+ROTKIT_TEST_CALLABLE(sincos_fn, rotkit::sincos)
+ROTKIT_TEST_CALLABLE(tan_fn, rotkit::tan)
+template <class F>
+constexpr bool refuses_plain_numbers =
+    !std::is_invocable_v<F, double> && !std::is_invocable_v<F, float> && !std::is_invocable_v<F, int> &&
+    !std::is_invocable_v<F, long double> && !std::is_invocable_v<F, unsigned char> && !std::is_invocable_v<F, bool>;
+template <class F>
+constexpr bool takes_angles = std::is_invocable_v<F, radians<double>> && std::is_invocable_v<F, degrees<float>> &&
+                              std::is_invocable_v<F, rotkit::turns<double>>;
+static_assert(refuses_plain_numbers<sin_fn> && takes_angles<sin_fn>);
+static_assert(refuses_plain_numbers<cos_fn> && takes_angles<cos_fn>);
+static_assert(refuses_plain_numbers<sincos_fn> && takes_angles<sincos_fn>);
+static_assert(refuses_plain_numbers<tan_fn> && takes_angles<tan_fn>);
+// the radian kernels take the plain numbers
+static_assert(std::is_invocable_r_v<double, decltype(&rotkit::math::sin<double>), double>);
 
 // ---------------------------------------------------------------------------------------------
 // Exact and correctly rounded values at special angles (degrees, turns, gradians)

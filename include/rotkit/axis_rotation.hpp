@@ -21,6 +21,7 @@
 #include "angle.hpp"
 #include "axis.hpp"
 #include "detail/float_bits.hpp"
+#include "detail/not_an_angle.hpp"
 #include "detail/plane_product.hpp"
 #include "detail/rsqrt.hpp"
 #include "mat.hpp"
@@ -162,16 +163,18 @@ template <class T, class U>
   return axis_rotation<axis::z, T>{a};
 }
 
-// A plain number is not an angle: say so instead of "no matching function".
-#define ROTKIT_DETAIL_NOT_AN_ANGLE(fn)                                                                                \
-  template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>                                               \
-  constexpr void fn(N) noexcept {                                                                                     \
-    static_assert(detail::dependent_false<N>::value, "rotkit: " #fn " takes an angle, not a plain number; write " #fn \
-                                                     "(30_deg) or " #fn "(radians<double>{x})");                      \
-  }
+// A plain number is not an angle: a deleted overload whose diagnostic names the fix, invisible to
+// a detection idiom (detail/not_an_angle.hpp).
+#define ROTKIT_DETAIL_NOT_AN_ANGLE(fn)                                                                          \
+  template <class N, class = detail::if_plain_number<N>>                                                        \
+  detail::fn##_takes_an_angle_not_a_plain_number_write_##fn##_30_deg_or_##fn##_radians_x fn(N) =                \
+      ROTKIT_DETAIL_DELETED("rotkit: " #fn " takes an angle, not a plain number; write " #fn "(30_deg) or " #fn \
+                            "(radians<double>{x})");
+ROTKIT_DETAIL_DELETED_BEGIN
 ROTKIT_DETAIL_NOT_AN_ANGLE(rot_x)
 ROTKIT_DETAIL_NOT_AN_ANGLE(rot_y)
 ROTKIT_DETAIL_NOT_AN_ANGLE(rot_z)
+ROTKIT_DETAIL_DELETED_END
 #undef ROTKIT_DETAIL_NOT_AN_ANGLE
 
 /// Rotations about different axes compose to a general rotation.

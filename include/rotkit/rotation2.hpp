@@ -18,6 +18,7 @@
 
 #include "angle.hpp"
 #include "detail/float_bits.hpp"
+#include "detail/not_an_angle.hpp"
 #include "detail/plane_product.hpp"
 #include "detail/rsqrt.hpp"
 #include "mat.hpp"
@@ -49,6 +50,17 @@ class rotation2 : public rotation_base<rotation2<T>> {
   constexpr explicit rotation2(rotkit::angle<T, U> a) noexcept : rotation2(sincos(a)) {
     if (detail::is_nan(c_)) detail::rotation2_error_angle_is_not_finite();
   }
+
+  /// A plain number is not an angle: deleted, with a diagnostic that names the fix
+  /// (detail/not_an_angle.hpp).
+  ROTKIT_DETAIL_DELETED_BEGIN
+  template <class N,
+            class = detail::if_plain_number<
+                N, detail::rotation2_takes_an_angle_not_a_plain_number_write_rotation2_30_deg_or_rotation2_radians_x>>
+  explicit rotation2(N) = ROTKIT_DETAIL_DELETED(
+      "rotkit: rotation2 takes an angle, not a plain number; write rotation2(30_deg) or "
+      "rotation2(radians<double>{x})");
+  ROTKIT_DETAIL_DELETED_END
 
   /// The run-time form of the checked constructor: empty for a non-finite angle, otherwise
   /// rotation2(a).
@@ -117,6 +129,10 @@ class rotation2 : public rotation_base<rotation2<T>> {
 
 template <class T, class U>
 rotation2(angle<T, U>) -> rotation2<T>;
+// rotation2(0.5) deduces rotation2<double> (rotation2<float> from a float), so that the deleted
+// constructor, with its message, is what the call finds.
+template <class N, class = detail::if_plain_number<N>>
+explicit rotation2(N) -> rotation2<std::conditional_t<std::is_same_v<N, float>, float, double>>;
 
 }  // namespace rotkit
 

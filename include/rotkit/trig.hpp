@@ -16,6 +16,7 @@
 #define ROTKIT_TRIG_HPP
 
 #include "angle.hpp"
+#include "detail/not_an_angle.hpp"
 #include "math/asin.hpp"
 #include "math/atan.hpp"
 #include "math/sincos.hpp"
@@ -167,31 +168,28 @@ constexpr radians<T> acos(T x) noexcept {
   return radians<T>{math::acos(x)};
 }
 
-// A plain number is not an angle: say so instead of "no matching function".
-template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
-constexpr void sin(N) noexcept {
-  static_assert(detail::dependent_false<N>::value,
-                "rotkit: sin takes an angle, not a plain number; write sin(30_deg), sin(radians<double>{x}) or "
-                "math::sin(x) for radians");
-}
-template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
-constexpr void cos(N) noexcept {
-  static_assert(detail::dependent_false<N>::value,
-                "rotkit: cos takes an angle, not a plain number; write cos(30_deg), cos(radians<double>{x}) or "
-                "math::cos(x) for radians");
-}
-template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
-constexpr void sincos(N) noexcept {
-  static_assert(
-      detail::dependent_false<N>::value,
-      "rotkit: sincos takes an angle, not a plain number; write sincos(30_deg) or math::sincos(x) for radians");
-}
-template <class N, class = std::enable_if_t<std::is_arithmetic_v<N>>>
-constexpr void tan(N) noexcept {
-  static_assert(detail::dependent_false<N>::value,
-                "rotkit: tan takes an angle, not a plain number; write tan(30_deg), tan(radians<double>{x}) or "
-                "math::tan(x) for radians");
-}
+// A plain number is not an angle: a deleted overload whose diagnostic names the fix, invisible to
+// a detection idiom (detail/not_an_angle.hpp).
+ROTKIT_DETAIL_DELETED_BEGIN
+template <class N, class = detail::if_plain_number<N>>
+detail::sin_takes_an_angle_not_a_plain_number_write_sin_30_deg_or_sin_radians_x_or_math_sin_x sin(N) =
+    ROTKIT_DETAIL_DELETED(
+        "rotkit: sin takes an angle, not a plain number; write sin(30_deg), sin(radians<double>{x}) or "
+        "math::sin(x) for radians");
+template <class N, class = detail::if_plain_number<N>>
+detail::cos_takes_an_angle_not_a_plain_number_write_cos_30_deg_or_cos_radians_x_or_math_cos_x cos(N) =
+    ROTKIT_DETAIL_DELETED(
+        "rotkit: cos takes an angle, not a plain number; write cos(30_deg), cos(radians<double>{x}) or "
+        "math::cos(x) for radians");
+template <class N, class = detail::if_plain_number<N>>
+detail::sincos_takes_an_angle_not_a_plain_number_write_sincos_30_deg_or_math_sincos_x sincos(N) = ROTKIT_DETAIL_DELETED(
+    "rotkit: sincos takes an angle, not a plain number; write sincos(30_deg) or math::sincos(x) for radians");
+template <class N, class = detail::if_plain_number<N>>
+detail::tan_takes_an_angle_not_a_plain_number_write_tan_30_deg_or_tan_radians_x_or_math_tan_x tan(N) =
+    ROTKIT_DETAIL_DELETED(
+        "rotkit: tan takes an angle, not a plain number; write tan(30_deg), tan(radians<double>{x}) or "
+        "math::tan(x) for radians");
+ROTKIT_DETAIL_DELETED_END
 
 }  // namespace rotkit
 
