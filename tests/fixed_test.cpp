@@ -17,15 +17,18 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <random>
 
 #include "catch.hpp"
 #include "mpfr_oracle.hpp"
+#include "test_tools.hpp"
 
 namespace {
 
 using rotkit::q15;
 using rotkit::q31;
 using rotkit_test::mp;
+using rotkit_test::opaque;
 
 struct lcg {
   std::uint64_t s;
@@ -286,3 +289,116 @@ TEST_CASE("fixed: compile time equals run time", "[REQ-DET-3]") {
 }
 
 }  // namespace
+
+// ---- run-time outcomes the other cases leave untaken (found with tools/analysis.sh coverage) ----
+
+namespace {
+
+__extension__ typedef unsigned __int128 u128;  // the reference only (GCC and Clang)
+
+// round(|x| * k / 2^s) to nearest, ties to even, with x's sign: the specification of
+// detail::mul_round_shift, in 128-bit integer arithmetic.
+std::int64_t reference_mul_round_shift(std::int64_t x, std::uint64_t k, int s) {
+  const bool neg = x < 0;
+  const u128 p = u128(neg ? std::uint64_t(0) - static_cast<std::uint64_t>(x) : static_cast<std::uint64_t>(x)) * k;
+  u128 q = p >> s;
+  const u128 rem = p & ((u128(1) << s) - 1);
+  const u128 half = u128(1) << (s - 1);
+  if (rem > half || (rem == half && (q & 1u) != 0)) q += 1;
+  const auto m = static_cast<std::int64_t>(q);
+  return neg ? -m : m;
+}
+
+}  // namespace
+
+TEST_CASE("fixed: fixed_rotation2 == compares cos and sin", "[coverage][fixed][REQ-ACC-11][REQ-ASR-3]") {
+  using R = rotkit::fixed_rotation2<rotkit::q15>;
+  const auto q = [](int r) { return rotkit::q15::from_raw(static_cast<std::int16_t>(opaque(r))); };
+  const R r = R::from_cos_sin(q(100), q(200));
+  CHECK(r == R::from_cos_sin(q(100), q(200)));
+  CHECK_FALSE(r == R::from_cos_sin(q(101), q(200)));  // cos differs
+  CHECK_FALSE(r == R::from_cos_sin(q(100), q(201)));  // sin differs
+  CHECK(r != R::from_cos_sin(q(100), q(201)));
+  CHECK(r.cos().raw() == 100);
+  CHECK(r.sin().raw() == 200);
+}
+
+TEST_CASE("fixed: mul_round_shift equals a 128-bit reference, every shift 1..126",
+          "[coverage][fixed][REQ-ACC-10][REQ-ASR-3]") {
+  std::mt19937_64 gen(6);
+  std::size_t bad = 0, n = 0;
+  for (int s = 1; s <= 126; ++s) {
+    for (int i = 0; i < 400; ++i) {
+      // |x| < 2^40 and k < 2^63 (the documented domain); small values make ties and exact
+      // quotients likely, large ones the carries between limbs.
+      const int xb = static_cast<int>(gen() % 41), kb = static_cast<int>(gen() % 64);
+      std::int64_t x = static_cast<std::int64_t>(gen() & ((std::uint64_t{1} << xb) - 1));
+      if ((gen() & 1u) != 0) x = -x;
+      std::uint64_t k = gen() & ((std::uint64_t{1} << kb) - 1);
+      if (i % 7 == 0) k = std::uint64_t{1} << (gen() % 63);               // powers of two: exact ties
+      if (i % 11 == 0) x = static_cast<std::int64_t>(3) << (gen() % 38);  // 3 * 2^j: halves
+      const u128 p = u128(static_cast<std::uint64_t>(x < 0 ? -x : x)) * k;
+      if ((p >> s) >= (u128(1) << 62)) continue;  // the callers keep the quotient below 2^62
+      ++n;
+      if (rotkit::detail::mul_round_shift(x, k, s) != reference_mul_round_shift(x, k, s)) ++bad;
+    }
+    // The exact halfway cases for this shift, both parities, both signs.
+    for (std::int64_t base : {std::int64_t{2}, std::int64_t{3}}) {
+      if (s > 62) break;
+      const std::uint64_t k = std::uint64_t{1} << (s - 1);  // x * 2^(s-1) / 2^s = x / 2
+      for (std::int64_t x : {base, -base, base + 2, -(base + 2)}) {
+        ++n;
+        if (rotkit::detail::mul_round_shift(x, k, s) != reference_mul_round_shift(x, k, s)) ++bad;
+      }
+    }
+  }
+  INFO(bad << " of " << n << " differ");
+  CHECK(n > 40000);
+  CHECK(bad == 0);
+  // s = 64 and s > 64 take the high word alone; halfway exactly at 2^63 of the low word.
+  CHECK(rotkit::detail::mul_round_shift(1, std::uint64_t{1} << 63, 64) == 0);  // 1/2: to even 0
+  CHECK(rotkit::detail::mul_round_shift(3, std::uint64_t{1} << 63, 64) == 2);  // 3/2: to even 2
+  CHECK(rotkit::detail::mul_round_shift(-3, std::uint64_t{1} << 63, 64) == -2);
+  CHECK(rotkit::detail::mul_round_shift(std::int64_t{1} << 39, std::uint64_t{1} << 62, 100) == 2);  // 2^101/2^100
+}
+
+TEST_CASE("fixed: mul_round_shift ties and near-ties in the high word (shift > 64)",
+          "[coverage][fixed][REQ-ACC-10][REQ-ASR-3]") {
+  using rotkit::detail::mul_round_shift;
+  // s = 70: the remainder's top bits are in the high 64-bit word (t = s - 64 = 6), and the low
+  // word decides between a tie and "above half". x * k below; the exact quotient in the comment.
+  const std::uint64_t k62 = std::uint64_t{1} << 62;
+  CHECK(mul_round_shift(opaque(std::int64_t{128}), opaque(k62), 70) == 0);      // 2^69 / 2^70 = 0.5: tie, to even 0
+  CHECK(mul_round_shift(opaque(std::int64_t{384}), opaque(k62), 70) == 2);      // 1.5: tie, to even 2
+  CHECK(mul_round_shift(opaque(std::int64_t{-384}), opaque(k62), 70) == -2);    // symmetric
+  CHECK(mul_round_shift(opaque(std::int64_t{128}), opaque(k62 + 1), 70) == 1);  // 0.5 + 2^-63: above half
+  CHECK(mul_round_shift(opaque(std::int64_t{384}), opaque(k62 + 1), 70) == 2);  // 1.5 + 3 * 2^-63
+  CHECK(mul_round_shift(opaque(std::int64_t{127}), opaque(k62), 70) == 0);      // 127/256: below half
+  CHECK(mul_round_shift(opaque(std::int64_t{129}), opaque(k62), 70) == 1);      // 129/256: above, in the high word
+}
+
+TEST_CASE("fixed: round_saturate and fixed-point saturation", "[coverage][fixed][REQ-ACC-10][REQ-BAD-5][REQ-ASR-3]") {
+  using rotkit::detail::round_saturate;
+  CHECK(round_saturate(std::numeric_limits<double>::quiet_NaN(), -8, 7) == 0);
+  CHECK(round_saturate(7.0, -8, 7) == 7);
+  CHECK(round_saturate(1e300, -8, 7) == 7);
+  CHECK(round_saturate(-8.0, -8, 7) == -8);
+  CHECK(round_saturate(-1e300, -8, 7) == -8);
+  CHECK(round_saturate(2.5, -8, 7) == 2);  // tie to even
+  CHECK(round_saturate(3.5, -8, 7) == 4);
+  CHECK(round_saturate(-2.5, -8, 7) == -2);  // floor(-2.5) = -3, f = 0.5, -3 odd: up to -2
+  CHECK(round_saturate(-3.5, -8, 7) == -4);
+  CHECK(round_saturate(-2.75, -8, 7) == -3);
+  CHECK(round_saturate(6.75, -8, 7) == 7);
+  CHECK(round_saturate(-7.75, -8, 7) == -8);
+  // q15 arithmetic saturates at both ends; -min() saturates to max().
+  using rotkit::q15;
+  CHECK((q15::max() + q15::max()) == q15::max());
+  CHECK((q15::min() - q15::max()) == q15::min());
+  CHECK((-q15::min()) == q15::max());
+  CHECK((q15::min() * q15::min()) == q15::max());  // (-1) * (-1) = 1 saturates
+  CHECK(q15::from_double(0.5).raw() == 16384);
+  CHECK(q15::from_double(-0.5).raw() == -16384);
+  CHECK(q15::from_double(0x1p-16).raw() == 0);      // half an LSB: tie to even 0
+  CHECK(q15::from_double(3 * 0x1p-16).raw() == 2);  // one and a half LSB: tie to even 2
+}

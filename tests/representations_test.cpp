@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
 #include <type_traits>
 
@@ -28,6 +29,7 @@
 #include "test_tools.hpp"
 
 namespace {
+using rotkit_test::all_nan;
 using rotkit_test::opaque;
 using namespace rotkit::literals;
 using rotkit::axis_angle;
@@ -523,4 +525,210 @@ TEST_CASE("representations: run time gives the compile-time bits", "[representat
   CHECK(rotation_cast<euler<ax::z, ax::x, ax::z, rotkit::extrinsic, double>>(qr) == ec);
   CHECK(rotkit::nearest_rotation(Rr.matrix() * opaque(1.5)) == nc);
   CHECK(rotkit::slerp(qr, quaternion<double>{opaque(0.5), -0.5, 0.5, 0.5}, opaque(0.3)) == sc);
+}
+
+// ---- run-time outcomes the other cases leave untaken (found with tools/analysis.sh coverage) ----
+
+namespace {
+// R = R_A1(a1) R_A2(a2) R_A3(a3) (intrinsic) from euler, back to euler: the same rotation, and at
+// gimbal lock (the middle angle at its lock value) the third angle is 0 (the documented rule).
+template <class E>
+void check_euler_sequence(double lock_b) {
+  using D = rotkit::degrees<double>;
+  const E e{D{20}, D{-35}, D{50}};
+  const rotkit::rotation3<double> r = rotkit::rotation_cast<rotkit::rotation3<double>>(e);
+  const E back = rotkit::rotation_cast<E>(r);
+  CHECK(rotkit::same_rotation(back, e, 64 * std::numeric_limits<double>::epsilon()));
+  const auto p = e * rotkit::vec3<double>{1, 2, 3};
+  const auto q = r * rotkit::vec3<double>{1, 2, 3};
+  for (std::size_t i = 0; i < 3; ++i) CHECK(std::fabs(p[i] - q[i]) < 1e-14);
+  CHECK(rotkit::is_rotation((e * e.inverse()).matrix()));
+  const E locked{D{30}, D{lock_b}, D{40}};
+  const E lb = rotkit::rotation_cast<E>(rotkit::rotation_cast<rotkit::rotation3<double>>(locked));
+  INFO("locked: " << lb.first().value() << " " << lb.second().value() << " " << lb.third().value());
+  // The intrinsic sequence's last angle is 0 at lock; an extrinsic <A1, A2, A3> is the intrinsic
+  // <A3, A2, A1> with the angles reversed, so there the first angle is 0.
+  if constexpr (std::is_same_v<typename E::order, rotkit::intrinsic>) {
+    CHECK(lb.third().value() == 0);
+  } else {
+    CHECK(lb.first().value() == 0);
+  }
+  CHECK(rotkit::same_rotation(lb, locked, 64 * std::numeric_limits<double>::epsilon()));
+  CHECK(e != locked);
+}
+}  // namespace
+
+TEST_CASE("representations: euler == compares all three angles", "[coverage][euler][REQ-REP-5][REQ-ASR-3]") {
+  using E = rotkit::yaw_pitch_roll<double, rotkit::degree>;
+  using D = rotkit::degrees<double>;
+  const E e{D{opaque(10.0)}, D{opaque(20.0)}, D{opaque(30.0)}};
+  CHECK(e == E{D{opaque(10.0)}, D{opaque(20.0)}, D{opaque(30.0)}});
+  CHECK_FALSE(e == E{D{opaque(11.0)}, D{opaque(20.0)}, D{opaque(30.0)}});  // first differs
+  CHECK_FALSE(e == E{D{opaque(10.0)}, D{opaque(21.0)}, D{opaque(30.0)}});  // second differs
+  CHECK_FALSE(e == E{D{opaque(10.0)}, D{opaque(20.0)}, D{opaque(31.0)}});  // third differs
+  CHECK(e != E{D{opaque(10.0)}, D{opaque(20.0)}, D{opaque(31.0)}});
+}
+
+TEST_CASE("representations: same_rotation says no beyond tol, try_rotation_cast of a valid matrix",
+          "[coverage][rotation_cast][REQ-REP-6][REQ-REP-7][REQ-ASR-3]") {
+  using R3 = rotkit::rotation3<double>;
+  using Q = rotkit::quaternion<double>;
+  const R3 a = rotkit::rot_z(rotkit::degrees<double>{opaque(30.0)});
+  const R3 b = rotkit::rot_z(rotkit::degrees<double>{opaque(31.0)});
+  // Entries differ by sin 31 - sin 30 = 0.0150 and cos 30 - cos 31 = 0.0089 (in [0, 1] otherwise).
+  CHECK_FALSE(rotkit::same_rotation(a, b, opaque(1e-3)));
+  CHECK_FALSE(rotkit::same_rotation(b, a, opaque(0.0149)));
+  CHECK(rotkit::same_rotation(a, b, opaque(0.016)));
+  CHECK(rotkit::same_rotation(a, a, opaque(0.0)));
+  CHECK_FALSE(rotkit::same_rotation(a, R3{}, opaque(std::numeric_limits<double>::quiet_NaN())));  // NaN: false
+
+  // A valid matrix: try_rotation_cast gives what rotation_cast of the checked rotation3 gives.
+  const rotkit::mat3<double> m = opaque(a.matrix());
+  const std::optional<Q> q = rotkit::try_rotation_cast<Q>(m);
+  REQUIRE(q.has_value());
+  CHECK(*q == rotkit::rotation_cast<Q>(a));
+  CHECK(rotkit::same_rotation(*q, a, 4 * std::numeric_limits<double>::epsilon()));
+  const auto e = rotkit::try_rotation_cast<rotkit::yaw_pitch_roll<double>>(m);
+  REQUIRE(e.has_value());
+  CHECK(std::abs(e->first().value() - rotkit::radians<double>(rotkit::degrees<double>{30.0}).value()) <=
+        4 * std::numeric_limits<double>::epsilon());
+  // One entry off by 1e-3: not a rotation, empty.
+  rotkit::mat3<double> off = m;
+  off(0, 0) = opaque(off(0, 0) + 1e-3);
+  CHECK_FALSE(rotkit::try_rotation_cast<Q>(off).has_value());
+}
+
+TEST_CASE("representations: nearest_rotation of the zero matrix is the identity (documented)",
+          "[coverage][nearest_rotation][REQ-REP-9][REQ-ASR-3]") {
+  const rotkit::mat3<double> zero = opaque(rotkit::mat3<double>{});
+  CHECK(rotkit::nearest_rotation(zero).matrix() == rotkit::identity<double, 3>());
+  const auto t = rotkit::try_nearest_rotation(opaque(rotkit::mat3<float>{}));
+  REQUIRE(t.has_value());
+  CHECK(t->matrix() == rotkit::identity<float, 3>());
+}
+
+TEST_CASE("representations: run-time identity and half-turn conversions, normalized() of a poisoned quaternion",
+          "[coverage][quaternion][axis_angle][REQ-REP-4][REQ-REP-6][REQ-ASR-3]") {
+  using Q = rotkit::quaternion<double>;
+  using A = rotkit::axis_angle<double, rotkit::radian>;
+  // The identity has no axis: the documented (1, 0, 0) and angle 0.
+  const A id = rotkit::rotation_cast<A>(Q{opaque(1.0), opaque(0.0), opaque(0.0), opaque(0.0)});
+  CHECK(id.axis() == rotkit::vec3<double>{1, 0, 0});
+  CHECK(id.angle().value() == 0);
+  // A half turn about z from its matrix: w = 0, so the sign is that of the first non-zero
+  // component (canonical form): (0, 0, 0, +1). sin(180 deg) is exactly 0 in degrees.
+  const rotkit::rotation3<double> half = rotkit::rot_z(rotkit::degrees<double>{opaque(180.0)});
+  CHECK(half.matrix() == rotkit::mat3<double>{-1, 0, 0, 0, -1, 0, 0, 0, 1});
+  const Q qh = rotkit::rotation_cast<Q>(half);
+  CHECK(qh.w() == 0);
+  CHECK(qh.x() == 0);
+  CHECK(qh.y() == 0);
+  CHECK(qh.z() == 1);
+  const Q qx =
+      rotkit::rotation_cast<Q>(rotkit::rotation3<double>(rotkit::rot_x(rotkit::degrees<double>{opaque(-180.0)})));
+  CHECK(qx.w() == 0);
+  CHECK(qx.x() == 1);  // -180 deg and +180 deg are one rotation: the canonical sign is +
+  // normalized() keeps a poisoned quaternion poisoned (NaN stays NaN).
+  const Q bad{opaque(std::numeric_limits<double>::quiet_NaN()), 0, 0, 0};
+  const Q n = bad.normalized();
+  CHECK(std::isnan(n.w()));
+  CHECK(std::isnan(n.x()));
+  CHECK(std::isnan(n.y()));
+  CHECK(std::isnan(n.z()));
+}
+
+TEST_CASE("representations: quaternion defects, canonical half turns, interpolation edge cases",
+          "[coverage][quaternion][REQ-BAD-4][REQ-REP-3][REQ-REP-10][REQ-ASR-3]") {
+  using Q = rotkit::quaternion<double>;
+  const double n = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  // The checked constructor at run time: each defect, each component position, gives the poison.
+  const double comps[4][4] = {{n, 0, 0, 0}, {1, inf, 0, 0}, {1, 0, -inf, 0}, {1, 0, 0, n}};
+  for (const auto& c : comps) {
+    const Q q{c[0], c[1], c[2], c[3]};
+    CHECK(rotkit::detail::is_poisoned(q));
+    CHECK(std::isnan(q.w()));
+    CHECK_FALSE(Q::try_make(c[0], c[1], c[2], c[3]).has_value());
+  }
+  CHECK(rotkit::detail::is_poisoned(Q{0, 0, 0, 0}));  // zero
+  CHECK(rotkit::detail::is_poisoned(Q{1, 1, 0, 0}));  // not unit
+  CHECK(rotkit::detail::is_poisoned(Q::from_unnormalized(0, 0, 0, 0)));
+  CHECK(rotkit::detail::is_poisoned(Q::from_unnormalized(1, n, 0, 0)));
+  CHECK_FALSE(Q::try_from_unnormalized(0, -0.0, 0, 0).has_value());
+  CHECK(Q::try_make(0, 0, 0, 1).has_value());
+  CHECK_FALSE(rotkit::detail::is_poisoned(Q{}));
+  // canonical(): w > 0, or for w = 0 the first non-zero component positive; zeros are +0.
+  const double v[8][4] = {{-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 1, 0, 0},       {0, 0, -1, 0},
+                          {0, 0, 1, 0},  {0, 0, 0, -1}, {0, -0.0, -0.0, 1}, {-0.6, 0, 0.8, 0}};
+  for (const auto& c : v) {
+    const Q q = Q{c[0], c[1], c[2], c[3]}.canonical();
+    INFO(c[0] << " " << c[1] << " " << c[2] << " " << c[3]);
+    CHECK(rotkit::same_rotation(q, Q{c[0], c[1], c[2], c[3]}));
+    const double first = q.w() != 0 ? q.w() : q.x() != 0 ? q.x() : q.y() != 0 ? q.y() : q.z();
+    CHECK(first > 0);
+    CHECK_FALSE(std::signbit(q.w()));
+  }
+  // same_rotation: a == -b is the same rotation; within a tolerance, each sign.
+  const Q a{0.6, 0.8, 0, 0};
+  CHECK(rotkit::same_rotation(a, -a));
+  CHECK_FALSE(rotkit::same_rotation(a, Q{0.8, 0.6, 0, 0}));
+  CHECK(rotkit::same_rotation(a, -a, 1e-12));
+  CHECK_FALSE(rotkit::same_rotation(a, Q{0.8, 0.6, 0, 0}, 1e-12));
+  // slerp/nlerp: non-finite t poisons; equal ends return a; opposite signs take the short arc.
+  CHECK(rotkit::detail::is_poisoned(rotkit::slerp(a, a, n)));
+  CHECK(rotkit::detail::is_poisoned(rotkit::nlerp(a, a, inf)));
+  CHECK(rotkit::slerp(a, a, 0.5) == a);
+  const Q b = -Q{0.8, 0.6, 0, 0};  // the same rotation as (0.8, 0.6, 0, 0), far side
+  const Q h = rotkit::slerp(a, b, 0.5), g = rotkit::nlerp(a, b, 0.5);
+  CHECK(h.w() > 0);  // short arc: between a and -b, both with w > 0
+  CHECK(std::fabs(h.w() - h.x()) < 1e-15);
+  CHECK(rotkit::same_rotation(h, g, 1e-15));
+}
+
+TEST_CASE("representations: axis_angle defects and comparisons at run time",
+          "[coverage][axis_angle][REQ-BAD-4][REQ-REP-4][REQ-ASR-3]") {
+  using A = rotkit::axis_angle<double, rotkit::degree>;
+  const double n = std::numeric_limits<double>::quiet_NaN();
+  const A zero_axis{{0, 0, 0}, rotkit::degrees<double>{30}};
+  const A nan_axis{{0, n, 1}, rotkit::degrees<double>{30}};
+  const A nan_angle{{0, 0, 1}, rotkit::degrees<double>{n}};
+  for (const A* p : {&zero_axis, &nan_axis, &nan_angle}) {
+    CHECK(rotkit::detail::is_poisoned(*p));
+    CHECK(all_nan(p->matrix()));
+  }
+  const A r{{0, 0, 2}, rotkit::degrees<double>{30}};
+  CHECK_FALSE(rotkit::detail::is_poisoned(r));
+  CHECK(r == A{{0, 0, 1}, rotkit::degrees<double>{30}});
+  CHECK(r != A{{0, 1, 0}, rotkit::degrees<double>{30}});  // axis differs
+  CHECK(r != A{{0, 0, 1}, rotkit::degrees<double>{31}});  // angle differs
+  CHECK(r.inverse() == A{{0, 0, 1}, rotkit::degrees<double>{-30}});
+  // The identity quaternion has no axis: the documented (1, 0, 0), angle 0.
+  const auto id = rotkit::detail::axis_angle_from_quaternion(rotkit::quaternion<double>{});
+  CHECK(id.axis() == rotkit::vec3<double>{1, 0, 0});
+  CHECK(id.angle().value() == 0);
+  CHECK(rotkit::vec3<double>{1, 0, 0} != rotkit::vec3<double>{1, 0, n});
+}
+
+TEST_CASE("representations: every Euler sequence, intrinsic and extrinsic, away from and at gimbal lock",
+          "[coverage][euler][REQ-REP-5][REQ-REP-6][REQ-ASR-3]") {
+  using namespace rotkit;
+  using x = axis::x;
+  using y = axis::y;
+  using z = axis::z;
+  // Tait-Bryan: locked at +-90 degrees; proper Euler: at 0 and 180.
+  check_euler_sequence<euler<x, y, z, intrinsic, double, degree>>(90);
+  check_euler_sequence<euler<x, z, y, intrinsic, double, degree>>(-90);
+  check_euler_sequence<euler<y, x, z, intrinsic, double, degree>>(90);
+  check_euler_sequence<euler<y, z, x, intrinsic, double, degree>>(-90);
+  check_euler_sequence<euler<z, x, y, intrinsic, double, degree>>(90);
+  check_euler_sequence<euler<z, y, x, intrinsic, double, degree>>(-90);
+  check_euler_sequence<euler<x, y, x, intrinsic, double, degree>>(0);
+  check_euler_sequence<euler<x, z, x, intrinsic, double, degree>>(180);
+  check_euler_sequence<euler<y, x, y, intrinsic, double, degree>>(0);
+  check_euler_sequence<euler<y, z, y, intrinsic, double, degree>>(180);
+  check_euler_sequence<euler<z, x, z, intrinsic, double, degree>>(0);
+  check_euler_sequence<euler<z, y, z, intrinsic, double, degree>>(180);
+  check_euler_sequence<euler<x, y, z, extrinsic, double, degree>>(90);
+  check_euler_sequence<euler<z, y, x, extrinsic, double, degree>>(-90);
+  check_euler_sequence<euler<z, x, z, extrinsic, double, degree>>(180);
+  check_euler_sequence<euler<y, x, y, extrinsic, double, degree>>(0);
 }

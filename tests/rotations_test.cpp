@@ -11,6 +11,7 @@
 #include "test_tools.hpp"
 
 namespace {
+using rotkit_test::all_nan;
 using rotkit_test::opaque;
 using namespace rotkit::literals;
 using rotkit::mat3;
@@ -143,4 +144,67 @@ TEST_CASE("angles at run time: conversion and normalisation", "[angle][REQ-API-2
   }
   CHECK(rotkit::radians<double>(rotkit::degrees<double>{opaque(180.0)}).value() == 3.141592653589793);
   CHECK(rotkit::angle_cast<rotkit::degrees<float>>(rotkit::turns<double>{opaque(0.25)}).value() == 90.0f);
+}
+
+// ---- run-time outcomes the other cases leave untaken (found with tools/analysis.sh coverage) ----
+
+TEST_CASE("angle: == is false when only the second operand is NaN and when a > b",
+          "[coverage][angle][REQ-API-3][REQ-ASR-3]") {
+  using D = rotkit::degrees<double>;
+  using F = rotkit::radians<float>;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const D one{opaque(1.0)}, two{opaque(2.0)}, dnan{opaque(nan)};
+  CHECK_FALSE(two == one);   // a > b: the last comparison decides
+  CHECK_FALSE(one == two);   // a < b
+  CHECK_FALSE(one == dnan);  // NaN on the right only
+  CHECK_FALSE(dnan == one);
+  CHECK_FALSE(dnan == dnan);
+  CHECK(two != one);
+  CHECK(one != dnan);
+  CHECK(one == D{opaque(1.0)});
+  CHECK(D{opaque(-0.0)} == D{opaque(0.0)});  // -0 == +0
+  const F fa{opaque(0.5f)}, fb{opaque(0.25f)};
+  CHECK_FALSE(fa == fb);
+  CHECK_FALSE(fb == F{opaque(std::numeric_limits<float>::quiet_NaN())});
+  CHECK(fa == F{opaque(0.5f)});
+}
+
+TEST_CASE("mat: == finds an element where the left matrix is larger", "[coverage][mat][REQ-API-8][REQ-ASR-3]") {
+  const auto id = opaque(rotkit::identity<double, 3>());
+  auto smaller = id;
+  smaller(2, 1) = opaque(-0.5);  // below the identity's 0 at (2, 1)
+  CHECK_FALSE(id == smaller);    // id(2, 1) > smaller(2, 1): a <= b fails first
+  CHECK_FALSE(smaller == id);    // smaller(2, 1) < id(2, 1): b <= a fails
+  CHECK(id != smaller);
+  CHECK(id == opaque(rotkit::identity<double, 3>()));
+  rotkit::mat3<float> f{};
+  f(0, 0) = opaque(1.0f);
+  CHECK_FALSE(f == rotkit::mat3<float>{});
+  CHECK_FALSE(rotkit::mat3<float>{} == f);
+}
+
+TEST_CASE("rotation3: the checked constructor at run time gives the all-NaN rotation for each defect",
+          "[coverage][rotation3][REQ-BAD-4][REQ-ASR-3]") {
+  using R = rotkit::rotation3<double>;
+  const double n = std::numeric_limits<double>::quiet_NaN();
+  const rotkit::mat3<double> bad[3] = {{1, 0, 0, 0, n, 0, 0, 0, 1},    // non-finite
+                                       {1, 0.5, 0, 0, 1, 0, 0, 0, 1},  // not orthonormal
+                                       {1, 0, 0, 0, 1, 0, 0, 0, -1}};  // reflection
+  for (const auto& m : bad) {
+    CHECK(all_nan(R{m}.matrix()));
+    CHECK_FALSE(R::try_make(m).has_value());
+    CHECK_FALSE(rotkit::is_rotation(R{m}.matrix()));
+  }
+  CHECK(all_nan(R::from_rows({1, 0, 0}, {0, 1, 0}, {0, 0, -1}).matrix()));  // left-handed frame
+  CHECK(R{rotkit::identity<double, 3>()} == R{});
+  // Unequal rotations, element by element (operator== of mat3 stops at the first difference).
+  for (std::size_t k = 0; k < 9; ++k) {
+    rotkit::mat3<double> a = rotkit::identity<double, 3>(), b = a;
+    b(k / 3, k % 3) += 0.25;
+    CHECK_FALSE(a == b);
+    CHECK(a != b);
+    CHECK((a + b)(k / 3, k % 3) == a(k / 3, k % 3) * 2 + 0.25);
+  }
+  CHECK(rotkit::orthonormality_error(rotkit::mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, n}) != 0);  // NaN
+  CHECK_FALSE(rotkit::is_rotation(rotkit::mat2<double>{1, 0, 0, -1}));
 }

@@ -9,6 +9,7 @@
 //   opaque(v)         v through a volatile round trip, element by element for mat and quaternion.
 //                     GCC folds calls of constexpr functions with constant arguments even at -O0, so
 //                     a test of run-time code must hide its inputs from the optimiser.
+//   all_nan(m)        every element of the matrix m is NaN (the poisoned value of a rotation).
 //   is_neg_zero(v), is_pos_zero(v)   v is -0 (+0): zero with the sign bit set (clear).
 #ifndef ROTKIT_TESTS_TEST_TOOLS_HPP
 #define ROTKIT_TESTS_TEST_TOOLS_HPP
@@ -89,6 +90,14 @@ inline rotkit::mat<T, R, C> opaque(const rotkit::mat<T, R, C>& m) {
 template <class T>
 inline rotkit::quaternion<T> opaque(const rotkit::quaternion<T>& q) {
   return rotkit::detail::access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
+}
+
+template <class T, std::size_t R, std::size_t C>
+inline bool all_nan(const rotkit::mat<T, R, C>& m) noexcept {
+  for (std::size_t i = 0; i < R; ++i)
+    for (std::size_t j = 0; j < C; ++j)
+      if (!std::isnan(m(i, j))) return false;
+  return true;
 }
 
 template <class T>

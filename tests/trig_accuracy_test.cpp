@@ -9,6 +9,7 @@
 // log-uniform in magnitude; a subnormal range; for radian sin/cos also inputs next to multiples of
 // pi/2) plus special values (signed zeros, infinities, NaN, C Annex F).
 // The full-size measurement is tools/accuracy (docs/accuracy.md); this is its fast subset.
+#include <rotkit/rotkit.hpp>
 #include <rotkit/trig.hpp>
 
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -524,3 +526,48 @@ TEST_CASE("mpfr oracle: periodic reference agrees with mpfr_sinu and mpfr_cosu",
   }
 }
 #endif
+
+// ---- run-time outcomes the other cases leave untaken (found with tools/analysis.sh coverage) ----
+
+TEST_CASE("accuracy: huge arguments (Payne-Hanek) and both wraps of the periodic reduction",
+          "[coverage][trig][REQ-ACC-1][REQ-ACC-2][REQ-ASR-3]") {
+  using rotkit_test::mp;
+  // Payne-Hanek for |x| >= 2^20 (double) / 2^12 (float): against MPFR, < 1 ULP, both signs.
+  std::mt19937_64 gen(7);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = std::ldexp(1.0 + static_cast<double>(gen() >> 12) * 0x1p-52, 20 + static_cast<int>(gen() % 1000)) *
+                     ((i & 1) != 0 ? -1.0 : 1.0);
+    mp s, c;
+    rotkit_test::exact_sin_cos(s, c, x);
+    const auto r = rotkit::math::sincos(x);
+    INFO("x = " << x);
+    CHECK(rotkit_test::ulp_error(r.sin, s) < 1.0);
+    CHECK(rotkit_test::ulp_error(r.cos, c) < 1.0);
+    const float xf = static_cast<float>(
+        std::ldexp(1.0 + static_cast<double>(gen() >> 41) * 0x1p-23, 12 + static_cast<int>(gen() % 115)));
+    mp sf, cf;
+    rotkit_test::exact_sin_cos(sf, cf, -xf);
+    CHECK(rotkit_test::ulp_error(rotkit::math::sin(-xf), sf) < 1.0);
+    CHECK(rotkit_test::ulp_error(rotkit::math::cos(-xf), cf) < 1.0);
+  }
+  // wrap_period: r >= half goes down a turn, r < -half up a turn; exact results.
+  CHECK(rotkit::degrees<double>{540}.wrapped().value() == -180);
+  CHECK(rotkit::degrees<double>{-540.5}.wrapped().value() == 179.5);
+  CHECK(rotkit::degrees<double>{190}.wrapped().value() == -170);
+  CHECK(rotkit::degrees<double>{-190}.wrapped().value() == 170);
+  CHECK(rotkit::turns<double>{0x1p60 + 0.75 * 0x1p8}.wrapped().value() == 0);  // an integer: 0 turns
+  CHECK(rotkit::gradians<float>{-0x1.8p+20f}.wrapped().value() == -64);        // -1572864 = -3932 * 400 - 64
+  CHECK(rotkit::degrees<double>{1e300}.wrapped().value() >= -180);
+  // wrap_radians at and around +-RN(pi): RN(pi) < pi for double, so RN(pi) stays.
+  const double pi = 0x1.921fb54442d18p+1;
+  CHECK(rotkit::radians<double>{pi}.wrapped().value() == pi);
+  CHECK(rotkit::radians<double>{-pi}.wrapped().value() < 0);
+  for (double x : {3 * pi, -3 * pi, 5 * pi}) {  // odd multiples: next to +-pi, inside [-pi, pi)
+    const double w = rotkit::radians<double>{x}.wrapped().value();
+    CHECK((w >= -pi && w <= pi));
+    CHECK(std::fabs(std::fabs(w) - pi) < 1e-14);
+  }
+  CHECK(rotkit::radians<double>{1e300}.wrapped().value() < pi);
+  CHECK(std::isnan(rotkit::radians<double>{std::numeric_limits<double>::infinity()}.wrapped().value()));
+  CHECK(std::isnan(rotkit::degrees<float>{std::numeric_limits<float>::quiet_NaN()}.wrapped().value()));
+}
