@@ -13,6 +13,7 @@
 #include "test_tools.hpp"
 
 namespace {
+using rotkit_test::max_abs_diff;
 using rotkit_test::opaque;
 using rotkit_test::same_bits;
 using namespace rotkit::literals;
@@ -25,14 +26,6 @@ struct world {};
 struct body {};
 struct sensor {};
 struct camera {};
-
-template <class T, std::size_t R, std::size_t C>
-T max_abs_diff(const rotkit::mat<T, R, C>& a, const rotkit::mat<T, R, C>& b) {
-  T worst = 0;
-  for (std::size_t i = 0; i < R; ++i)
-    for (std::size_t j = 0; j < C; ++j) worst = std::max(worst, std::abs(a(i, j) - b(i, j)));
-  return worst;
-}
 
 constexpr int samples = 5000;
 

@@ -31,6 +31,7 @@
 #include "test_tools.hpp"
 
 namespace {
+using rotkit_test::max_abs_diff;
 using rotkit_test::opaque;
 
 using namespace rotkit::literals;
@@ -43,13 +44,6 @@ using rotkit::try_rotation_cast;
 using rotkit::vec3;
 
 constexpr double epsf = static_cast<double>(std::numeric_limits<float>::epsilon());
-
-double max_abs_diff(const mat3<double>& a, const mat3<double>& b) {
-  double worst = 0;
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) worst = std::max(worst, std::abs(a(i, j) - b(i, j)));
-  return worst;
-}
 
 // The float result's rotation, in double (widening is exact for angles and re-normalises the axis).
 template <class R>

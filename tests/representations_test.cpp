@@ -30,6 +30,7 @@
 
 namespace {
 using rotkit_test::all_nan;
+using rotkit_test::max_abs_diff;
 using rotkit_test::opaque;
 using namespace rotkit::literals;
 using rotkit::axis_angle;
@@ -46,17 +47,6 @@ constexpr double epsf = static_cast<double>(std::numeric_limits<float>::epsilon(
 constexpr int samples = 100000;  // per property
 constexpr double pi = 3.141592653589793;
 
-template <class T>
-T max_abs_diff(const mat3<T>& a, const mat3<T>& b) {
-  T worst = 0;
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) worst = std::max(worst, std::abs(a(i, j) - b(i, j)));
-  return worst;
-}
-template <class T>
-T max_abs_diff(const vec3<T>& a, const vec3<T>& b) {
-  return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
-}
 // Component distance between two quaternions as rotations: the smaller of |a - b| and |a + b|.
 template <class T>
 T quat_distance(const quaternion<T>& a, const quaternion<T>& b) {

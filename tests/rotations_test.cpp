@@ -12,20 +12,13 @@
 
 namespace {
 using rotkit_test::all_nan;
+using rotkit_test::max_abs_diff;
 using rotkit_test::opaque;
 using namespace rotkit::literals;
 using rotkit::mat3;
 using rotkit::vec3;
 
 // Run-time values the optimiser cannot fold.
-template <class T, std::size_t R, std::size_t C>
-T max_abs_diff(const rotkit::mat<T, R, C>& a, const rotkit::mat<T, R, C>& b) {
-  T worst = 0;
-  for (std::size_t i = 0; i < R; ++i)
-    for (std::size_t j = 0; j < C; ++j) worst = std::max(worst, std::abs(a(i, j) - b(i, j)));
-  return worst;
-}
-
 constexpr int samples = 20000;
 
 }  // namespace

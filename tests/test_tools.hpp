@@ -9,6 +9,9 @@
 //   opaque(v)         v through a volatile round trip, element by element for mat and quaternion.
 //                     GCC folds calls of constexpr functions with constant arguments even at -O0, so
 //                     a test of run-time code must hide its inputs from the optimiser.
+//   max_abs_diff(a, b)   the largest |a_ij - b_ij| of two matrices, starting from 0 (a NaN
+//                     difference is passed over: std::max(worst, NaN) is worst); for two vectors
+//                     std::max({|a_0 - b_0|, ...}) (a NaN first difference is the result).
 //   all_nan(m)        every element of the matrix m is NaN (the poisoned value of a rotation).
 //   is_neg_zero(v), is_pos_zero(v)   v is -0 (+0): zero with the sign bit set (clear).
 #ifndef ROTKIT_TESTS_TEST_TOOLS_HPP
@@ -19,6 +22,7 @@
 #include <rotkit/quaternion.hpp>
 #include <rotkit/vec.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -90,6 +94,22 @@ inline rotkit::mat<T, R, C> opaque(const rotkit::mat<T, R, C>& m) {
 template <class T>
 inline rotkit::quaternion<T> opaque(const rotkit::quaternion<T>& q) {
   return rotkit::detail::access::unchecked(opaque(q.w()), opaque(q.x()), opaque(q.y()), opaque(q.z()));
+}
+
+template <class T, std::size_t R, std::size_t C>
+inline T max_abs_diff(const rotkit::mat<T, R, C>& a, const rotkit::mat<T, R, C>& b) {
+  T worst = 0;
+  for (std::size_t i = 0; i < R; ++i)
+    for (std::size_t j = 0; j < C; ++j) worst = std::max(worst, std::abs(a(i, j) - b(i, j)));
+  return worst;
+}
+
+template <class T, std::size_t N>
+inline T max_abs_diff(const rotkit::vec<T, N>& a, const rotkit::vec<T, N>& b) {
+  T worst = std::abs(a[0] - b[0]);  // std::max({...}): the first of the largest, by <
+  for (std::size_t i = 1; i < N; ++i)
+    if (worst < std::abs(a[i] - b[i])) worst = std::abs(a[i] - b[i]);
+  return worst;
 }
 
 template <class T, std::size_t R, std::size_t C>
