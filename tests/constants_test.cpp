@@ -22,15 +22,10 @@ namespace {
 
 using rotkit::detail::constants;
 using rotkit::detail::dword;
+using rotkit_test::hex;
 using rotkit_test::mp;
 
 constexpr mpfr_prec_t prec = 2048;
-
-std::string hex(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
 
 // The exact constants, by name.
 enum class c_id {

@@ -5,7 +5,6 @@
 #define ROTKIT_TESTS_SAMPLING_HPP
 
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -52,12 +51,6 @@ T bits_to(std::uint64_t b) noexcept {
 template <class T>
 const char* type_name() {
   return std::is_same_v<T, float> ? "float" : "double";
-}
-
-inline std::string hex(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
 }
 
 // The largest error seen, and where.

@@ -49,6 +49,7 @@ namespace {
 using rotkit_test::opaque;
 using rotkit_test::same_bits;
 
+using rotkit_test::hex;
 using rotkit_test::mp;
 
 template <class T>
@@ -74,13 +75,6 @@ std::string names(int f) {
   if ((f & FE_OVERFLOW) != 0) s += " overflow";
   if ((f & FE_UNDERFLOW) != 0) s += " underflow";
   return s.empty() ? " none" : s;
-}
-
-template <class T>
-std::string hex(T x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", static_cast<double>(x));
-  return buf;
 }
 
 template <class T>

@@ -6,6 +6,7 @@
 //                     (compared in w, x, y, z order); the raw integers for fixed. Unlike ==.
 //   same_bits_or_both_nan(a, b)   same_bits, or both NaN whatever their payloads and signs (for
 //                     results whose NaN payload is not specified).
+//   hex(x)            x (a float or double) as printf's %a, for messages.
 //   opaque(v)         v through a volatile round trip, element by element for mat and quaternion.
 //                     GCC folds calls of constexpr functions with constant arguments even at -O0, so
 //                     a test of run-time code must hide its inputs from the optimiser.
@@ -25,7 +26,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <type_traits>
 
 namespace rotkit_test {
@@ -74,6 +77,13 @@ inline bool same_bits(const rotkit::quaternion<T>& a, const rotkit::quaternion<T
   for (std::size_t i = 0; i < 4; ++i)
     if (!same_bits(p[i], q[i])) return false;
   return true;
+}
+
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+inline std::string hex(T x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", static_cast<double>(x));
+  return buf;
 }
 
 template <class T, std::enable_if_t<std::is_arithmetic_v<T>, int> = 0>
