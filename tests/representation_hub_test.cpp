@@ -208,7 +208,7 @@ TEST_CASE("representation hub: a test-only representation casts to and from ever
   CHECK(c.poison == c.from_rep);
 }
 
-TEST_CASE("representation hub: a poisoned test-only representation gives the poisoned target; try_ is empty",
+TEST_CASE("representation hub: a poisoned test-only representation gives the poisoned target, try_ is empty",
           "[representation_hub][REQ-REP-15][REQ-BAD-4]") {
   const xyzw<double> bad{opaque(std::numeric_limits<double>::quiet_NaN()), 0, 0, 1};
   CHECK(rotkit::detail::has_non_finite(rotation_cast<rotation3<double>>(bad)));
