@@ -13,13 +13,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <random>
 #include <type_traits>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace hub_test {
 
@@ -87,15 +87,8 @@ static_assert(!try_rotation_cast<quaternion<double>>(rotkit::representation_trai
 static_assert(try_rotation_cast<xyzw<double>>(R).has_value());
 
 // ---- run time: every source and target type, both value types, every unit ----
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
-template <class T>
-bool same_bits(T a, T b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
+using rotkit_test::opaque;
+using rotkit_test::same_bits;
 template <class R1>
 bool same_stored(const R1& a, const R1& b) {
   if constexpr (kind_v<R1> == representation_kind::quaternion) {

@@ -18,6 +18,7 @@
 
 #include "angle.hpp"
 #include "detail/float_bits.hpp"
+#include "detail/not_an_angle.hpp"
 #include "detail/plane_product.hpp"
 #include "detail/plane_rotation_base.hpp"
 #include "detail/rsqrt.hpp"
@@ -53,6 +54,17 @@ class rotation2 : public rotation_base<rotation2<T>>, public detail::plane_rotat
 
   // angle(), cos(), sin(), normalized(), inverse(), try_make(a): plane_rotation_base.
 
+  /// A plain number is not an angle: deleted, with a diagnostic that names the fix
+  /// (detail/not_an_angle.hpp).
+  ROTKIT_DETAIL_DELETED_BEGIN
+  template <class N,
+            class = detail::if_plain_number<
+                N, detail::rotation2_takes_an_angle_not_a_plain_number_write_rotation2_30_deg_or_rotation2_radians_x>>
+  explicit rotation2(N) = ROTKIT_DETAIL_DELETED(
+      "rotkit: rotation2 takes an angle, not a plain number; write rotation2(30_deg) or "
+      "rotation2(radians<double>{x})");
+  ROTKIT_DETAIL_DELETED_END
+
   /// [[cos, -sin], [sin, cos]].
   [[nodiscard]] constexpr mat2<T> matrix() const noexcept { return {c_, -s_, s_, c_}; }
 
@@ -85,6 +97,10 @@ class rotation2 : public rotation_base<rotation2<T>>, public detail::plane_rotat
 
 template <class T, class U>
 rotation2(angle<T, U>) -> rotation2<T>;
+// rotation2(0.5) deduces rotation2<double> (rotation2<float> from a float), so that the deleted
+// constructor, with its message, is what the call finds.
+template <class N, class = detail::if_plain_number<N>>
+explicit rotation2(N) -> rotation2<std::conditional_t<std::is_same_v<N, float>, float, double>>;
 
 }  // namespace rotkit
 
