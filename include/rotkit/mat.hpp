@@ -130,6 +130,16 @@ constexpr bool all_finite(const mat<T, R, C>& m) noexcept {
   return true;
 }
 
+/// Each entry converted by static_cast<T2> (exact when T2 is at least as wide as T, rounded once to
+/// nearest otherwise; a NaN stays a NaN).
+template <class T2, class T, std::size_t R, std::size_t C>
+constexpr mat<T2, R, C> elementwise_cast(const mat<T, R, C>& m) noexcept {
+  mat<T2, R, C> c;
+  for (std::size_t i = 0; i < R; ++i)
+    for (std::size_t j = 0; j < C; ++j) c(i, j) = static_cast<T2>(m(i, j));
+  return c;
+}
+
 }  // namespace detail
 
 /// (A B)(i, j) = sum over k of A(i, k) B(k, j), summed in k order:

@@ -272,10 +272,7 @@ struct representation_traits<rotation3<T>> {
   static constexpr bool is_valid(const rotation3<T>& r) noexcept { return is_rotation(r.matrix()); }
   template <class T2>
   static constexpr rotation3<T2> value_cast(const rotation3<T>& r) noexcept {
-    const mat3<T>& m = r.matrix();
-    mat3<T2> c;
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t j = 0; j < 3; ++j) c(i, j) = static_cast<T2>(m(i, j));
+    const mat3<T2> c = detail::elementwise_cast<T2>(r.matrix());
     if constexpr (sizeof(T2) > sizeof(T)) {  // widened: re-normalise through the quaternion
       return detail::access::unchecked(detail::quaternion_from_rotation_matrix(c).normalized().matrix());
     } else {
@@ -349,7 +346,7 @@ struct representation_traits<axis_angle<T, U>> {
   }
   template <class T2>
   static constexpr axis_angle<T2, U> value_cast(const axis_angle<T, U>& r) noexcept {
-    const vec3<T2> n{static_cast<T2>(r.axis()[0]), static_cast<T2>(r.axis()[1]), static_cast<T2>(r.axis()[2])};
+    const vec3<T2> n = detail::elementwise_cast<T2>(r.axis());
     const angle<T2, U> a = angle_cast<angle<T2, U>>(r.angle());
     if constexpr (sizeof(T2) > sizeof(T)) {
       return axis_angle<T2, U>{n, a};  // re-normalises the axis

@@ -59,6 +59,19 @@ struct vec : detail::vec_storage<T, N> {
   }
 };
 
+namespace detail {
+
+/// Each coordinate converted by static_cast<T2> (exact when T2 is at least as wide as T, rounded
+/// once to nearest otherwise; a NaN stays a NaN).
+template <class T2, class T, std::size_t N>
+constexpr vec<T2, N> elementwise_cast(const vec<T, N>& v) noexcept {
+  vec<T2, N> c;
+  for (std::size_t i = 0; i < N; ++i) c[i] = static_cast<T2>(v[i]);
+  return c;
+}
+
+}  // namespace detail
+
 template <class T>
 using vec2 = vec<T, 2>;
 template <class T>
