@@ -226,72 +226,76 @@ inline void exact_sin_cos_periodic(mpfr_ptr s, mpfr_ptr c, T x, unsigned long pe
   mpfr_sin_cos(s, c, t, MPFR_RNDN);
 }
 
+/// An MPFR function of one argument, f(rop, x, rounding), as mpfr_tan.
+using mpfr_unary = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
+
+/// rop = F(x), x of T taken exactly, correctly rounded to rop's precision.
+template <mpfr_unary F, class T>
+inline void exact_unary(mpfr_ptr rop, T x) {
+  mp xm(64);
+  set_exact(xm, x);
+  F(rop, xm, MPFR_RNDN);
+}
+
+/// An MPFR function of two arguments, f(rop, a, b, rounding), as mpfr_atan2.
+using mpfr_binary = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
+
+/// rop = F(a, b), a and b of T taken exactly, correctly rounded to rop's precision.
+template <mpfr_binary F, class T>
+inline void exact_binary(mpfr_ptr rop, T a, T b) {
+  mp am(64);
+  mp bm(64);
+  set_exact(am, a);
+  set_exact(bm, b);
+  F(rop, am, bm, MPFR_RNDN);
+}
+
 /// rop = atan(x).
 template <class T>
 inline void exact_atan(mpfr_ptr rop, T x) {
-  mp xm(64);
-  set_exact(xm, x);
-  mpfr_atan(rop, xm, MPFR_RNDN);
+  exact_unary<mpfr_atan>(rop, x);
 }
 
 /// rop = atan2(y, x).
 template <class T>
 inline void exact_atan2(mpfr_ptr rop, T y, T x) {
-  mp ym(64);
-  mp xm(64);
-  set_exact(ym, y);
-  set_exact(xm, x);
-  mpfr_atan2(rop, ym, xm, MPFR_RNDN);
+  exact_binary<mpfr_atan2>(rop, y, x);
 }
 
 /// rop = sqrt(x).
 template <class T>
 inline void exact_sqrt(mpfr_ptr rop, T x) {
-  mp xm(64);
-  set_exact(xm, x);
-  mpfr_sqrt(rop, xm, MPFR_RNDN);
+  exact_unary<mpfr_sqrt>(rop, x);
 }
 
 /// rop = hypot(x, y).
 template <class T>
 inline void exact_hypot(mpfr_ptr rop, T x, T y) {
-  mp xm(64);
-  mp ym(64);
-  set_exact(xm, x);
-  set_exact(ym, y);
-  mpfr_hypot(rop, xm, ym, MPFR_RNDN);
+  exact_binary<mpfr_hypot>(rop, x, y);
 }
 
 /// rop = tan(x).
 template <class T>
 inline void exact_tan(mpfr_ptr rop, T x) {
-  mp xm(64);
-  set_exact(xm, x);
-  mpfr_tan(rop, xm, MPFR_RNDN);
+  exact_unary<mpfr_tan>(rop, x);
 }
 
 /// rop = asin(x).
 template <class T>
 inline void exact_asin(mpfr_ptr rop, T x) {
-  mp xm(64);
-  set_exact(xm, x);
-  mpfr_asin(rop, xm, MPFR_RNDN);
+  exact_unary<mpfr_asin>(rop, x);
 }
 
 /// rop = acos(x).
 template <class T>
 inline void exact_acos(mpfr_ptr rop, T x) {
-  mp xm(64);
-  set_exact(xm, x);
-  mpfr_acos(rop, xm, MPFR_RNDN);
+  exact_unary<mpfr_acos>(rop, x);
 }
 
 /// rop = 1 / sqrt(x).
 template <class T>
 inline void exact_rsqrt(mpfr_ptr rop, T x) {
-  mp xm(64);
-  set_exact(xm, x);
-  mpfr_rec_sqrt(rop, xm, MPFR_RNDN);
+  exact_unary<mpfr_rec_sqrt>(rop, x);
 }
 
 #if MPFR_VERSION >= MPFR_VERSION_NUM(4, 2, 0)  // mpfr_sinu, mpfr_cosu, mpfr_tanu
