@@ -40,6 +40,7 @@
 #include <type_traits>
 
 #include "catch.hpp"
+#include "test_tools.hpp"
 
 namespace {
 
@@ -53,12 +54,8 @@ using rotkit::type_list;
 using rotkit::vec3;
 using rotkit::detail::kind_v;
 using rotkit::detail::representation_kind;
-
-template <class T>
-T opaque(T v) {
-  volatile T x = v;
-  return x;
-}
+using rotkit_test::all_nan;
+using rotkit_test::opaque;
 
 // The name of a type, from the compiler (for the message of the first failure).
 template <class R>
@@ -118,13 +115,6 @@ bool any_nonfinite(const mat3<T>& m) {
   for (std::size_t i = 0; i < 3; ++i)
     if (any_nonfinite(m.row(i))) return true;
   return false;
-}
-template <class T>
-bool all_nan(const mat3<T>& m) {
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!std::isnan(m(i, j))) return false;
-  return true;
 }
 template <class T>
 bool finite_matrix(const mat3<T>& m) {

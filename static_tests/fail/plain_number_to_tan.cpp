@@ -1,4 +1,5 @@
 // rotkit::tan takes an angle; a double in radians goes to rotkit::math::tan.
+// covers: REQ-API-1
 // expect-gcc: use of deleted function .rotkit::detail::tan_takes_an_angle_not_a_plain_number_write_tan_30_deg_or_tan_radians_x_or_math_tan_x rotkit::tan
 // expect-clang: call to deleted function .tan.: rotkit: tan takes an angle, not a plain number. write tan.30_deg.
 #include <rotkit/rotkit.hpp>
