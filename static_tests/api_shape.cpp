@@ -45,11 +45,15 @@ constexpr bool all_have_members(rotkit::type_list<R...>) {
 static_assert(all_have_members(rotkit::rotation_types<double>{}) &&
               all_have_members(rotkit::rotation_types<float, rotkit::turn>{}));
 static_assert(has_members<rotation2<double>>::value && has_members<rotation2<float>>::value);
+// the seventh rotation type, rotation_vector, is one of rotation_types (checked above) and has them
+static_assert(has_members<rotkit::rotation_vector<float>>::value &&
+              has_members<rotkit::rotation_vector<double>>::value);
 // framed is a wrapper, not a rotation type (it forwards to the rotation it holds)
 static_assert(!std::is_base_of_v<rotkit::rotation_base<framed3>, framed3>);
 // no size cost: the base is empty
 static_assert(sizeof(rotation3<double>) == 9 * sizeof(double) && sizeof(quaternion<float>) == 4 * sizeof(float) &&
-              sizeof(ypr) == 3 * sizeof(double) && sizeof(axis_angle<double>) == 4 * sizeof(double));
+              sizeof(ypr) == 3 * sizeof(double) && sizeof(axis_angle<double>) == 4 * sizeof(double) &&
+              sizeof(rotkit::rotation_vector<float>) == 3 * sizeof(float));
 
 // row(i), col(i) are those of matrix(); transpose() is inverse(); != is !(==)
 template <class R>
@@ -65,6 +69,7 @@ static_assert(rows_cols_transpose(R3) && rows_cols_transpose(rotkit::rot_y(30_de
 static_assert(rows_cols_transpose(rotkit::rotation_cast<quaternion<double>>(R3)));
 static_assert(rows_cols_transpose(rotkit::rotation_cast<axis_angle<double, rotkit::degree>>(R3)));
 static_assert(rows_cols_transpose(ypr{10_deg, 20_deg, 30_deg}) && rows_cols_transpose(zxz{1_radf, 2_radf, 3_radf}));
+static_assert(rows_cols_transpose(rotkit::rotation_vector<double>{vec3<double>{0.5, -1, 2}}));
 // the transpose of the matrix, exactly, where inverse() is exact in matrix form
 static_assert(R3.transpose().matrix() == rotkit::transpose(R3.matrix()));
 static_assert(rotkit::rot_x(30_deg).transpose().matrix() == rotkit::transpose(rotkit::rot_x(30_deg).matrix()));
@@ -91,6 +96,8 @@ static_assert(try_make_agrees<rotation3<double>>(R3.matrix()) && try_make_agrees
 static_assert(try_make_agrees<quaternion<double>>(0.5, 0.5, 0.5, 0.5));
 static_assert(try_make_agrees<axis_angle<double, rotkit::degree>>(vec3<double>{0, 0, 2}, 90_deg));
 static_assert(try_make_agrees<ypr>(10_deg, 20_deg, 30_deg));
+static_assert(try_make_agrees<rotkit::rotation_vector<double>>(vec3<double>{0, 0, 0}) &&
+              try_make_agrees<rotkit::rotation_vector<float>>(vec3<float>{1, 2, 3}));
 constexpr double inf = std::numeric_limits<double>::infinity();
 static_assert(!rotation2<double>::try_make(rotkit::radians<double>{inf}));
 static_assert(!axis_rotation<axis::x, double>::try_make(rotkit::degrees<double>{-inf}));
@@ -98,6 +105,7 @@ static_assert(!rotation3<double>::try_make(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, 
 static_assert(!rotation3<double>::try_make(R3.matrix() * 1.001) &&
               rotation3<double>::try_make(R3.matrix() * 1.001, 0.01));
 static_assert(!quaternion<double>::try_make(1, 1, 0, 0) && !ypr::try_make(rotkit::degrees<double>{inf}, 0_deg, 0_deg));
+static_assert(!rotkit::rotation_vector<double>::try_make(vec3<double>{0, -inf, 0}));
 // named factories from another kind of input: from_X with try_from_X
 static_assert(rotation3<double>::try_from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0, 1}) ==
               std::optional<rotation3<double>>{rotation3<double>::from_rows({0, 1, 0}, {-1, 0, 0}, {0, 0, 1})});

@@ -49,6 +49,8 @@ struct good {
     } else if constexpr (k == representation_kind::euler) {
       using A = typename R::angle_type;
       return R{A{T(0.25)}, A{T(-0.5)}, A{T(1)}};
+    } else if constexpr (k == representation_kind::rotation_vector) {
+      return R{vec3<T>{T(0.25), T(-0.5), T(4)}};
     } else {
       return R{radians<T>{T(0.5)}};
     }
@@ -71,6 +73,8 @@ struct bad_public {
     } else if constexpr (k == representation_kind::euler) {
       using A = typename R::angle_type;
       return R{A{T(0)}, A{x}, A{T(0)}};
+    } else if constexpr (k == representation_kind::rotation_vector) {
+      return S < 2 ? R{vec3<T>{x, T(0), T(0)}} : R{vec3<T>{T(1), T(0), x}};
     } else {
       return R{radians<T>{x}};
     }
@@ -93,6 +97,8 @@ struct bad_internal {
     } else if constexpr (k == representation_kind::euler) {
       using A = typename R::angle_type;
       return detail::access::unchecked<R>(A{T(0)}, A{T(0)}, A{n});
+    } else if constexpr (k == representation_kind::rotation_vector) {
+      return detail::access::unchecked(vec3<T>{T(0), n, T(0)});
     } else {
       return detail::access::from_cos_sin<R>(n, n);
     }
@@ -154,8 +160,8 @@ constexpr std::size_t pairs_ok(type_list<From...>) noexcept {
 
 template <class T, class U>
 using list = rotation_types<T, U>;
-constexpr std::size_t n = list<double, radian>::size;  // 30, and the list is complete (rotation_cast.hpp)
-static_assert(n == 30);
+constexpr std::size_t n = list<double, radian>::size;  // 31, and the list is complete (rotation_cast.hpp)
+static_assert(n == 31);
 
 static_assert(constructors_ok(list<double, radian>{}) == n);
 static_assert(constructors_ok(list<float, degree>{}) == n);

@@ -75,7 +75,7 @@ if(ROTKIT_TEST_SOURCES)
     target_link_options(rotkit_tests PRIVATE ${_sanitize_flags})
   endif()
 
-  # poison_test.cpp instantiates a cast for each of 3,348 pairs of rotation types: minutes of
+  # poison_test.cpp instantiates a cast for each of 3,584 pairs of rotation types: minutes of
   # optimisation for one file (g++ -O2 5 min, clang++ -O3 over 10). Its property is the value of
   # each operation, which -O0 computes with the same IEEE operations; the optimised code of the
   # same functions runs in every other test file.

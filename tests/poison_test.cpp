@@ -16,7 +16,7 @@
 // Each enumeration also checks the control (the same operation on a valid input gives a finite
 // rotation, or a value), so a test that could not fail would fail. The counts are printed.
 //
-// Compiled with -O0 (tests/CMakeLists.txt): the 3,348 cast pairs instantiate as many casts, which
+// Compiled with -O0 (tests/CMakeLists.txt): the 3,584 cast pairs instantiate as many casts, which
 // took g++ -O2 five minutes and clang++ -O3 over ten; the property is the value of each operation,
 // which -O0 computes with the same IEEE operations (no excess precision, no contraction), and the
 // optimised code of the same functions is exercised by every other test file.
@@ -145,6 +145,8 @@ bool is_poisoned_value(const R& r) {
            std::isnan(r.angle().value());
   } else if constexpr (k == representation_kind::euler) {
     return std::isnan(r.first().value()) && std::isnan(r.second().value()) && std::isnan(r.third().value());
+  } else if constexpr (k == representation_kind::rotation_vector) {
+    return std::isnan(r.vector()[0]) && std::isnan(r.vector()[1]) && std::isnan(r.vector()[2]);
   } else {
     return std::isnan(r.cos()) && std::isnan(r.sin());
   }
@@ -185,6 +187,8 @@ struct sampler {
     } else if constexpr (k == representation_kind::euler) {
       return R{typename R::angle_type{A{angle()}}, typename R::angle_type{A{angle()}},
                typename R::angle_type{A{angle()}}};
+    } else if constexpr (k == representation_kind::rotation_vector) {
+      return R{vec3<T>{angle(), angle(), angle()}};
     } else {
       return R{A{angle()}};
     }
@@ -196,11 +200,12 @@ struct sampler {
 template <class R>
 constexpr int bad_slots() {
   constexpr representation_kind k = kind_v<R>;
-  return k == representation_kind::rotation3    ? 9
-         : k == representation_kind::quaternion ? 4
-         : k == representation_kind::axis_angle ? 4
-         : k == representation_kind::euler      ? 3
-                                                : 1;
+  return k == representation_kind::rotation3         ? 9
+         : k == representation_kind::quaternion      ? 4
+         : k == representation_kind::axis_angle      ? 4
+         : k == representation_kind::euler           ? 3
+         : k == representation_kind::rotation_vector ? 3
+                                                     : 1;
 }
 template <class R, class T>
 R make_bad(T bad, int slot) {
@@ -228,6 +233,10 @@ R make_bad(T bad, int slot) {
     a[slot] = b;
     using A = typename R::angle_type;
     return R{A{a[0]}, A{a[1]}, A{a[2]}};
+  } else if constexpr (k == representation_kind::rotation_vector) {
+    vec3<T> v{T(0.25), T(0.5), T(0.75)};
+    v[static_cast<std::size_t>(slot)] = b;
+    return R{v};
   } else {
     return R{rotkit::radians<T>{b}};
   }
@@ -271,6 +280,8 @@ void check_constructors(tally& t) {
       } else if constexpr (k == representation_kind::euler) {
         using A = typename R::angle_type;
         t(!R::try_make(A{T(0)}, A{x}, A{T(0)}).has_value(), "try_make", name);
+      } else if constexpr (k == representation_kind::rotation_vector) {
+        t(!R::try_make({T(1), x, T(0)}).has_value(), "try_make", name);
       }
     }
   });
@@ -480,7 +491,7 @@ TEST_CASE("poison: every rotation_cast pair, float and double, every unit: poiso
   check_cast_pairs<double, rotkit::degree, float, rotkit::turn>(t, pairs);
   check_cast_pairs<float, rotkit::gradian, double, rotkit::degree>(t, pairs);
   std::printf("poison_test: %ld cast pairs\n", pairs);
-  CHECK(pairs == 4 * (30 + 1) * 27);
+  CHECK(pairs == 4 * (31 + 1) * 28);
   report("casts", t);
 }
 
@@ -490,7 +501,7 @@ TEST_CASE("poison: products of every pair of representations propagate the poiso
   check_products<float>(t, pairs);
   check_products<double>(t, pairs);
   std::printf("poison_test: %ld product pairs\n", pairs);
-  CHECK(pairs == 2 * 30 * 30);
+  CHECK(pairs == 2 * 31 * 31);
   report("products", t);
 }
 
@@ -504,7 +515,7 @@ TEST_CASE("poison: apply, inverse, nearest_rotation, frames, the Boost bridge an
   check_frames<float>(t, framed_types);
   check_frames<double>(t, framed_types);
   std::printf("poison_test: %ld framed types\n", framed_types);
-  CHECK(framed_types == 2 * (30 - 12));  // all but the 12 Tait-Bryan conventions
+  CHECK(framed_types == 2 * (31 - 12));  // all but the 12 Tait-Bryan conventions
   check_boost<float>(t);
   check_boost<double>(t);
   check_rotation2<float>(t);

@@ -99,6 +99,9 @@ bool same_stored(const R1& a, const R1& b) {
   } else if constexpr (kind_v<R1> == representation_kind::euler) {
     return same_bits(a.first().value(), b.first().value()) && same_bits(a.second().value(), b.second().value()) &&
            same_bits(a.third().value(), b.third().value());
+  } else if constexpr (kind_v<R1> == representation_kind::rotation_vector) {
+    return same_bits(a.vector()[0], b.vector()[0]) && same_bits(a.vector()[1], b.vector()[1]) &&
+           same_bits(a.vector()[2], b.vector()[2]);
   } else if constexpr (std::is_same_v<R1, xyzw<typename rotkit::representation_traits<R1>::value_type>>) {
     return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z) && same_bits(a.w, b.w);
   } else {
@@ -194,10 +197,10 @@ TEST_CASE("representation hub: a test-only representation casts to and from ever
     one_round<double>(rng, c);
   }
   CHECK(c.failures == 0);
-  // 40 rounds x 2 value types: 4 x 27 targets, 2 units x 30 sources x 2 value types.
-  CHECK(c.from_rep == 80 * 4 * 27);
-  CHECK(c.to_rep == 80 * 2 * 30 * 2);
-  CHECK(c.products == 80 * 2 * 30);
+  // 40 rounds x 2 value types: 4 x 28 targets, 2 units x 31 sources x 2 value types.
+  CHECK(c.from_rep == 80 * 4 * 28);
+  CHECK(c.to_rep == 80 * 2 * 31 * 2);
+  CHECK(c.products == 80 * 2 * 31);
   CHECK(c.poison == c.from_rep);
 }
 

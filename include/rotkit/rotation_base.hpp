@@ -7,7 +7,8 @@
 //   static_assert(R.transpose() == R.inverse() && R != R.inverse());
 //   static_assert(rotkit::same_rotation(R, rotkit::rotation3<double>{R.matrix()}));
 //
-// A rotation type D (rotation2, axis_rotation, rotation3, quaternion, axis_angle, euler) derives
+// A rotation type D (rotation2, axis_rotation, rotation3, quaternion, axis_angle, euler,
+// rotation_vector) derives
 // from rotation_base<D> and defines
 //   * matrix()  — its matrix (mat2<T> for rotation2, mat3<T> otherwise; p' = matrix() p);
 //   * inverse() — the inverse rotation, computed in D's own form;
@@ -46,6 +47,8 @@ template <class T, class Unit>
 class axis_angle;
 template <class A1, class A2, class A3, class Order, class T, class Unit>
 class euler;
+template <class T>
+class rotation_vector;
 
 namespace detail {
 
@@ -72,6 +75,11 @@ struct access {
   template <class T, class U>
   static constexpr axis_angle<T, U> unchecked(const vec3<T>& n, angle<T, U> a) noexcept {
     return axis_angle<T, U>{unchecked_t{}, n, a};
+  }
+  /// rotation_vector<T> holding v, known to be finite.
+  template <class T>
+  static constexpr rotation_vector<T> unchecked(const vec3<T>& v) noexcept {
+    return rotation_vector<T>{unchecked_t{}, v};
   }
   /// The euler E with three angles known to be finite.
   template <class E>
@@ -129,7 +137,8 @@ class rotation_base {
   [[nodiscard]] constexpr const Derived& self() const noexcept { return static_cast<const Derived&>(*this); }
 };
 
-/// Is R a 3D rotation type of rotkit (rotation3, axis_rotation, quaternion, axis_angle, euler)?
+/// Is R a 3D rotation type of rotkit (rotation3, axis_rotation, quaternion, axis_angle, euler,
+/// rotation_vector)?
 template <class R, class = void>
 struct is_rotation_type : std::false_type {};
 template <class R>

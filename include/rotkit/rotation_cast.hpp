@@ -13,7 +13,8 @@
 // a representation registered there works with rotation_cast, try_rotation_cast and mixed *.
 //
 // rotation_cast<To>(from):
-//   To:   rotation3<T>, quaternion<T>, axis_angle<T, Unit>, euler<A1, A2, A3, Order, T, Unit>, or
+//   To:   rotation3<T>, quaternion<T>, axis_angle<T, Unit>, euler<A1, A2, A3, Order, T, Unit>,
+//         rotation_vector<T> (rotation_vector.hpp: the log on the branch |v| <= RN(pi)), or
 //         any other cast target of the hub (is_cast_target_v). (axis_rotation is not a target: a
 //         general rotation is not about a principal axis.)
 //   from: any representation (is_representation_v: those, an axis_rotation<Axis, T>, ...), or a
@@ -41,7 +42,7 @@
 // try_rotation_cast<To>(from): std::optional<To>, empty when the source is not a valid rotation:
 // a mat3 that is not a rotation within default_tolerance, a rotation3 whose matrix no longer is (a
 // poisoned or drifted one), a quaternion that is not unit within default_tolerance, or a poisoned
-// axis_angle, euler or axis_rotation (non-finite).
+// axis_angle, euler, rotation_vector or axis_rotation (non-finite).
 //
 // rotation_types<T, Unit>: every 3D rotation type as a type_list (checked complete below), for
 // generic code and tests.
@@ -67,6 +68,7 @@
 #include "quaternion.hpp"
 #include "representation.hpp"
 #include "rotation3.hpp"
+#include "rotation_vector.hpp"
 #include "vec.hpp"
 
 namespace rotkit {
@@ -76,7 +78,17 @@ namespace detail {
 // tests that branch on them. The hub (representation.hpp) and the casts below do not use them.
 // `end` is not a kind: it bounds the loop of the completeness check, so a kind added before it
 // without a member of rotation_types does not compile.
-enum class representation_kind { none, matrix, rotation3, quaternion, axis_angle, euler, axis_rotation, end };
+enum class representation_kind {
+  none,
+  matrix,
+  rotation3,
+  quaternion,
+  axis_angle,
+  euler,
+  axis_rotation,
+  rotation_vector,
+  end
+};
 
 template <class R>
 struct builtin_kind : std::integral_constant<representation_kind, representation_kind::none> {};
@@ -94,6 +106,10 @@ struct builtin_kind<euler<A1, A2, A3, O, T, U>>
 template <class A, class T>
 struct builtin_kind<axis_rotation<A, T>>
     : std::integral_constant<representation_kind, representation_kind::axis_rotation> {};
+
+template <class T>
+struct builtin_kind<rotation_vector<T>>
+    : std::integral_constant<representation_kind, representation_kind::rotation_vector> {};
 
 template <class R>
 inline constexpr representation_kind kind_v = builtin_kind<std::remove_cv_t<R>>::value;
@@ -153,35 +169,36 @@ using euler_sequences =
               euler<axis::z, axis::x, axis::z, Order, T, Unit>, euler<axis::z, axis::y, axis::z, Order, T, Unit>>;
 
 /// Every 3D rotation type of rotkit for one value type T and angle unit: rotation3, quaternion,
-/// axis_angle, the three axis_rotations and the 24 Euler conventions (12 sequences, intrinsic and
+/// axis_angle, rotation_vector, the three axis_rotations and the 24 Euler conventions (12 sequences, intrinsic and
 /// extrinsic). Complete by construction: the static_assert below fails when a representation kind
 /// has no member here, or when an axis or an Euler convention is missing. Tests enumerate
 /// representations and cast pairs from this list (tests/poison_test.cpp, static_tests/poison.cpp).
 template <class T, class Unit = radian>
 using rotation_types =
-    detail::concat_t<type_list<rotation3<T>, quaternion<T>, axis_angle<T, Unit>, axis_rotation<axis::x, T>,
-                               axis_rotation<axis::y, T>, axis_rotation<axis::z, T>>,
+    detail::concat_t<type_list<rotation3<T>, quaternion<T>, axis_angle<T, Unit>, rotation_vector<T>,
+                               axis_rotation<axis::x, T>, axis_rotation<axis::y, T>, axis_rotation<axis::z, T>>,
                      detail::concat_t<euler_sequences<intrinsic, T, Unit>, euler_sequences<extrinsic, T, Unit>>>;
 
 namespace detail {
 
 // The completeness check: a bit per kind, per principal axis and per Euler convention
 // (A1, A2, A3, order) that the list holds; it must equal the bits of every kind, axis and valid
-// convention, computed from the definitions (consecutive axes differ). Bits 2-6: the kinds
-// (rotation3 .. axis_rotation); 7-9: the axes; 10-63: an axis triple and an order each (the 24
-// valid conventions among the 54). The size check rules out duplicates.
+// convention, computed from the definitions (consecutive axes differ). Bits 0-5: the kinds
+// (rotation3 .. rotation_vector, at kind - rotation3); 6-8: the axes; 9-62: an axis triple and an
+// order each (the 24 valid conventions among the 54). The size check rules out duplicates.
 template <class R>
 constexpr unsigned long long coverage_bits() noexcept {
   constexpr representation_kind k = kind_v<R>;
-  constexpr unsigned long long kind_bit = 1ULL << static_cast<unsigned>(k);
+  constexpr unsigned long long kind_bit =
+      1ULL << (static_cast<unsigned>(k) - static_cast<unsigned>(representation_kind::rotation3));
   if constexpr (k == representation_kind::axis_rotation) {
-    return kind_bit | (1ULL << (7U + static_cast<unsigned>(R::axis_type::index)));
+    return kind_bit | (1ULL << (6U + static_cast<unsigned>(R::axis_type::index)));
   } else if constexpr (k == representation_kind::euler) {
     constexpr unsigned code =
         static_cast<unsigned>((R::first_axis::index * 3 + R::second_axis::index) * 3 + R::third_axis::index);
     constexpr bool is_intrinsic = std::is_same_v<typename R::order, intrinsic>;
     constexpr unsigned order_offset = is_intrinsic ? 0U : 27U;
-    return kind_bit | (1ULL << (10U + order_offset + code));
+    return kind_bit | (1ULL << (9U + order_offset + code));
   } else {
     return kind_bit;
   }
@@ -194,16 +211,16 @@ constexpr unsigned long long expected_coverage() noexcept {
   unsigned long long b = 0;
   for (unsigned k = static_cast<unsigned>(representation_kind::rotation3);
        k < static_cast<unsigned>(representation_kind::end); ++k)
-    b |= 1ULL << k;
-  for (unsigned a = 0; a < 3; ++a) b |= 1ULL << (7U + a);
+    b |= 1ULL << (k - static_cast<unsigned>(representation_kind::rotation3));
+  for (unsigned a = 0; a < 3; ++a) b |= 1ULL << (6U + a);
   for (unsigned o = 0; o < 2; ++o)
     for (unsigned i = 0; i < 3; ++i)
       for (unsigned j = 0; j < 3; ++j)
         for (unsigned l = 0; l < 3; ++l)
-          if (i != j && j != l) b |= 1ULL << (10U + 27U * o + (i * 3 + j) * 3 + l);
+          if (i != j && j != l) b |= 1ULL << (9U + 27U * o + (i * 3 + j) * 3 + l);
   return b;
 }
-static_assert(coverage_of(rotation_types<double>{}) == expected_coverage() && rotation_types<double>::size == 30,
+static_assert(coverage_of(rotation_types<double>{}) == expected_coverage() && rotation_types<double>::size == 31,
               "rotkit: rotation_types must list every representation kind, axis and Euler convention once");
 
 // Conversion with equal value types: the routes of representation.hpp's header comment.

@@ -23,6 +23,7 @@
 #include "rotation2.hpp"
 #include "rotation3.hpp"
 #include "rotation_cast.hpp"
+#include "rotation_vector.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
 
