@@ -26,16 +26,17 @@
 // component, the poisoned state whose three components are NaN (in a constant expression that
 // input is a compile error; use try_make at run time).
 //
-// Error bounds (u = eps/2; measured against MPFR by tests/rotation_vector_test.cpp, the numbers
-// in docs/accuracy.md, "Rotation vectors"): exp's components are within 4 eps of the exact
-// quaternion for |v| <= 4, and within 4 eps + |v| eps for larger |v| (the angle's own rounding
-// moves the half angle by up to |v| u, the conditioning of a large angle); log's components
-// are within 4 eps |v| + 4 eps of the exact rotation vector of the given (rounded) quaternion
-// for w >= 2^-4, and within 8 eps absolute near pi (the angle is then known only absolutely:
-// the problem's own condition).
+// Error bounds (u = eps/2; derived in tests/rotation_vector_test.cpp from the operation counts and
+// checked there against MPFR, the measured maxima in docs/accuracy.md, "Rotation vectors"):
+// each component of exp(v) is within (4 + |v|/2) eps of the exact quaternion, and within 2 eps of
+// itself near 0 (the |v|/2 is the rounding of a large angle: |v| carries about 2.5u, which moves
+// the half angle by 1.25u |v|); each component of log(q) is within (4 |v| + 2) eps of the exact
+// log of the given quaternion, within 8 eps |v| near 0; log(R) of a correctly rounded rotation
+// matrix is within 16 eps of the vector it was made from, near pi too.
 //
-// References: J. Sola, "Quaternion kinematics for the error-state Kalman filter" (2017), eq. (101)
-// exp and (105) log; the truncation bound is the alternating-series remainder of sin(h)/h.
+// References: J. Sola, "Quaternion kinematics for the error-state Kalman filter", arXiv:1711.02508
+// (2017), the exponential and logarithmic maps of unit quaternions and rotation vectors; the
+// truncation bound is the remainder of the alternating series of sin(h)/h.
 #ifndef ROTKIT_ROTATION_VECTOR_HPP
 #define ROTKIT_ROTATION_VECTOR_HPP
 
@@ -236,8 +237,8 @@ struct exp_target {
 /// exp(v): the unit quaternion (cos(theta/2), sin(theta/2) n) of the rotation vector v = theta n
 /// (the quaternion exponential of (0, v/2)); exp(0) is exactly the identity. Not canonical: w < 0
 /// for theta > pi. exp<rotation3<T>>(v) returns its matrix as a rotation3.
-/// Error (docs/accuracy.md, "Rotation vectors"): components within 4 eps of the exact values for
-/// |v| <= 4 (float and double), plus |v| eps beyond. A poisoned v gives the poisoned result (no
+/// Error (docs/accuracy.md, "Rotation vectors"): components within (4 + |v|/2) eps of the exact
+/// values, float and double. A poisoned v gives the poisoned result (no
 /// floating-point exception: the test is on the bits).
 ///   rotkit::exp(rotkit::rotation_vector<double>{rotkit::vec3<double>{0, 0, 1e-9}})  // (1, 0, 0, 5e-10)
 template <class To = void, class T>
