@@ -1,16 +1,39 @@
-cmake_minimum_required(VERSION 3.25)
+# Consuming rotkit (add_subdirectory, FetchContent, find_package of an install) needs CMake 3.16:
+# everything outside the development block below exists there. Development (tests, examples,
+# tools, presets) needs 3.25, required in that block.
+cmake_minimum_required(VERSION 3.16...3.25)
 
-project(rotkit VERSION 0.1.0 LANGUAGES CXX)
+# The version has one source of truth, include/rotkit/version.hpp: its ROTKIT_VERSION_MAJOR,
+# _MINOR and _PATCH lines are read here for project(VERSION), from which rotkitConfigVersion.cmake
+# and rotkit.pc take theirs.
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/include/rotkit/version.hpp" _rotkit_version_lines
+  REGEX "^#define[ \t]+ROTKIT_VERSION_(MAJOR|MINOR|PATCH)[ \t]+[0-9]+[ \t]*$")
+set(_rotkit_version "")
+foreach(_rotkit_part MAJOR MINOR PATCH)
+  if(NOT _rotkit_version_lines MATCHES "ROTKIT_VERSION_${_rotkit_part}[ \t]+([0-9]+)")
+    message(FATAL_ERROR "include/rotkit/version.hpp has no '#define ROTKIT_VERSION_${_rotkit_part} <number>' line")
+  endif()
+  list(APPEND _rotkit_version "${CMAKE_MATCH_1}")
+endforeach()
+string(REPLACE ";" "." _rotkit_version "${_rotkit_version}")
+
+project(rotkit VERSION ${_rotkit_version} LANGUAGES CXX)
 
 include(GNUInstallDirs)
 
-# Tests, examples and install rules are only wanted when rotkit is the
-# project being built, not when it is pulled in with add_subdirectory.
-option(ROTKIT_BUILD_TESTS "Build rotkit's tests" ${PROJECT_IS_TOP_LEVEL})
-option(ROTKIT_BUILD_EXAMPLES "Build rotkit's examples" ${PROJECT_IS_TOP_LEVEL})
-option(ROTKIT_INSTALL "Generate rotkit's install rules" ${PROJECT_IS_TOP_LEVEL})
+# Tests, examples and install rules are only wanted when rotkit is the project being built, not
+# when it is pulled in with add_subdirectory or FetchContent. (PROJECT_IS_TOP_LEVEL would say the
+# same, but needs CMake 3.21.)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_rotkit_top_level ON)
+else()
+  set(_rotkit_top_level OFF)
+endif()
+option(ROTKIT_BUILD_TESTS "Build rotkit's tests" ${_rotkit_top_level})
+option(ROTKIT_BUILD_EXAMPLES "Build rotkit's examples" ${_rotkit_top_level})
+option(ROTKIT_INSTALL "Generate rotkit's install rules" ${_rotkit_top_level})
 # rotkit-gen, the table generator (tools/rotkit-gen): a host program, built by the demo preset.
-option(ROTKIT_BUILD_TOOLS "Build rotkit's command-line tools (rotkit-gen)" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_BUILD_TOOLS "Build rotkit's command-line tools (rotkit-gen)" ${_rotkit_top_level})
 # Benchmarks are built (never run as tests) when asked for; see benchmarks/README.md.
 option(ROTKIT_BUILD_BENCHMARKS "Build rotkit's benchmarks (Google Benchmark)" OFF)
 # libFuzzer targets (Clang only; fuzz/CMakeLists.txt, tools/fuzz.sh).
@@ -36,6 +59,9 @@ target_include_directories(rotkit INTERFACE
 
 if(ROTKIT_BUILD_TESTS OR ROTKIT_BUILD_EXAMPLES OR ROTKIT_BUILD_BENCHMARKS OR ROTKIT_BUILD_TOOLS
    OR ROTKIT_BUILD_FIRMWARE OR ROTKIT_BUILD_FUZZERS)
+  # Development only: the tests, tools and presets use CMake 3.25 (file(CONFIGURE),
+  # COMMAND_ERROR_IS_FATAL, workflow presets).
+  cmake_minimum_required(VERSION 3.25)
   # The project's own targets follow the standard chosen by the preset
   # (17, 20 or 23), strictly: no GNU extensions.
   if(NOT DEFINED CMAKE_CXX_STANDARD)
@@ -105,6 +131,22 @@ if(ROTKIT_INSTALL)
     "${PROJECT_BINARY_DIR}/rotkitConfig.cmake"
     "${PROJECT_BINARY_DIR}/rotkitConfigVersion.cmake"
     DESTINATION "${ROTKIT_CONFIG_DIR}")
+  # pkg-config: rotkit.pc in ${datadir}/pkgconfig, where Debian puts the .pc files of header-only,
+  # architecture-independent libraries (libeigen3-dev, libglm-dev, catch2: /usr/share/pkgconfig).
+  # Cflags is -I${includedir} only: rotkit needs no flag. The prefix is found from the file's own
+  # place (${pcfiledir}), so the installed tree can be moved or installed with --prefix.
+  set(ROTKIT_PKGCONFIG_DIR "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+  if(IS_ABSOLUTE "${ROTKIT_PKGCONFIG_DIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+    set(ROTKIT_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+    set(ROTKIT_PC_INCLUDEDIR "${CMAKE_INSTALL_FULL_INCLUDEDIR}")
+  else()
+    file(RELATIVE_PATH _rotkit_pc_up "/${ROTKIT_PKGCONFIG_DIR}" "/")
+    string(REGEX REPLACE "/$" "" _rotkit_pc_up "${_rotkit_pc_up}")
+    set(ROTKIT_PC_PREFIX "\${pcfiledir}/${_rotkit_pc_up}")
+    set(ROTKIT_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+  endif()
+  configure_file(cmake/rotkit.pc.in "${PROJECT_BINARY_DIR}/rotkit.pc" @ONLY)
+  install(FILES "${PROJECT_BINARY_DIR}/rotkit.pc" DESTINATION "${ROTKIT_PKGCONFIG_DIR}")
   # The Boost Software License asks that its text travel with every copy.
   install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 endif()

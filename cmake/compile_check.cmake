@@ -17,7 +17,9 @@
 #         produced in the C locale (plain ASCII quotes) without colour.
 # In pass and twin modes a -Wfloat-equal warning located in include/rotkit/ is a failure.
 # A "// flags: <flag> ..." line adds compiler flags for that file only (e.g. a
-# case that needs another floating-point unit); the twin gets them too.
+# case that needs another floating-point unit); the twin gets them too. A
+# "// flags-fail: <flag> ..." line adds flags in fail mode only, for a case whose
+# defect is the flag itself (e.g. -std=c++14): its twin compiles without them.
 
 foreach(var FLAGS_FILE SOURCE MODE)
   if(NOT DEFINED ${var})
@@ -36,9 +38,14 @@ if(MODE STREQUAL "twin")
 elseif(NOT MODE MATCHES "^(pass|fail)$")
   message(FATAL_ERROR "compile_check.cmake: unknown MODE '${MODE}'")
 endif()
-file(STRINGS "${SOURCE}" flag_lines REGEX "^[ \t]*//[ \t]*flags:")
+if(MODE STREQUAL "fail")
+  set(flag_regex "^[ \t]*//[ \t]*flags(-fail)?:")
+else()
+  set(flag_regex "^[ \t]*//[ \t]*flags:")
+endif()
+file(STRINGS "${SOURCE}" flag_lines REGEX "${flag_regex}")
 foreach(line IN LISTS flag_lines)
-  string(REGEX REPLACE "^[ \t]*//[ \t]*flags:[ \t]*" "" extra "${line}")
+  string(REGEX REPLACE "^[ \t]*//[ \t]*flags(-fail)?:[ \t]*" "" extra "${line}")
   separate_arguments(extra UNIX_COMMAND "${extra}")
   list(APPEND cmd ${extra})
 endforeach()

@@ -38,6 +38,15 @@ add_test(NAME static.float_equal_negative_control
 set_tests_properties(static.float_equal_negative_control PROPERTIES LABELS static
   PASS_REGULAR_EXPRESSION "floating-point == in include/rotkit/ outside detail::exactly_equal")
 
+# C++14 and older: every public header stops at config.hpp's #error (fail/cxx14_refused.cpp is
+# the umbrella header's case with its twin).
+add_test(NAME static.old_standard_refused
+  COMMAND "${CMAKE_COMMAND}" "-DFLAGS_FILE=${ROTKIT_COMPILE_CHECK_FLAGS}"
+          "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/old_standard"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/old_standard_check.cmake")
+set_tests_properties(static.old_standard_refused PROPERTIES LABELS static
+  PASS_REGULAR_EXPRESSION "old-standard: [0-9]+ compilations refused")
+
 set(_check "${PROJECT_SOURCE_DIR}/cmake/compile_check.cmake")
 function(rotkit_compile_check name source mode)
   add_test(NAME ${name}

@@ -143,14 +143,17 @@ add_subdirectory(trace)
 # The documents-as-manuals check (tools/docs_check.sh): docs.check and its controls.
 add_subdirectory(docs)
 
-# Packaging: rotkit must be usable by a consumer both ways.
+# Packaging: rotkit must be usable by a consumer every way in (README.md, "Using it"). The CMake
+# consumer (package/CMakeLists.txt) asks for CMake 3.16 with 3.16's policies; every consumer
+# checks that the package metadata and <rotkit/version.hpp> say this build's version.
 set(_consumer_args
   --build-generator "${CMAKE_GENERATOR}"
   --build-makeprogram "${CMAKE_MAKE_PROGRAM}"
   --build-options
     "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
     "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
-    "-DCMAKE_CXX_STANDARD=${CMAKE_CXX_STANDARD}")
+    "-DCMAKE_CXX_STANDARD=${CMAKE_CXX_STANDARD}"
+    "-DROTKIT_EXPECTED_VERSION=${PROJECT_VERSION}")
 set(_consumer_src "${CMAKE_CURRENT_SOURCE_DIR}/package")
 set(_consumer_bin "${CMAKE_CURRENT_BINARY_DIR}/package")
 set(_prefix "${_consumer_bin}/prefix")
@@ -169,6 +172,19 @@ if(ROTKIT_INSTALL)
       --test-command "${_consumer_bin}/find_package/rotkit_consumer")
   set_tests_properties(package.find_package PROPERTIES
     FIXTURES_REQUIRED rotkit_installed LABELS package)
+
+  # (d) pkg-config and a Makefile against the same install (package/pkg_config/Makefile).
+  find_program(ROTKIT_MAKE NAMES make gmake)
+  find_program(ROTKIT_PKG_CONFIG NAMES pkg-config pkgconf)
+  add_test(NAME package.pkg_config
+    COMMAND "${CMAKE_COMMAND}" "-DMAKE=${ROTKIT_MAKE}" "-DPKG_CONFIG=${ROTKIT_PKG_CONFIG}"
+      "-DPKG_CONFIG_PATH=${_prefix}/${CMAKE_INSTALL_DATADIR}/pkgconfig"
+      "-DMAKEFILE=${_consumer_src}/pkg_config/Makefile" "-DSRCDIR=${_consumer_src}"
+      "-DWORK_DIR=${_consumer_bin}/pkg_config" "-DCXX=${CMAKE_CXX_COMPILER}"
+      "-DSTD=${CMAKE_CXX${CMAKE_CXX_STANDARD}_STANDARD_COMPILE_OPTION}" "-DCXXFLAGS=${ROTKIT_WARNING_FLAGS}"
+      -P "${_consumer_src}/pkg_config/run.cmake")
+  set_tests_properties(package.pkg_config PROPERTIES
+    FIXTURES_REQUIRED rotkit_installed LABELS package)
 endif()
 
 # (c) add_subdirectory of the source tree.
@@ -177,3 +193,10 @@ add_test(NAME package.add_subdirectory
     ${_consumer_args} -DROTKIT_CONSUME=add_subdirectory "-DROTKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     --test-command "${_consumer_bin}/add_subdirectory/rotkit_consumer")
 set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)
+
+# (e) FetchContent of the source tree.
+add_test(NAME package.fetch_content
+  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${_consumer_src}" "${_consumer_bin}/fetch_content"
+    ${_consumer_args} -DROTKIT_CONSUME=FetchContent "-DROTKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    --test-command "${_consumer_bin}/fetch_content/rotkit_consumer")
+set_tests_properties(package.fetch_content PROPERTIES LABELS package)

@@ -9,6 +9,7 @@ if [[ "${1:-}" != "--demo" ]]; then
   packages+=(
     clang-19 libclang-rt-19-dev  # clang presets; clang's sanitizer runtimes
     clang-format-19              # tools/format.sh (the one clang-format version of .clang-format)
+    make pkgconf                 # package.pkg_config: a Makefile consumer using pkg-config
     catch2                       # Catch2 v2 (catch2/catch.hpp, CMake package Catch2)
     libmpfr-dev libgmp-dev       # reference results in the tests
     libboost-dev                 # Boost.Units bridge and its tests

@@ -16,6 +16,8 @@
 #ifndef ROTKIT_ANGLE_HPP
 #define ROTKIT_ANGLE_HPP
 
+#include "config.hpp"
+
 #include <cstdint>
 #include <type_traits>
 

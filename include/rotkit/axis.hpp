@@ -6,6 +6,8 @@
 #ifndef ROTKIT_AXIS_HPP
 #define ROTKIT_AXIS_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <type_traits>
 

@@ -27,6 +27,8 @@
 #ifndef ROTKIT_AXIS_ANGLE_HPP
 #define ROTKIT_AXIS_ANGLE_HPP
 
+#include "config.hpp"
+
 #include <optional>
 #include <type_traits>
 

@@ -15,6 +15,8 @@
 #ifndef ROTKIT_AXIS_ROTATION_HPP
 #define ROTKIT_AXIS_ROTATION_HPP
 
+#include "config.hpp"
+
 #include <optional>
 #include <type_traits>
 

@@ -74,6 +74,8 @@
 #ifndef ROTKIT_BOOST_UNITS_HPP
 #define ROTKIT_BOOST_UNITS_HPP
 
+#include "config.hpp"
+
 #include <cstdint>
 #include <type_traits>
 

@@ -13,6 +13,8 @@
 #ifndef ROTKIT_CHECKS_HPP
 #define ROTKIT_CHECKS_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <limits>
 

@@ -9,6 +9,8 @@
 #ifndef ROTKIT_CLARKE_PARK_HPP
 #define ROTKIT_CLARKE_PARK_HPP
 
+#include "config.hpp"
+
 #include <cstdint>
 
 #include "fixed.hpp"

@@ -9,6 +9,24 @@
 #ifndef ROTKIT_CONFIG_HPP
 #define ROTKIT_CONFIG_HPP
 
+// The language standard, checked before anything else is read: every public header includes this
+// file first, so a C++14 (or older, or C) build stops here with one error that says what to do,
+// instead of thousands of lines about C++17 syntax (hex floats, `if constexpr`) further down. MSVC
+// reports the standard in _MSVC_LANG (its __cplusplus stays 199711L without /Zc:__cplusplus).
+// GCC and Clang go on after an #error; the #include of a file that does not exist that follows is
+// a fatal error on both, so that compilation ends right after the message.
+#if defined(_MSVC_LANG)
+#define ROTKIT_DETAIL_CPLUSPLUS _MSVC_LANG
+#elif defined(__cplusplus)
+#define ROTKIT_DETAIL_CPLUSPLUS __cplusplus
+#else
+#define ROTKIT_DETAIL_CPLUSPLUS 0L
+#endif
+#if ROTKIT_DETAIL_CPLUSPLUS < 201703L
+#error "rotkit needs C++17 or later (compile with -std=c++17, /std:c++17 or a later standard)"
+#include "rotkit: compilation stopped, see the error above"  // NOLINT: ends the compilation on purpose
+#endif
+
 #include <cfloat>
 #include <limits>
 

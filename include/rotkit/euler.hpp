@@ -35,6 +35,8 @@
 #ifndef ROTKIT_EULER_HPP
 #define ROTKIT_EULER_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <limits>
 #include <optional>

@@ -28,6 +28,8 @@
 #ifndef ROTKIT_FIXED_HPP
 #define ROTKIT_FIXED_HPP
 
+#include "config.hpp"
+
 #include <cstdint>
 #include <limits>
 #include <type_traits>

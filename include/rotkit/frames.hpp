@@ -36,6 +36,8 @@
 #ifndef ROTKIT_FRAMES_HPP
 #define ROTKIT_FRAMES_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <type_traits>
 #include <utility>

@@ -48,6 +48,8 @@
 #ifndef ROTKIT_LUT_HPP
 #define ROTKIT_LUT_HPP
 
+#include "config.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>

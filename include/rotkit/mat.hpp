@@ -11,6 +11,8 @@
 #ifndef ROTKIT_MAT_HPP
 #define ROTKIT_MAT_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <utility>
 

@@ -30,6 +30,8 @@
 #ifndef ROTKIT_NEAREST_ROTATION_HPP
 #define ROTKIT_NEAREST_ROTATION_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <limits>
 #include <optional>

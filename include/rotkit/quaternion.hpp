@@ -28,6 +28,8 @@
 #ifndef ROTKIT_QUATERNION_HPP
 #define ROTKIT_QUATERNION_HPP
 
+#include "config.hpp"
+
 #include <limits>
 #include <optional>
 

@@ -52,6 +52,8 @@
 #ifndef ROTKIT_REPRESENTATION_HPP
 #define ROTKIT_REPRESENTATION_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <type_traits>
 #include <utility>

@@ -13,6 +13,8 @@
 #ifndef ROTKIT_ROTATION2_HPP
 #define ROTKIT_ROTATION2_HPP
 
+#include "config.hpp"
+
 #include <optional>
 #include <type_traits>
 

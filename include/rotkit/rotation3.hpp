@@ -17,6 +17,8 @@
 #ifndef ROTKIT_ROTATION3_HPP
 #define ROTKIT_ROTATION3_HPP
 
+#include "config.hpp"
+
 #include <optional>
 
 #include "checks.hpp"

@@ -23,6 +23,8 @@
 #ifndef ROTKIT_ROTATION_BASE_HPP
 #define ROTKIT_ROTATION_BASE_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <type_traits>
 

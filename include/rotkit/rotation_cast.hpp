@@ -53,6 +53,8 @@
 #ifndef ROTKIT_ROTATION_CAST_HPP
 #define ROTKIT_ROTATION_CAST_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <optional>
 #include <type_traits>

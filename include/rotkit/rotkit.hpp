@@ -2,13 +2,14 @@
 #ifndef ROTKIT_ROTKIT_HPP
 #define ROTKIT_ROTKIT_HPP
 
+#include "config.hpp"
+
 #include "angle.hpp"
 #include "axis.hpp"
 #include "axis_angle.hpp"
 #include "axis_rotation.hpp"
 #include "checks.hpp"
 #include "clarke_park.hpp"
-#include "config.hpp"
 #include "euler.hpp"
 #include "fixed.hpp"
 #include "frames.hpp"
@@ -25,5 +26,6 @@
 #include "rotation_cast.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
+#include "version.hpp"
 
 #endif  // ROTKIT_ROTKIT_HPP

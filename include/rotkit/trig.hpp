@@ -15,6 +15,8 @@
 #ifndef ROTKIT_TRIG_HPP
 #define ROTKIT_TRIG_HPP
 
+#include "config.hpp"
+
 #include "angle.hpp"
 #include "detail/not_an_angle.hpp"
 #include "math/asin.hpp"

@@ -10,6 +10,8 @@
 #ifndef ROTKIT_VEC_HPP
 #define ROTKIT_VEC_HPP
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <utility>
 

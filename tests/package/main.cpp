@@ -1,8 +1,30 @@
-// Consumer of an installed or add_subdirectory'd rotkit: it needs nothing but rotkit::rotkit and
-// the umbrella header, and uses only what README and the API contract promise.
+// Consumer of rotkit through each way in (find_package of an install, add_subdirectory, FetchContent,
+// pkg-config with a Makefile): it needs nothing but rotkit's include directory and the umbrella
+// header, and uses only what README and the API contract promise.
 #include <rotkit/rotkit.hpp>
 
 using namespace rotkit::literals;
+
+// The version: ROTKIT_EXPECTED_VERSION ("MAJOR.MINOR.PATCH") is given by the build that consumes
+// rotkit, from its package metadata (CMake's project(VERSION) and version file, or pkg-config's
+// --modversion); <rotkit/version.hpp>, included by the umbrella header, must say the same.
+#ifndef ROTKIT_EXPECTED_VERSION
+#error "compile with -DROTKIT_EXPECTED_VERSION='\"MAJOR.MINOR.PATCH\"'"
+#endif
+#define ROTKIT_CONSUMER_STR(x) #x
+#define ROTKIT_CONSUMER_XSTR(x) ROTKIT_CONSUMER_STR(x)
+constexpr bool same_text(const char* a, const char* b) {
+  while (*a != '\0' && *a == *b) {
+    ++a;
+    ++b;
+  }
+  return *a == *b;
+}
+static_assert(same_text(ROTKIT_CONSUMER_XSTR(ROTKIT_VERSION_MAJOR) "." ROTKIT_CONSUMER_XSTR(
+                            ROTKIT_VERSION_MINOR) "." ROTKIT_CONSUMER_XSTR(ROTKIT_VERSION_PATCH),
+                        ROTKIT_EXPECTED_VERSION),
+              "<rotkit/version.hpp> and the package metadata disagree on rotkit's version");
+static_assert(ROTKIT_VERSION == ROTKIT_VERSION_MAJOR * 10000 + ROTKIT_VERSION_MINOR * 100 + ROTKIT_VERSION_PATCH);
 
 constexpr auto R = rotkit::rot_z(30_deg) * rotkit::rot_x(45_deg);
 static_assert(rotkit::is_rotation(R.matrix()));

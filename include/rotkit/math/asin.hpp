@@ -32,6 +32,8 @@
 #ifndef ROTKIT_MATH_ASIN_HPP
 #define ROTKIT_MATH_ASIN_HPP
 
+#include "../config.hpp"
+
 #include <cstddef>
 
 #include "../detail/constants.hpp"

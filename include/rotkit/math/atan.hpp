@@ -9,6 +9,8 @@
 #ifndef ROTKIT_MATH_ATAN_HPP
 #define ROTKIT_MATH_ATAN_HPP
 
+#include "../config.hpp"
+
 #include <cstddef>
 #include <type_traits>
 

@@ -26,6 +26,8 @@
 #ifndef ROTKIT_MATH_SINCOS_HPP
 #define ROTKIT_MATH_SINCOS_HPP
 
+#include "../config.hpp"
+
 #include <type_traits>
 
 #include "../detail/double_word.hpp"

@@ -2,6 +2,8 @@
 #ifndef ROTKIT_MATH_SINCOS_RESULT_HPP
 #define ROTKIT_MATH_SINCOS_RESULT_HPP
 
+#include "../config.hpp"
+
 namespace rotkit {
 
 // The pair returned by sincos(); `.sin` and `.cos` name the two results.

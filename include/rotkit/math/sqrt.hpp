@@ -11,6 +11,8 @@
 #ifndef ROTKIT_MATH_SQRT_HPP
 #define ROTKIT_MATH_SQRT_HPP
 
+#include "../config.hpp"
+
 #include <cstdint>
 #include <type_traits>
 

@@ -53,6 +53,8 @@
 #ifndef ROTKIT_MATH_TAN_HPP
 #define ROTKIT_MATH_TAN_HPP
 
+#include "../config.hpp"
+
 #include <cstddef>
 #include <cstdint>
 
