@@ -19,11 +19,14 @@
 
 #include "config.hpp"
 
+// NOLINTBEGIN(cppcoreguidelines-macro-usage): macros, not constexpr constants, because they are
+// read by `#if`, by CMake and by pkg-config's build, before any C++ is parsed.
 #define ROTKIT_VERSION_MAJOR 0
 #define ROTKIT_VERSION_MINOR 1
 #define ROTKIT_VERSION_PATCH 0
 
 #define ROTKIT_VERSION (ROTKIT_VERSION_MAJOR * 10000 + ROTKIT_VERSION_MINOR * 100 + ROTKIT_VERSION_PATCH)
+// NOLINTEND(cppcoreguidelines-macro-usage)
 
 #if ROTKIT_VERSION_MINOR > 99 || ROTKIT_VERSION_PATCH > 99
 #error "rotkit: ROTKIT_VERSION_MINOR and ROTKIT_VERSION_PATCH must be at most 99 (ROTKIT_VERSION encoding)"
