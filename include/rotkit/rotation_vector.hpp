@@ -40,6 +40,8 @@
 #ifndef ROTKIT_ROTATION_VECTOR_HPP
 #define ROTKIT_ROTATION_VECTOR_HPP
 
+#include "config.hpp"
+
 #include <optional>
 #include <type_traits>
 
