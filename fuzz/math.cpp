@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 
 #include "common.hpp"
 #include "mpfr_oracle.hpp"  // tests/: the ULP definitions shared with the tests and the accuracy tool
@@ -152,6 +153,15 @@ void check_radians(T x) {
 
 // ---- degrees, turns, gradians: exact reduction in the unit --------------------------------
 
+// The result r of a unit function of a non-finite x: for a NaN x, x with its quiet bit set (sign
+// and payload kept); for +-Inf, the default quiet NaN.
+template <class T>
+bool quiet_nan_of(T r, T x) {
+  const unsigned long long quiet = 1ull << (std::numeric_limits<T>::digits - 2);  // the top fraction bit
+  return std::isnan(x) ? bits_of(r) == (bits_of(x) | quiet)
+                       : bits_of(r) == bits_of(std::numeric_limits<T>::quiet_NaN());
+}
+
 template <class T, class U>
 void check_periodic(T x, const char* fn, double& worst_err) {
   const call<T> c{fn, x, T(0), false};
@@ -164,8 +174,13 @@ void check_periodic(T x, const char* fn, double& worst_err) {
   if (!std::isfinite(x)) {
     require(std::isnan(s), c, "sin of Inf/NaN is not NaN", s, T(NAN));
     require(std::isnan(co), c, "cos of Inf/NaN is not NaN", co, T(NAN));
+    require(quiet_nan_of(s, x) && quiet_nan_of(co, x), c, "a NaN angle must give that NaN, quiet", s, x);
     return;
   }
+  // IEEE 754-2019 9.2.1 (docs/accuracy.md, "Special values"): a zero sine has the sign of the
+  // angle, a zero cosine is +0.
+  if (s == T(0)) require(std::signbit(s) == std::signbit(x), c, "a zero sine must have the sign of the angle", s, x);
+  if (co == T(0)) require(!std::signbit(co), c, "a zero cosine must be +0", co, T(0));
   const unsigned long period = U::period;
   mp es, ec;
   rotkit_test::exact_sin_cos_periodic(es, ec, x, period);
@@ -298,6 +313,7 @@ void check_tan_periodic(T x, const char* fn) {
   const T r = rotkit::tan(rotkit::angle<T, U>{x});
   if (!std::isfinite(x)) {
     require(std::isnan(r), c, "tan of Inf/NaN is not NaN", r, T(NAN));
+    require(quiet_nan_of(r, x), c, "a NaN angle must give that NaN, quiet", r, x);
     return;
   }
   const unsigned long period = U::period;

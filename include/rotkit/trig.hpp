@@ -12,6 +12,20 @@
 // and evaluated by the same kernels. Where the remainder is exactly 45 degrees or 30 degrees the
 // results are the exact or correctly rounded values (1/2, sqrt(2)/2, sqrt(3)/2): by Niven's
 // theorem these are the only rational-degree angles in range with such closed forms that matter.
+//
+// Special values (docs/accuracy.md, "Special values", lists every row). Degrees, turns and
+// gradians follow IEEE 754-2019 9.2.1's sinPi, cosPi and tanPi of 2a/period: at a whole number
+// of quarter turns sin and cos are exactly 0 or +-1, a zero sine has the sign of the angle
+// (sin(+-180 deg) = +-0, sin(+-360 deg) = +-0: sin(-a) == -sin(a) bit for bit), a zero cosine is
+// +0 (cos(+-90 deg) = cos(270 deg) = +0), and tan(a) is exactly sin(a)/cos(a) there, its poles
+// included (+Inf at 90 deg, -Inf at -90 deg and 270 deg), but made from bits: these rows raise no
+// floating-point exception at all (no FE_DIVBYZERO at the poles, no FE_INEXACT). A NaN angle gives
+// that NaN with its quiet bit set (a signalling NaN comes back quiet), +-Inf the default quiet
+// NaN, both without an exception. Radians are math::sin/cos/tan (math/sincos.hpp, math/tan.hpp):
+// RN(pi) is not pi, so sin(radians{RN(pi)}) is the nonzero 1.2246e-16.
+//
+//   static_assert(rotkit::detail::sign_bit(rotkit::sin(-180_deg)));   // -0
+//   static_assert(!rotkit::detail::sign_bit(rotkit::cos(90_deg)));    // +0
 #ifndef ROTKIT_TRIG_HPP
 #define ROTKIT_TRIG_HPP
 
@@ -55,8 +69,8 @@ constexpr T sin_of_tiny_double(dword<T> r) noexcept {
 // the sine of a tiny remainder, which cos does not use: see the tiny path below.
 template <class T, class U, bool NeedSin = true>
 constexpr sincos_result<T> sincos_periodic(T x) noexcept {
-  if (!is_finite(x)) {
-    const T n = is_nan(x) ? x : quiet_nan<T>();
+  if (!is_finite(x)) {  // NaN: that NaN, quiet; +-Inf: the default quiet NaN (no exception)
+    const T n = is_nan(x) ? quieted(x) : quiet_nan<T>();
     return {n, n};
   }
   constexpr T p = static_cast<T>(U::period);
@@ -71,6 +85,19 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
   else if (w < -eighth) k = -1;
   const T rem = w - ROTKIT_MUL(static_cast<T>(k), quarter);  // [-p/8, p/8]
   const unsigned q = static_cast<unsigned>(k + 4) & 3u;
+  if (exactly_equal(rem, T(0))) {
+    // A whole number n of quarter turns: the exact values of IEEE 754-2019 9.2.1's sinPi and
+    // cosPi (sin a = sinPi(2a/p)), made without arithmetic. A zero sine has the sign of x
+    // (sinPi(+n) = +0, sinPi(-n) = -0, so sin is odd bit for bit: sin(180 deg) = +0,
+    // sin(-180 deg) = -0); a zero cosine is +0 (cosPi(n + 1/2) = +0: cos(+-90 deg) = +0).
+    const T z = copysign(T(0), x);
+    switch (q) {
+      case 0: return {z, T(1)};
+      case 1: return {T(1), T(0)};
+      case 2: return {z, T(-1)};
+      default: return {T(-1), T(0)};
+    }
+  }
   T s = T(0);
   T c = T(1);
   if (exactly_equal(abs(rem), eighth)) {  // 45 degrees
@@ -84,7 +111,7 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
     // it is subnormal (the double-word product would lose its low part there). A tiny rem != 0
     // only arises with k = 0 (for k != 0, rem is a multiple of ulp(p/8)), so cos is c = 1 and
     // never s; cos alone skips the product, whose subnormal result would raise FE_UNDERFLOW
-    // (tests/special_values_test.cpp). For rem = +-0, s = rem is what the product gives.
+    // (tests/special_values_test.cpp). rem != 0 here (zero returned above).
     if constexpr (NeedSin) {
       s = mul_rounded(rem, unit_traits<U>::template to_radians<T>);
     } else {
@@ -99,7 +126,6 @@ constexpr sincos_result<T> sincos_periodic(T x) noexcept {
     } else {
       s = sin_kernel(r);
       c = cos_kernel(r);
-      if (exactly_equal(rem, T(0))) s = rem;  // keeps the sign of zero: sin(-0 deg) = -0
     }
   }
   return rotate_quadrant(s, c, q);
@@ -117,7 +143,9 @@ constexpr sincos_result<T> sincos(angle<T, U> a) noexcept {
   }
 }
 
-/// sin of an angle of any unit. Exact at multiples of a quarter turn for degrees, turns, gradians.
+/// sin of an angle of any unit. Exact at multiples of a quarter turn for degrees, turns, gradians,
+/// a zero with the sign of the angle (IEEE sinPi): sin(180_deg) is +0, sin(-180_deg) is -0.
+/// Precondition: none (NaN and +-Inf give NaN). Example: `static_assert(rotkit::sin(30_deg) == 0.5);`
 template <class T, class U>
 constexpr T sin(angle<T, U> a) noexcept {
   if constexpr (detail::unit_traits<U>::periodic) {
@@ -127,7 +155,9 @@ constexpr T sin(angle<T, U> a) noexcept {
   }
 }
 
-/// cos of an angle of any unit.
+/// cos of an angle of any unit. Exact at multiples of a quarter turn for degrees, turns, gradians;
+/// a zero cosine is +0 (IEEE cosPi): cos(90_deg) and cos(-90_deg) are +0.
+/// Example: `static_assert(rotkit::cos(60_deg) == 0.5);`
 template <class T, class U>
 constexpr T cos(angle<T, U> a) noexcept {
   if constexpr (detail::unit_traits<U>::periodic) {
@@ -138,8 +168,9 @@ constexpr T cos(angle<T, U> a) noexcept {
 }
 
 /// tan of an angle of any unit, below 1 ULP. Degrees, turns, gradians are reduced exactly:
-/// tan(45_deg) == 1, tan(180_deg) == -0, and at the poles C23 tanpi's choice, tan(90_deg) == +Inf,
-/// tan(-90_deg) == tan(270_deg) == -Inf (see math/tan.hpp). Radians: math::tan, always finite.
+/// tan(45_deg) == 1, tan(180_deg) == -0, and at the poles IEEE tanPi's (and C23 tanpi's) values,
+/// tan(90_deg) == +Inf, tan(-90_deg) == tan(270_deg) == -Inf, which is sin(a)/cos(a) there,
+/// raising no exception (see math/tan.hpp). Radians: math::tan, always finite.
 template <class T, class U>
 constexpr T tan(angle<T, U> a) noexcept {
   if constexpr (detail::unit_traits<U>::periodic) {

@@ -116,11 +116,23 @@ constexpr T copysign(T magnitude, T sign) noexcept {
   return from_bits<T>(static_cast<bits_t<T>>((to_bits(magnitude) & ~sign_mask<T>) | (to_bits(sign) & sign_mask<T>)));
 }
 
+// The quiet bit of a NaN: the top fraction bit (IEEE 754-2019 6.2.1).
+template <class T>
+inline constexpr bits_t<T> quiet_bit = (bits_t<T>{1} << fraction_bits<T>) >> 1;
+
 // A quiet NaN made from bits, so that producing it raises no floating-point exception.
 template <class T>
 constexpr T quiet_nan() noexcept {
-  constexpr bits_t<T> quiet_bit = (bits_t<T>{1} << fraction_bits<T>) >> 1;  // top fraction bit
-  return from_bits<T>(static_cast<bits_t<T>>(exponent_mask<T> | quiet_bit));
+  return from_bits<T>(static_cast<bits_t<T>>(exponent_mask<T> | quiet_bit<T>));
+}
+
+// A NaN x with its quiet bit set, from bits: sign and payload are kept, a signalling NaN becomes
+// quiet (IEEE 754-2019 6.2: an operation on a signalling NaN delivers a quiet NaN), and no
+// floating-point exception is raised. Precondition: is_nan(x). Example: quieted(sNaN) is the qNaN
+// of the same payload; quieted(qNaN) is qNaN itself.
+template <class T>
+constexpr T quieted(T x) noexcept {
+  return from_bits<T>(static_cast<bits_t<T>>(to_bits(x) | quiet_bit<T>));
 }
 
 // +Infinity made from bits (no division by zero, no exception).

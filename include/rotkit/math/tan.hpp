@@ -27,7 +27,8 @@
 //   (measured: docs/accuracy.md). Tiny |r| (below 2^-27 double, 2^-13 float): tan r = r + r^3/3
 //   and -cot r = -(1/r - r/3) with a double-word reciprocal.
 //
-// Special values (C Annex F.10.1.7): tan(+-0) = +-0, tan(+-Inf) = NaN, NaN in gives NaN out. No
+// Special values (C Annex F.10.1.7): tan(+-0) = +-0, tan(+-Inf) = NaN, NaN in gives that NaN out
+// (math::tan returns it as it is; tan of a periodic unit sets its quiet bit). No
 // floating-point exception other than inexact is raised for finite x (the NaN of tan(Inf) is
 // made from bits, as in math::sin). tan is odd: tan(-x) == -tan(x) bit for bit.
 //
@@ -44,9 +45,11 @@
 // (tests/inverse_trig_test.cpp checks them against it). Why an infinity and not NaN: the input
 // is a valid angle and the tangent is unbounded there, as a nonzero number divided by zero is;
 // C23 and MPFR agree on these signs, so code ported from either keeps its behaviour. The
-// infinities are made from bits: no divide-by-zero exception is raised (C23 would raise one;
-// rotkit raises nothing but inexact). Note sin(a)/cos(a) is not the same thing at the poles:
-// rotkit's cos(90 deg) is -0 (the sign its quadrant rotation gives), so 1/cos would be -Inf.
+// infinities are made from bits: no divide-by-zero exception is raised (IEEE 754 and C23 would
+// raise one; at an exact quarter turn rotkit raises nothing, not even inexact). One rule covers
+// every exact quarter turn: tan(a) is bit for bit the IEEE quotient sin(a)/cos(a) of rotkit's own
+// sin and cos (IEEE sinPi and cosPi: cos is +0 at every pole, sin +-1; a zero sine has the sign
+// of a, cos is +-1 there), without the quotient's FE_DIVBYZERO (static_tests/unit_special_values.cpp).
 //
 //   static_assert(rotkit::math::tan(0.0) == 0.0);
 //   static_assert(rotkit::tan(45_deg) == 1.0 && rotkit::tan(90_deg) == infinity);
@@ -177,7 +180,7 @@ constexpr T tan_kernel(dword<T> r, bool odd) noexcept {
 // to_radians is the double-word radians per unit. See the header comment for the exact values.
 template <class T>
 constexpr T tan_periodic(T x, std::uint32_t period, dword<T> to_radians) noexcept {
-  if (!is_finite(x)) return is_nan(x) ? x : quiet_nan<T>();
+  if (!is_finite(x)) return is_nan(x) ? quieted(x) : quiet_nan<T>();  // a signalling NaN comes back quiet
   const T p = static_cast<T>(period);
   const T quarter = p / T(4);  // exact: period is 1, 360 or 400
   const T eighth = p / T(8);
