@@ -38,6 +38,7 @@ static_assert(EIGEN_WORLD_VERSION == 3 && EIGEN_MAJOR_VERSION >= 4, "the oracle 
 #include <rotkit/euler.hpp>
 #include <rotkit/nearest_rotation.hpp>
 #include <rotkit/quaternion.hpp>
+#include <rotkit/rotation_between.hpp>
 #include <rotkit/rotation_cast.hpp>
 #include <rotkit/rotkit.hpp>
 
@@ -422,6 +423,43 @@ TEST_CASE("eigen oracle: slerp", "[eigen][slerp][property][REQ-REP-10][REQ-REP-1
   INFO("slerp vs Eigen " << worst / eps << " eps over " << compared);
   CHECK(worst <= 32 * eps);
   CHECK(compared > samples / 2);
+}
+
+// Eigen's Quaterniond::FromTwoVectors(a, b) is the same rotation (the shortest arc, q a q* along b).
+// Its w is sqrt((1 + c) / 2) from c = A.B, whose rounding error (about eps) gives errors of about
+// eps / (1 + c) in the components; rotkit's are within 8 eps (1 + 1 / |A + B|) of the exact arc
+// (tests/rotation_between_test.cpp). Bound: 16 eps + 4 eps / (1 + c). Antiparallel within 1e-8
+// (1 + c below Eigen's 1e-12 threshold): Eigen takes the axis from an SVD, determined up to its
+// sign; both axes are the null direction of [A; B] to about eps / delta (delta = pi - angle), so
+// the unit axes agree up to sign within 16 eps / delta.
+TEST_CASE("eigen oracle: rotation_between = Quaterniond::FromTwoVectors", "[eigen][rotation_between][REQ-BTW-1]") {
+  random_source r(1616);
+  double worst = 0, worst_anti = 0;
+  for (int i = 0; i < samples / 10; ++i) {
+    const vec3<double> a = r.vector(), b = r.vector();
+    const quaternion<double> q = rotkit::rotation_between(a, b);
+    Eigen::Quaterniond e = Eigen::Quaterniond::FromTwoVectors(to_eigen(a), to_eigen(b));
+    if (e.w() < 0) e.coeffs() = -e.coeffs();
+    const double c = rotkit::dot(a, b) / (rotkit::norm(a) * rotkit::norm(b));
+    const double bound = 16 * eps + 4 * eps / (1 + c);
+    worst = std::max(worst, max_abs_diff(q, e) / bound);
+    REQUIRE(max_abs_diff(q, e) <= bound);
+    // b' antiparallel to a within delta = 1e-8 rad: -a turned by delta about a random axis
+    const double delta = 1e-8;
+    const vec3<double> n = rotkit::cross(a, r.vector());
+    const vec3<double> anti =
+        rotation_cast<rotation3<double> >(axis_angle<double>{n, rotkit::radians<double>{delta}}) * (-1.0 * a);
+    const quaternion<double> qa = rotkit::rotation_between(a, anti);
+    const Eigen::Quaterniond ea = Eigen::Quaterniond::FromTwoVectors(to_eigen(a), to_eigen(anti));
+    const Eigen::Vector3d ev = ea.vec().normalized();
+    const vec3<double> rv = qa.vector_part() * (1.0 / rotkit::norm(qa.vector_part()));
+    const double d = std::min(max_abs_diff(rv, ev), max_abs_diff(rv, Eigen::Vector3d(-ev)));
+    worst_anti = std::max(worst_anti, d / (16 * eps / delta));
+    REQUIRE(d <= 16 * eps / delta);
+    REQUIRE(std::abs(qa.w()) <= 1e-8);  // cos((pi - delta) / 2) = sin(delta / 2)
+  }
+  INFO("worst fraction of the bound: " << worst << ", antiparallel " << worst_anti);
+  CHECK(worst < 1);
 }
 
 #endif  // ROTKIT_EIGEN_ORACLE

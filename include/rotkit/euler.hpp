@@ -183,7 +183,8 @@ class euler : public rotation_base<euler<A1, A2, A3, Order, T, Unit>> {
   }
 
   /// The same convention in another unit of the same T: implicit, each angle rounded once (as
-  /// angle's own unit conversion).
+  /// angle's own unit conversion; the angles keep their values, in range or not: rotation_cast
+  /// returns them in the target's ranges).
   template <class U2, class = std::enable_if_t<!std::is_same_v<U2, Unit>>>
   constexpr euler(const euler<A1, A2, A3, Order, T, U2>& o) noexcept  // NOLINT(google-explicit-constructor)
       : a_{angle_type{o.first()}, angle_type{o.second()}, angle_type{o.third()}} {}

@@ -24,6 +24,11 @@
 // nearly cancel (s2 + s3 * sign(det M) ~ 0); it is not unique for rank-deficient M (e.g. the zero
 // matrix, for which every rotation is equally near: the identity is returned).
 //
+// Reflections and the residual: try_nearest_rotation(m, if_reflection::refuse) returns an empty
+// optional for det m <= 0 instead of the flipped answer, and frobenius_distance(m, R) gives
+// |M - R|_F, the distance the projection moved the input (a quality figure: 0 for an exact
+// rotation, the size of the drift for a drifted one).
+//
 // Bad input: a non-finite entry is a compile error in a constant expression
 // (nearest_rotation_error_matrix_has_non_finite_entries); at run time nearest_rotation returns the
 // poisoned all-NaN rotation3 and try_nearest_rotation an empty optional.
@@ -154,6 +159,64 @@ template <class T>
 [[nodiscard]] constexpr std::optional<rotation3<T>> try_nearest_rotation(const mat3<T>& m) noexcept {
   if (!detail::all_finite(m)) return std::nullopt;
   return detail::access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
+}
+
+/// What try_nearest_rotation(m, policy) does with a matrix whose determinant is not positive
+/// (a reflection, or a singular matrix): `flip` returns the nearest proper rotation, as
+/// nearest_rotation does; `refuse` returns an empty optional.
+enum class if_reflection { flip, refuse };
+
+namespace detail {
+// det(m) > 0, decided on m scaled by a power of two (exact) so that its largest entry is in
+// [1, 2): the sign does not underflow or overflow. The determinant (cofactor expansion along row
+// 0) carries an absolute error of at most about 12 u; a matrix whose scaled determinant is within
+// that of 0 is as near to a reflection as to a rotation, and may be decided either way.
+// Precondition: every entry of m is finite.
+template <class T>
+constexpr bool has_positive_determinant(const mat3<T>& m) noexcept {
+  const T in[9] = {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
+  const scaled_components<T, 9> sc = scale_to_unit_range(in);
+  if (sc.status != scaled_status::ok) return false;  // the zero matrix
+  const auto& c = sc.c;
+  return determinant(mat3<T>{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]}) > T(0);
+}
+}  // namespace detail
+
+/// try_nearest_rotation with a choice for reflections: with if_reflection::refuse, empty when
+/// det m <= 0 (decided as detail::has_positive_determinant states) as well as for a non-finite
+/// entry; with if_reflection::flip, the same as try_nearest_rotation(m).
+/// Example: `try_nearest_rotation(mat3<double>{1, 0, 0, 0, 1, 0, 0, 0, -1}, if_reflection::refuse)`
+/// is empty; `try_nearest_rotation(rot_z(90_deg).matrix(), if_reflection::refuse)` holds
+/// rot_z(90_deg)'s matrix exactly.
+template <class T>
+[[nodiscard]] constexpr std::optional<rotation3<T>> try_nearest_rotation(const mat3<T>& m,
+                                                                         if_reflection policy) noexcept {
+  if (!detail::all_finite(m)) return std::nullopt;
+  if (policy == if_reflection::refuse && !detail::has_positive_determinant(m)) return std::nullopt;
+  return detail::access::unchecked(detail::nearest_rotation_quaternion(m).matrix());
+}
+
+/// The Frobenius distance |m - r|_F = sqrt(sum of (m_ij - r_ij)^2): for r = nearest_rotation(m),
+/// the residual of the projection (0 for an exact rotation; for a matrix within e of a rotation
+/// about e; sqrt(sum (s_i - 1)^2) for det m > 0 with singular values s_i, exactly, up to
+/// rounding). The differences are scaled by a power of two first (exact), so the sum neither
+/// overflows nor underflows; the result carries about 6 u relative error plus the rounding of the
+/// nine differences. NaN if an entry of m or r is not finite.
+/// Example: `frobenius_distance(mat3<double>{2, 0, 0, 0, 1, 0, 0, 0, 1}, rotation3<double>{}) == 1`.
+template <class T>
+[[nodiscard]] constexpr T frobenius_distance(const mat3<T>& m, const rotation3<T>& r) noexcept {
+  T diff[9] = {};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) diff[3 * i + j] = m(i, j) - r.matrix()(i, j);
+  const detail::scaled_components<T, 9> sc = detail::scale_to_unit_range(diff);
+  if (sc.status == detail::scaled_status::zero) return T(0);
+  if (sc.status == detail::scaled_status::non_finite) return detail::quiet_nan<T>();
+  T big = T(0);
+  for (const T x : diff) big = detail::abs(x) > big ? detail::abs(x) : big;
+  const int lead = detail::decompose(big).e + detail::float_format<T>::digits - 1;
+  T sum = T(0);
+  for (const T x : sc.c) sum += detail::square_unless_negligible(x);
+  return detail::scale2(math::sqrt(sum), lead);
 }
 
 }  // namespace rotkit

@@ -60,6 +60,7 @@
 #include "axis_angle.hpp"
 #include "axis_rotation.hpp"
 #include "checks.hpp"
+#include "detail/constants.hpp"
 #include "detail/float_bits.hpp"
 #include "euler.hpp"
 #include "mat.hpp"
@@ -247,6 +248,35 @@ constexpr angle<T, U> reduced_angle(angle<T, U> a) noexcept {
   return a.wrapped();  // radians: the identity on [-pi, pi)
 }
 
+// The half and the quarter turn of unit U in value type T: RN(pi) and RN(pi)/2 in radians (the
+// ends of the documented ranges, docs/conventions.md), period/2 and period/4 otherwise (exact).
+template <class T, class U>
+constexpr T half_turn() noexcept {
+  if constexpr (unit_traits<U>::periodic) {
+    return T(U::period) / T(2);
+  } else {
+    return constants<T>::pi.hi;
+  }
+}
+
+// Whether the Euler angles e lie in the ranges rotation_cast<E> returns: a1, a3 in
+// [-half, half], a2 in [-quarter, quarter] (Tait-Bryan) or [0, half] (proper Euler), with half
+// and quarter those of half_turn. Comparisons only: exact, no rounding. NaN gives false. (The
+// gimbal-lock rule is not required: a triple at an exact lock with a non-zero rightmost angle is
+// in range and is kept.)
+template <class E>
+constexpr bool euler_in_canonical_range(const E& e) noexcept {
+  using T = typename E::value_type;
+  const T half = half_turn<T, typename E::unit>();
+  const T a1 = e.first().value(), a2 = e.second().value(), a3 = e.third().value();
+  if (!(abs(a1) <= half && abs(a3) <= half)) return false;
+  if constexpr (E::is_tait_bryan) {
+    return abs(a2) <= ROTKIT_MUL(half, T(0.5));
+  } else {
+    return a2 >= T(0) && a2 <= half;
+  }
+}
+
 template <class T>
 struct is_axis_rotation : std::false_type {};
 template <class A, class T>
@@ -368,10 +398,14 @@ struct representation_traits<euler<A1, A2, A3, O, T, U>> {
   static constexpr mat3<T> to_matrix(const E& e) noexcept { return e.matrix(); }
   /// Output ranges and the gimbal-lock rule: euler.hpp.
   static constexpr E from_matrix(const mat3<T>& m) noexcept { return detail::euler_from_matrix<E>(m); }
-  /// The same convention in another unit: each angle converted (rounded once).
+  /// The same convention in another unit: angles in the ranges of the source's unit
+  /// (detail::euler_in_canonical_range) are converted one by one (rounded once; rounding is
+  /// monotone and the range ends map to range ends, so the result is in the target's ranges); any
+  /// other triple is extracted from its matrix, exactly as rotation_cast<E>(e.matrix()) does.
   template <class U2>
   static constexpr E convert_from(const euler<A1, A2, A3, O, T, U2>& e) noexcept {
-    return E{e};
+    if (detail::euler_in_canonical_range(e)) return E{e};
+    return detail::euler_from_matrix<E>(e.matrix());
   }
   static constexpr E poisoned() noexcept { return detail::access::poisoned<E>(); }
   static constexpr bool has_non_finite(const E& e) noexcept { return detail::is_poisoned(e); }
@@ -379,11 +413,26 @@ struct representation_traits<euler<A1, A2, A3, O, T, U>> {
     return detail::access::unchecked<E>(detail::reduced_angle(e.first()), detail::reduced_angle(e.second()),
                                         detail::reduced_angle(e.third()));
   }
+  /// Another value type: canonical angles (detail::euler_in_canonical_range) are rounded one by
+  /// one; any other triple goes through its matrix, exactly as rotation_cast<rebind<T2>> of
+  /// rotation3<T>{e.matrix()} does (extracted in double, then rounded once when narrowing; the
+  /// float matrix widened and re-normalised, then extracted, when widening).
   template <class T2>
   static constexpr rebind<T2> value_cast(const E& e) noexcept {
     using AT = angle<T2, U>;
-    return detail::access::unchecked<rebind<T2>>(angle_cast<AT>(e.first()), angle_cast<AT>(e.second()),
-                                                 angle_cast<AT>(e.third()));
+    if (detail::euler_in_canonical_range(e)) {
+      return detail::access::unchecked<rebind<T2>>(angle_cast<AT>(e.first()), angle_cast<AT>(e.second()),
+                                                   angle_cast<AT>(e.third()));
+    }
+    const rotation3<T> r = detail::access::unchecked(e.matrix());
+    if constexpr (sizeof(T2) > sizeof(T)) {
+      return detail::euler_from_matrix<rebind<T2>>(
+          representation_traits<rotation3<T>>::template value_cast<T2>(r).matrix());
+    } else {
+      const E c = detail::euler_from_matrix<E>(r.matrix());
+      return detail::access::unchecked<rebind<T2>>(angle_cast<AT>(c.first()), angle_cast<AT>(c.second()),
+                                                   angle_cast<AT>(c.third()));
+    }
   }
 };
 

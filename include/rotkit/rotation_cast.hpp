@@ -25,7 +25,10 @@
 //   (from axis_angle directly by the half angle); to axis_angle through the quaternion (accurate
 //   near 0 and near a half turn); to euler from the matrix. Results in canonical form: quaternion
 //   w >= 0, axis_angle angle in [0, half turn], Euler ranges as in euler.hpp. Same type: returned
-//   unchanged. Same convention, other unit: the angles converted (rounded once).
+//   unchanged. Same convention, other unit or value type: the angles, reduced into a half turn,
+//   converted one by one (rounded once) when they are in the target's ranges, otherwise
+//   re-extracted from their matrix, so the result is always in the documented ranges
+//   (docs/representations.md, "Euler casts within one convention land in the target's ranges").
 //   Value type: as angle_cast, the representation is converted in the wider of the two types and
 //   rounded once to the narrower; a float rotation widened to double is re-normalised in double
 //   (a float-accurate matrix or quaternion is not unit within double's tolerance otherwise), and a

@@ -22,6 +22,7 @@
 #include "representation.hpp"
 #include "rotation2.hpp"
 #include "rotation3.hpp"
+#include "rotation_between.hpp"
 #include "rotation_cast.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
