@@ -391,7 +391,7 @@ void nearest_rotation_policy() {
 template <class E>
 bool in_ranges(const E& e) {
   using T = typename E::value_type;
-  const double half = rotkit::detail::half_turn<T, typename E::unit>();
+  const double half = static_cast<double>(rotkit::detail::half_turn<T, typename E::unit>());
   const double a1 = static_cast<double>(e.first().value()), a2 = static_cast<double>(e.second().value()),
                a3 = static_cast<double>(e.third().value());
   const bool middle = E::is_tait_bryan ? std::abs(a2) <= half / 2 : (a2 >= 0 && a2 <= half);
