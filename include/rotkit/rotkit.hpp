@@ -23,6 +23,7 @@
 #include "representation.hpp"
 #include "rotation2.hpp"
 #include "rotation3.hpp"
+#include "rotation_between.hpp"
 #include "rotation_cast.hpp"
 #include "rotation_vector.hpp"
 #include "trig.hpp"
