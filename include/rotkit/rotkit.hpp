@@ -6,6 +6,7 @@
 #include "axis.hpp"
 #include "axis_angle.hpp"
 #include "axis_rotation.hpp"
+#include "board_orientation.hpp"
 #include "checks.hpp"
 #include "clarke_park.hpp"
 #include "config.hpp"
@@ -23,6 +24,7 @@
 #include "rotation2.hpp"
 #include "rotation3.hpp"
 #include "rotation_cast.hpp"
+#include "signed_permutation.hpp"
 #include "trig.hpp"
 #include "vec.hpp"
 
