@@ -408,21 +408,27 @@ inline constexpr std::array<signed_permutation, 24> all_signed_permutations = de
 
 namespace detail {
 
-constexpr bool contains(const std::array<signed_permutation, 24>& all, const signed_permutation& p) noexcept {
-  for (const signed_permutation& q : all)
-    if (q == p) return true;
-  return false;
+// A signed_permutation's position among all 7^3 triples of codes -3..3: distinct values have
+// distinct keys, so membership is one table look-up and the group check below is 24^2 products.
+constexpr std::size_t code_key(const signed_permutation& p) noexcept {
+  return static_cast<std::size_t>(((static_cast<int>(p.source(0)) + 3) * 7 + static_cast<int>(p.source(1)) + 3) * 7 +
+                                  static_cast<int>(p.source(2)) + 3);
 }
+struct key_set {
+  bool in[343];
+};
 constexpr bool is_group_of_24(const std::array<signed_permutation, 24>& all) noexcept {
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (all[i].is_poisoned()) return false;
-    for (std::size_t j = 0; j < i; ++j)
-      if (all[i] == all[j]) return false;  // distinct
-    for (const signed_permutation& b : all)
-      if (!contains(all, all[i] * b)) return false;      // closed under composition
-    if (!contains(all, all[i].inverse())) return false;  // closed under inversion
+  key_set s{};
+  for (const signed_permutation& p : all) {
+    if (p.is_poisoned() || s.in[code_key(p)]) return false;  // a poisoned value or a repeat
+    s.in[code_key(p)] = true;
   }
-  return contains(all, signed_permutation{});  // the identity
+  for (const signed_permutation& a : all) {
+    if (!s.in[code_key(a.inverse())]) return false;  // closed under inversion
+    for (const signed_permutation& b : all)
+      if (!s.in[code_key(a * b)]) return false;  // closed under composition
+  }
+  return s.in[code_key(signed_permutation{})];  // the identity
 }
 static_assert(is_group_of_24(all_signed_permutations),
               "rotkit: all_signed_permutations must be 24 distinct rotations closed under composition");
