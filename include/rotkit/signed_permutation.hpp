@@ -411,8 +411,9 @@ namespace detail {
 // A signed_permutation's position among all 7^3 triples of codes -3..3: distinct values have
 // distinct keys, so membership is one table look-up and the group check below is 24^2 products.
 constexpr std::size_t code_key(const signed_permutation& p) noexcept {
-  return static_cast<std::size_t>(((static_cast<int>(p.source(0)) + 3) * 7 + static_cast<int>(p.source(1)) + 3) * 7 +
-                                  static_cast<int>(p.source(2)) + 3);
+  const int key = ((signed_axis_code(p.source(0)) + 3) * 7 + signed_axis_code(p.source(1)) + 3) * 7 +
+                  signed_axis_code(p.source(2)) + 3;  // 0 .. 342
+  return static_cast<std::size_t>(key);
 }
 struct key_set {
   bool in[343];
