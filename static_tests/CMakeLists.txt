@@ -59,6 +59,11 @@ foreach(source IN LISTS ROTKIT_STATIC_SOURCES)
   get_filename_component(stem "${source}" NAME_WE)
   rotkit_compile_check(static.${stem} "${source}" pass static)
 endforeach()
+# static.poison instantiates every cast and product of rotation_types (31 types, both value types):
+# about a minute of one core's time, which a shared machine can stretch past the presets' 300 s.
+if(TEST static.poison)
+  set_tests_properties(static.poison PROPERTIES TIMEOUT 1200)
+endif()
 foreach(source IN LISTS ROTKIT_FAIL_SOURCES)
   get_filename_component(stem "${source}" NAME_WE)
   rotkit_compile_check(fail.${stem} "${source}" fail fail)
