@@ -388,8 +388,12 @@ void sweep_quarter_turns() {
   for (long n = -(1L << 12); n <= (1L << 12); ++n) {
     const T x = static_cast<T>(static_cast<double>(n) * q);
     const rotkit::angle<T, U> a{opaque(x)};
-    volatile T s = rotkit::sin(a), c = rotkit::cos(a);
-    const T quotient = s / c;
+    volatile T vs = rotkit::sin(a), vc = rotkit::cos(a);
+    const T s = vs, c = vc;
+    // The IEEE quotient s / c. At a pole (c = +-0, s = +-1) it is +-Inf with the sign of s times
+    // the sign of c, written without the division: the sanitize preset traps float division by zero.
+    const T inf = std::numeric_limits<T>::infinity();
+    const T quotient = c == T(0) ? (std::signbit(s) != std::signbit(c) ? -inf : inf) : s / c;
     if (!same_bits(quotient, rotkit::tan(a)) && bad++ == 0) first = "tan != sin/cos at x = " + hex(x);
     ++quotients;
   }
